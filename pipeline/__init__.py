@@ -1,0 +1,1 @@
+"""drivefeel's data pipeline: ingestion of raw test-track sessions, and the CLI."""

@@ -1,0 +1,86 @@
+"""The ``drivefeel`` command: a thin layer that parses arguments and calls the stages.
+
+Stage modules (and pandas, mlflow, rerun, casadi) are imported inside the commands, so
+``drivefeel --help`` starts at once.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+MAX_PRINTED_FAILURES = 10
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.option("--config", type=click.Path(dir_okay=False, path_type=Path), help="Settings file (default ./drivefeel.toml when present).")
+@click.option("--set", "overrides", multiple=True, metavar="KEY=VALUE", help="Override one setting, e.g. ingest.rules.max_gap_s=0.2.")
+@click.pass_context
+def main(ctx: click.Context, config: Path | None, overrides: tuple[str, ...]) -> None:
+    """drivefeel: occupant confidence from test-track sessions, for obstacle-avoidance planning."""
+    ctx.obj = {"config": config, "overrides": overrides}
+
+
+def _settings(ctx: click.Context):
+    from pipeline.settings import SettingsError, load_settings
+
+    try:
+        return load_settings(ctx.obj["config"], ctx.obj["overrides"])
+    except SettingsError as error:
+        raise click.UsageError(str(error)) from None
+
+
+@main.command()
+@click.argument("raw_dir", default="data/raw", type=click.Path(file_okay=False, path_type=Path))
+@click.option("--out", "out_dir", default="data/processed", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="The processed store.")
+@click.pass_context
+def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path) -> None:
+    """Validate the sessions in RAW_DIR (default data/raw) and bring the store up to date.
+
+    Exits 0 when everything is in the store, 1 when anything is quarantined.
+    """
+    if not raw_dir.is_dir():
+        raise click.UsageError(f"raw directory {raw_dir} does not exist")
+    settings = _settings(ctx).ingest
+    from pipeline.ingest import ingest as run_ingest
+    from pipeline.store import LockTimeout
+
+    try:
+        result = run_ingest(
+            raw_dir,
+            out_dir,
+            settings,
+            progress=sys.stderr.isatty(),
+            on_wait=lambda: click.echo(f"waiting for another ingest to release {out_dir} ...", err=True),
+        )
+    except LockTimeout as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(3)
+    _print_summary(result, out_dir)
+    sys.exit(0 if result.clean else 1)
+
+
+def _print_summary(result, out_dir: Path) -> None:
+    done = [o for o in result.outcomes if o.status != "up_to_date"]
+    current = [o for o in result.outcomes if o.status == "up_to_date"]
+    if not result.outcomes:
+        click.echo("no sessions found")
+    for o in done:
+        line = f"{o.session_id}: {o.status}"
+        if o.status != "removed":
+            line += f" - {o.runs_ingested} runs in, {o.runs_quarantined} quarantined"
+            if o.interpolated_samples:
+                line += f", {o.interpolated_samples} missing samples interpolated"
+        click.echo(line)
+        for failure in o.failures[:MAX_PRINTED_FAILURES]:
+            click.echo(f"    {failure.describe()}")
+        if len(o.failures) > MAX_PRINTED_FAILURES:
+            click.echo(f"    ... {len(o.failures) - MAX_PRINTED_FAILURES} more")
+        if o.report is not None:
+            click.echo(f"    report: {o.report}")
+    if current:
+        click.echo(f"{len(current)} session(s) up to date" + ("" if done else " - nothing to do"))
+    total = sum(o.runs_ingested for o in result.outcomes)
+    click.echo(f"store {out_dir}: {total} runs; " + (f"quarantined sessions: {', '.join(result.quarantined_sessions)}" if result.quarantined_sessions else "nothing quarantined"))

@@ -1,0 +1,277 @@
+"""``drivefeel ingest``: raw sessions in, a validated canonical store and quarantine reports out.
+
+The store (``PROCESSED_DIR``)::
+
+    samples/<session_id>.parquet       canonical samples of the session's valid runs
+    sessions.parquet                   one row per ingested run: the session's and the run's metadata
+    questionnaire.parquet              one row per ingested run: the driver's five answers
+    quarantine/<session_id>/report.json  every failure of the session, and what was kept out
+    manifest.json                      content hashes of each session's inputs, the rules used
+
+Sessions are processed one at a time and committed one at a time (samples, tables, report, then
+the manifest), under a lock, each file written atomically; raw files are only ever read.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import pandas as pd
+
+from pipeline.failures import Failure
+from pipeline.readers import RawRun, read_csv, read_mdf, read_parquet
+from pipeline.runlog import canonical_runs
+from pipeline.session import LoadedSession, SessionSpec, load_session
+from pipeline.settings import IngestSettings
+from pipeline.store import hash_tree, locked, read_manifest, remove_stale_temporaries, sha256, write_json, write_parquet
+from schemas.questionnaire import COLUMNS
+from schemas.session import GEOMETRY_KEYS
+
+STORE_FORMAT = 1
+SESSIONS_TABLE = "sessions.parquet"
+QUESTIONNAIRE_TABLE = "questionnaire.parquet"
+
+
+@dataclass
+class SessionOutcome:
+    """What ingestion did with one session folder."""
+
+    session_id: str
+    status: str  # ingested | partial | quarantined | up_to_date | removed
+    runs_ingested: int = 0
+    runs_quarantined: int = 0
+    interpolated_samples: int = 0
+    failures: list[Failure] = field(default_factory=list)
+    report: Path | None = None
+
+
+@dataclass
+class IngestResult:
+    outcomes: list[SessionOutcome]
+    quarantined_sessions: list[str]
+
+    @property
+    def clean(self) -> bool:
+        """True when nothing in the store is quarantined."""
+        return not self.quarantined_sessions
+
+
+@dataclass
+class _Batch:
+    """One processed session, ready to commit."""
+
+    outcome: SessionOutcome
+    samples: pd.DataFrame | None
+    runs: pd.DataFrame
+    questionnaire: pd.DataFrame
+    report: dict | None
+
+
+def _read_run(spec: SessionSpec, folder: Path, file: str, data: bytes | None) -> RawRun:
+    if data is None:  # a symbolic link that the schema found to stay inside the session
+        with open(folder / file, "rb") as handle:
+            data = handle.read()
+    names = [c.raw_name for c in spec.channels]
+    suffix = Path(file).suffix.lower()
+    if suffix == ".csv":
+        return read_csv(data, names)
+    if suffix == ".parquet":
+        return read_parquet(data, names)
+    time = next(c for c in spec.channels if c.canonical == "t_s")
+    return read_mdf(data, names, time.raw_name, time.factor, spec.resample_hz)
+
+
+def _held_back(loaded: LoadedSession, ingested: set[str]) -> list[dict]:
+    """The questionnaire rows kept out of the store, as written, for the report."""
+    if loaded.answers is None or "run_id" not in loaded.answers:
+        return []
+    return loaded.answers[~loaded.answers["run_id"].isin(ingested)].to_dict(orient="records")
+
+
+def _process(folder: Path, raw_root: Path, tree: dict, settings: IngestSettings) -> _Batch:
+    """Validate one session and build its outputs in memory; reads only the session's files."""
+    loaded: LoadedSession = load_session(folder)
+    failures = list(loaded.failures)
+    spec = loaded.spec
+    session_id = folder.name
+    samples = None
+    runs = pd.DataFrame()
+    questionnaire = pd.DataFrame()
+    rejected = set(loaded.rejected_runs)
+    if spec is not None:
+        raw_runs, files = {}, {}
+        for run in spec.runs:
+            files[run.run_id] = (folder / run.file).as_posix()
+            try:
+                raw_runs[run.run_id] = _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1])
+            except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
+                failures.append(Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id))
+                rejected.add(run.run_id)
+        canonical = canonical_runs(raw_runs, files, spec.channels, settings.rules)
+        failures += canonical.failures
+        rejected |= canonical.rejected
+        kept = [r for r in spec.runs if r.run_id in canonical.stats.index]
+        if kept:
+            samples = canonical.samples.assign(session_id=session_id)
+            samples = samples[["session_id", *samples.columns.drop("session_id")]]
+            runs = pd.DataFrame(
+                [
+                    {
+                        "session_id": spec.session_id,
+                        "date": spec.date,
+                        "track": spec.track,
+                        "vehicle": spec.vehicle,
+                        "simulated": spec.simulated,
+                        "description": spec.description,
+                        "run_id": r.run_id,
+                        "driver_id": r.driver_id,
+                        "test": r.test,
+                        "target_speed_mps": r.target_speed_mps,
+                        **{k: r.geometry.get(k) for k in GEOMETRY_KEYS},
+                        "source_file": (folder / r.file).relative_to(raw_root).as_posix(),
+                        "source_sha256": tree[r.file][0] if r.file in tree else None,
+                        "n_samples": int(canonical.stats.at[r.run_id, "n_samples"]),
+                        "duration_s": float(canonical.stats.at[r.run_id, "duration_s"]),
+                        "sample_rate_hz": float(canonical.stats.at[r.run_id, "sample_rate_hz"]),
+                        "interpolated_samples": int(canonical.stats.at[r.run_id, "interpolated_samples"]),
+                        "scale_min": spec.scale[0],
+                        "scale_max": spec.scale[1],
+                    }
+                    for r in kept
+                ]
+            )
+            runs = runs.astype({k: float for k in GEOMETRY_KEYS})
+            questionnaire = loaded.questionnaire[loaded.questionnaire["run_id"].isin([r.run_id for r in kept])]
+            questionnaire = questionnaire.assign(session_id=session_id)[["session_id", *COLUMNS]]
+    n_ingested = len(runs)
+    interpolated = int(runs["interpolated_samples"].sum()) if n_ingested else 0
+    declared = len(spec.runs) + len(loaded.rejected_runs) if spec is not None else 0
+    if spec is None:
+        status = "quarantined"
+    elif failures:
+        status = "partial" if n_ingested else "quarantined"
+    else:
+        status = "ingested"
+    outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures)
+    report = None
+    if failures:
+        report = {
+            "session_id": session_id,
+            "status": status,
+            "session_quarantined": spec is None,
+            "runs_declared": declared,
+            "runs_ingested": n_ingested,
+            "quarantined_runs": sorted(rejected),
+            "quarantined_questionnaire_rows": _held_back(loaded, set(runs["run_id"]) if n_ingested else set()),
+            "failures": [f.as_dict() for f in failures],
+        }
+    return _Batch(outcome, samples, runs, questionnaire, report)
+
+
+def _replace_rows(root: Path, name: str, session_id: str, rows: pd.DataFrame) -> None:
+    """Rewrite a store table with ``session_id``'s rows replaced by ``rows``."""
+    path = root / name
+    table = pd.read_parquet(path) if path.exists() else pd.DataFrame()
+    if len(table):
+        table = table[table["session_id"] != session_id]
+    table = pd.concat([t for t in (table, rows) if len(t)], ignore_index=True) if len(table) or len(rows) else rows
+    if len(table):
+        table = table.sort_values(["session_id", "run_id"], ignore_index=True)
+    if len(table) or path.exists():
+        write_parquet(path, table)
+
+
+def _outputs(root: Path, session_id: str) -> tuple[Path, Path]:
+    return root / "samples" / f"{session_id}.parquet", root / "quarantine" / session_id
+
+
+def _commit(root: Path, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str) -> None:
+    """Write one session's outputs, then record it in the manifest."""
+    session_id = batch.outcome.session_id
+    samples_path, quarantine = _outputs(root, session_id)
+    if batch.samples is not None:
+        write_parquet(samples_path, batch.samples)
+    else:
+        samples_path.unlink(missing_ok=True)
+    _replace_rows(root, SESSIONS_TABLE, session_id, batch.runs)
+    _replace_rows(root, QUESTIONNAIRE_TABLE, session_id, batch.questionnaire)
+    if batch.report is not None:
+        write_json(quarantine / "report.json", batch.report)
+        batch.outcome.report = quarantine / "report.json"
+    elif quarantine.exists():
+        shutil.rmtree(quarantine)
+    o = batch.outcome
+    manifest["sessions"][session_id] = {
+        "inputs": inputs,
+        "rules_hash": rules_hash,
+        "status": o.status,
+        "runs_ingested": sorted(batch.runs["run_id"]) if len(batch.runs) else [],
+        "runs_quarantined": o.runs_quarantined,
+        "interpolated_samples": o.interpolated_samples,
+        "failures": len(o.failures),
+    }
+    write_json(root / "manifest.json", manifest)
+
+
+def _remove(root: Path, session_id: str, manifest: dict) -> None:
+    samples_path, quarantine = _outputs(root, session_id)
+    samples_path.unlink(missing_ok=True)
+    if quarantine.exists():
+        shutil.rmtree(quarantine)
+    empty = pd.DataFrame()
+    _replace_rows(root, SESSIONS_TABLE, session_id, empty)
+    _replace_rows(root, QUESTIONNAIRE_TABLE, session_id, empty)
+    del manifest["sessions"][session_id]
+    write_json(root / "manifest.json", manifest)
+
+
+def session_folders(raw_root: Path) -> list[Path]:
+    """Every folder directly below ``raw_root`` is a session, except hidden ones."""
+    return sorted(p for p in raw_root.iterdir() if p.is_dir() and not p.name.startswith((".", "_")))
+
+
+def ingest(
+    raw_root: Path,
+    out: Path,
+    settings: IngestSettings = IngestSettings(),
+    progress: bool = False,
+    on_wait: Callable[[], None] | None = None,
+) -> IngestResult:
+    """Bring the store at ``out`` up to date with the sessions in ``raw_root``.
+
+    Sessions whose inputs and rules are unchanged since the last ingest are left alone.
+    """
+    from tqdm import tqdm
+
+    rules = {"store_format": STORE_FORMAT, "rules": asdict(settings.rules)}
+    rules_hash = sha256(json.dumps(rules, sort_keys=True).encode())
+    outcomes: list[SessionOutcome] = []
+    with locked(out, settings.lock_timeout_s, on_wait):
+        remove_stale_temporaries(out)
+        manifest = read_manifest(out)
+        manifest["rules"] = {**manifest.get("rules", {}), rules_hash: rules}
+        folders = session_folders(raw_root)
+        for gone in sorted(set(manifest["sessions"]) - {f.name for f in folders}):
+            _remove(out, gone, manifest)
+            outcomes.append(SessionOutcome(gone, "removed"))
+        bar = tqdm(folders, unit="session", disable=not progress, desc="ingest", leave=False)
+        for folder in bar:
+            tree = hash_tree(folder)
+            inputs = {name: digest for name, (digest, _) in tree.items()}
+            known = manifest["sessions"].get(folder.name)
+            samples_path, quarantine = _outputs(out, folder.name)
+            expected = [samples_path] if known and known["runs_ingested"] else []
+            expected += [quarantine / "report.json"] if known and known["failures"] else []
+            if known and known["rules_hash"] == rules_hash and known["inputs"] == inputs and all(p.exists() for p in expected):
+                outcomes.append(SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"]))
+                continue
+            batch = _process(folder, raw_root, tree, settings)
+            _commit(out, batch, manifest, inputs, rules_hash)
+            outcomes.append(batch.outcome)
+        bar.close()
+    quarantined = sorted(s for s, entry in manifest["sessions"].items() if entry["failures"])
+    return IngestResult(outcomes, quarantined)

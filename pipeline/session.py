@@ -1,0 +1,243 @@
+"""A raw session's metadata and questionnaire: parsed, validated, and turned into specs.
+
+``load_session`` reads ``session.toml`` and the questionnaire of one session folder and applies
+the schemas of ``schemas.session`` and ``schemas.questionnaire``. What fails at session level
+makes the session unusable; what fails for one run entry or one questionnaire row keeps only
+that run out.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import io
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.failures import Failure, validate
+from schemas.questionnaire import COLUMNS, ITEMS, parse_answer, questionnaire_schema
+from schemas.session import (
+    DEFAULT_SCALE,
+    GEOMETRY_KEYS,
+    channels_schema,
+    required_signals_schema,
+    runs_schema,
+    session_fields_schema,
+)
+from schemas.signals import REQUIRED_SIGNALS
+from schemas.units import canonical_unit, si_factor
+
+SESSION_FILE = "session.toml"
+QUESTIONNAIRE_FILE = "questionnaire.csv"
+
+
+@dataclass(frozen=True)
+class Channel:
+    """A raw channel and how it becomes a canonical signal: ``canonical = raw * factor``."""
+
+    raw_name: str
+    canonical: str
+    unit: str
+    factor: float
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One ``[[runs]]`` entry, in SI units."""
+
+    run_id: str
+    driver_id: str
+    test: str
+    file: str
+    target_speed_mps: float
+    geometry: dict[str, float]
+
+
+@dataclass(frozen=True)
+class SessionSpec:
+    """A session whose metadata passed: what ingestion needs to read and convert its runs."""
+
+    session_id: str
+    date: str
+    track: str
+    vehicle: str
+    simulated: bool
+    description: str
+    scale: tuple[int, int]
+    resample_hz: float | None
+    channels: tuple[Channel, ...]
+    runs: tuple[RunSpec, ...]
+
+
+@dataclass
+class LoadedSession:
+    """What ``load_session`` found: the spec (None when the session is unusable), the valid
+    questionnaire rows (answers as integers), every failure, the run ids kept out, and the
+    questionnaire as written (None when it could not be read)."""
+
+    spec: SessionSpec | None
+    questionnaire: pd.DataFrame
+    failures: list[Failure] = field(default_factory=list)
+    rejected_runs: set[str] = field(default_factory=set)
+    answers: pd.DataFrame | None = None
+
+
+def _flatten(document: dict) -> dict:
+    """Session fields with the ``[questionnaire]`` and ``[logger]`` tables as dotted keys."""
+    fields = {}
+    for key, value in document.items():
+        if key in ("channels", "runs"):
+            continue
+        if isinstance(value, dict):
+            fields.update({f"{key}.{k}": v for k, v in value.items()})
+        else:
+            fields[key] = value
+    return fields
+
+
+def _object_frame(rows: list[dict], index: pd.Index, columns: tuple[str, ...] = ()) -> pd.DataFrame:
+    frame = pd.DataFrame(rows, index=index, dtype=object)
+    for column in columns:
+        if column not in frame:
+            frame[column] = None
+    return frame.astype(object).where(frame.notna(), None)
+
+
+def _read_questionnaire(path: Path, name: str) -> tuple[pd.DataFrame | None, list[Failure]]:
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return None, [Failure(name, "file_exists", "the questionnaire file does not exist")]
+    try:
+        frame = pd.read_csv(io.BytesIO(data), dtype=str, keep_default_na=False, skipinitialspace=True).astype(object)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        return None, [Failure(name, "csv_syntax", f"cannot be read as CSV: {error}")]
+    frame.columns = [c.strip() for c in frame.columns]
+    return frame, []
+
+
+def load_session(session_dir: Path) -> LoadedSession:
+    """Read and validate one session folder's metadata and questionnaire.
+
+    Failures name files as ``session_dir`` joined with the file's name in the session.
+    """
+    def rel(name: str) -> str:
+        return (session_dir / name).as_posix()
+
+    empty = pd.DataFrame(columns=list(COLUMNS))
+    toml_name = rel(SESSION_FILE)
+    try:
+        document = tomllib.loads((session_dir / SESSION_FILE).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return LoadedSession(None, empty, [Failure(toml_name, "file_exists", f"a session folder needs a {SESSION_FILE}")])
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
+        return LoadedSession(None, empty, [Failure(toml_name, "toml_syntax", f"not valid TOML: {error}")])
+
+    def locate_field(case: dict) -> Failure:
+        return Failure(toml_name, case["rule"], case["message"], case["column"], None, None, case["value"])
+
+    def locate_channel(case: dict) -> Failure:
+        raw = case["index"][0] if isinstance(case["index"], tuple) else None
+        return Failure(toml_name, case["rule"], case["message"], f'channels."{raw}".{case["column"]}', None, None, case["value"])
+
+    def locate_signal(case: dict) -> Failure:
+        return Failure(toml_name, case["rule"], case["message"], "channels", None, None, case["index"])
+
+    failures: list[Failure] = []
+    fields = _flatten(document)
+    failures += validate(session_fields_schema(session_dir.name), _object_frame([fields], pd.Index([1])), locate_field)
+
+    channels = document.get("channels")
+    runs = document.get("runs")
+    if not isinstance(channels, dict) or not all(isinstance(v, dict) for v in channels.values()):
+        failures.append(Failure(toml_name, "structure", "needs a [channels] table of {canonical, unit} tables", "channels"))
+        channels = {}
+    if not isinstance(runs, list) or not runs or not all(isinstance(r, dict) for r in runs):
+        failures.append(Failure(toml_name, "structure", "needs one or more [[runs]] tables", "runs"))
+        runs = []
+    if channels:
+        index = pd.MultiIndex.from_tuples([(raw, str(c.get("canonical"))) for raw, c in channels.items()], names=["raw", "canonical"])
+        failures += validate(channels_schema(), _object_frame(list(channels.values()), index), locate_channel)
+    mapped = {c.get("canonical") for c in channels.values()}
+    present = pd.DataFrame({"present": [s in mapped for s in REQUIRED_SIGNALS]}, index=pd.Index(REQUIRED_SIGNALS))
+    failures += validate(required_signals_schema(), present, locate_signal)
+
+    scale = tuple(fields.get("questionnaire.scale", DEFAULT_SCALE)) if not failures else DEFAULT_SCALE
+    q_name = rel(QUESTIONNAIRE_FILE)
+    answers, q_failures = _read_questionnaire(session_dir / QUESTIONNAIRE_FILE, q_name)
+    failures += q_failures
+    if answers is not None:
+        missing = [c for c in COLUMNS if c not in answers.columns]
+        unknown = [c for c in answers.columns if c not in COLUMNS]
+        failures += [Failure(q_name, "required_column", "a required column is missing", c) for c in missing]
+        failures += [Failure(q_name, "known_column", "not a known key or column", c) for c in unknown]
+    if failures:
+        return LoadedSession(None, empty, failures, answers=answers)
+
+    # Session level passed: from here on a failure keeps one run or one questionnaire row out.
+    answers.index = pd.MultiIndex.from_arrays([range(1, len(answers) + 1), answers["run_id"]], names=["row", "run_id"])
+    run_index = pd.MultiIndex.from_arrays(
+        [range(1, len(runs) + 1), [str(r.get("test")) for r in runs]], names=["entry", "test"]
+    )
+    run_frame = _object_frame(runs, run_index, GEOMETRY_KEYS)
+    run_drivers = {r.get("run_id"): r.get("driver_id") for r in runs if isinstance(r.get("run_id"), str)}
+    rejected: set[str] = set()
+
+    def locate_run(case: dict) -> Failure:
+        entry = case["index"][0] if isinstance(case["index"], tuple) else None
+        run_id = runs[entry - 1].get("run_id") if entry else None
+        if isinstance(run_id, str):
+            rejected.add(run_id)
+        return Failure(toml_name, case["rule"], case["message"], case["column"], entry, None, case["value"], run_id if isinstance(run_id, str) else None)
+
+    failures += validate(runs_schema(session_dir, answers["run_id"]), run_frame, locate_run)
+    bad_entries = {f.row for f in failures if f.row is not None}
+    bad_rows: set[int] = set()
+
+    def locate_answer(case: dict) -> Failure:
+        row, run_id = case["index"] if isinstance(case["index"], tuple) else (None, None)
+        if row is not None:
+            bad_rows.add(row)
+            if run_id in run_drivers:
+                rejected.add(run_id)
+        return Failure(q_name, case["rule"], case["message"], case["column"], row, None, case["value"], run_id if run_id in run_drivers else None)
+
+    failures += validate(questionnaire_schema(scale, run_drivers), answers, locate_answer)
+
+    channel_specs = tuple(
+        Channel(raw, c["canonical"], canonical_unit(c["unit"]), si_factor(c["unit"]) * c.get("sign", 1) * c.get("scale", 1.0))
+        for raw, c in channels.items()
+    )
+    run_specs = tuple(
+        RunSpec(
+            r["run_id"],
+            r["driver_id"],
+            r["test"],
+            r["file"],
+            r["target_speed_kmh"] / 3.6,
+            {k: float(r[k]) for k in GEOMETRY_KEYS if r.get(k) is not None},
+        )
+        for entry, r in enumerate(runs, start=1)
+        if entry not in bad_entries and r["run_id"] not in rejected
+    )
+    date = fields["date"]
+    spec = SessionSpec(
+        session_id=fields["session_id"],
+        date=date.isoformat() if isinstance(date, dt.date) else date,
+        track=fields["track"],
+        vehicle=fields["vehicle"],
+        simulated=fields["simulated"],
+        description=fields.get("description", ""),
+        scale=(int(scale[0]), int(scale[1])),
+        resample_hz=fields.get("logger.resample_hz"),
+        channels=channel_specs,
+        runs=run_specs,
+    )
+    kept = answers[[r not in bad_rows for r in answers.index.get_level_values("row")]]
+    kept = kept[kept["run_id"].isin({r.run_id for r in run_specs})]
+    questionnaire = kept.reset_index(drop=True)[list(COLUMNS)]
+    for item in ITEMS:
+        questionnaire[item] = questionnaire[item].map(parse_answer).astype("int64")
+    return LoadedSession(spec, questionnaire, failures, rejected, answers.reset_index(drop=True))

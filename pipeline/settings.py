@@ -1,0 +1,106 @@
+"""Settings: dataclasses with documented defaults, overridden by ``drivefeel.toml`` and ``--set``.
+
+``drivefeel.toml`` holds one table per stage (``[ingest]``, ``[ingest.rules]`` …);
+``--set ingest.rules.max_gap_s=0.2`` overrides a single value. Every stage records the settings
+it ran with.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from schemas.runlog import RunLogRules
+
+
+@dataclass(frozen=True)
+class IngestSettings:
+    """How ``drivefeel ingest`` works.
+
+    Attributes
+    ----------
+    rules : RunLogRules
+        The limits a run log must keep.
+    lock_timeout_s : float
+        How long to wait for another ingest holding the store's lock before giving up.
+    """
+
+    rules: RunLogRules = field(default_factory=RunLogRules)
+    lock_timeout_s: float = 600.0
+
+
+@dataclass(frozen=True)
+class Settings:
+    """All of drivefeel's settings, one field per stage."""
+
+    ingest: IngestSettings = field(default_factory=IngestSettings)
+
+
+class SettingsError(ValueError):
+    """A settings file or override that does not fit the settings' fields."""
+
+
+def _coerce(text: str, current: Any, key: str) -> Any:
+    """Parse an override's text as the type of the value it replaces."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        if isinstance(current, str):
+            return text
+        raise SettingsError(f"--set {key}={text}: not a valid value for {type(current).__name__}") from None
+
+
+def _merged(obj: Any, values: dict, prefix: str) -> Any:
+    fields = {f.name: f for f in dataclasses.fields(obj)}
+    changes = {}
+    for key, value in values.items():
+        name = f"{prefix}{key}"
+        if key not in fields:
+            raise SettingsError(f"unknown setting {name!r}; known: {', '.join(prefix + f for f in fields)}")
+        current = getattr(obj, key)
+        if dataclasses.is_dataclass(current):
+            if not isinstance(value, dict):
+                raise SettingsError(f"setting {name!r} is a table")
+            changes[key] = _merged(current, value, f"{name}.")
+        else:
+            if isinstance(current, float) and isinstance(value, int) and not isinstance(value, bool):
+                value = float(value)
+            if type(value) is not type(current):
+                raise SettingsError(f"setting {name!r} must be {type(current).__name__}, got {value!r}")
+            changes[key] = value
+    return dataclasses.replace(obj, **changes)
+
+
+def load_settings(config: Path | None = None, overrides: tuple[str, ...] = ()) -> Settings:
+    """Defaults, then ``config`` (default ``./drivefeel.toml`` when it exists), then ``key=value`` overrides."""
+    settings = Settings()
+    path = config if config is not None else Path("drivefeel.toml")
+    if config is not None or path.exists():
+        try:
+            settings = _merged(settings, tomllib.loads(path.read_text(encoding="utf-8")), "")
+        except (OSError, tomllib.TOMLDecodeError) as error:
+            raise SettingsError(f"{path}: {error}") from None
+    for override in overrides:
+        key, sep, text = override.partition("=")
+        if not sep:
+            raise SettingsError(f"--set {override}: expected key=value")
+        parts = key.strip().split(".")
+        obj = settings
+        for part in parts[:-1]:
+            obj = getattr(obj, part, None)
+        current = getattr(obj, parts[-1], None) if obj is not None else None
+        if current is None:
+            raise SettingsError(f"--set {override}: unknown setting {key!r}")
+        nested: dict = {parts[-1]: _coerce(text.strip(), current, key)}
+        for part in reversed(parts[:-1]):
+            nested = {part: nested}
+        settings = _merged(settings, nested, "")
+    return settings
+
+
+def as_dict(settings: Any) -> dict:
+    """Settings as plain data, for manifests, MLflow params and summaries."""
+    return dataclasses.asdict(settings)

@@ -1,0 +1,169 @@
+"""Schemas for ``session.toml``: the session's fields, its channel map and its ``[[runs]]`` table.
+
+``session.toml`` is turned into three frames before validation (one row for the session, one row
+per channel, one row per run entry, indexed from 1 as they appear in the file) so that every
+failure names the key (column) and the entry (row).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pandera.pandas as pa
+
+from schemas.checks import (
+    elementwise,
+    id_check,
+    is_date,
+    is_integer,
+    is_positive,
+    is_text,
+    optional,
+    presence_schema,
+    required,
+)
+from schemas.signals import REQUIRED_SIGNALS, SIGNALS
+from schemas.units import UNITS, canonical_unit
+
+TESTS = ("turning", "obstacle_avoidance")
+RUN_FILE_SUFFIXES = (".csv", ".parquet", ".mf4", ".mdf")
+GEOMETRY: dict[str, tuple[str, ...]] = {
+    "turning": ("curve_radius_m",),
+    "obstacle_avoidance": ("obstacle_x_m", "obstacle_width_m", "lane_width_m"),
+}
+GEOMETRY_KEYS: tuple[str, ...] = tuple(dict.fromkeys(key for keys in GEOMETRY.values() for key in keys))
+DEFAULT_SCALE = (1, 10)
+
+
+def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
+    """The session's own fields; its id must also be the name of its folder."""
+    return pa.DataFrameSchema(
+        {
+            "session_id": required(
+                id_check(),
+                elementwise(lambda v: v == folder_name, "matches_folder", f"must equal the folder name {folder_name!r}"),
+            ),
+            "date": required(elementwise(is_date, "iso_date", "must be a date, YYYY-MM-DD")),
+            "track": required(elementwise(is_text, "text", "must be a non-empty string")),
+            "vehicle": required(elementwise(is_text, "text", "must be a non-empty string")),
+            "simulated": required(elementwise(lambda v: isinstance(v, bool), "boolean", "must be true or false")),
+            "description": optional(elementwise(lambda v: isinstance(v, str), "text", "must be a string")),
+            "questionnaire.scale": optional(
+                elementwise(
+                    lambda v: isinstance(v, list) and len(v) == 2 and all(map(is_integer, v)) and v[0] < v[1],
+                    "scale",
+                    "must be [lowest, highest], two integers in rising order",
+                )
+            ),
+            "logger.resample_hz": optional(elementwise(is_positive, "positive", "must be a number > 0")),
+        },
+        strict=True,
+        name="session.toml",
+    )
+
+
+def _unit_fits(units: pd.Series) -> pd.Series:
+    """Element-wise: the unit measures the dimension of the signal named in the index."""
+    signals = units.index.get_level_values("canonical")
+    return pd.Series(
+        [
+            canonical_unit(u) is None or s not in SIGNALS or UNITS[canonical_unit(u)][0] == SIGNALS[s].dimension
+            for u, s in zip(units, signals)
+        ],
+        index=units.index,
+    )
+
+
+def channels_schema() -> pa.DataFrameSchema:
+    """The ``[channels]`` map, indexed by (raw name, canonical name): unit and optional sign/scale."""
+    return pa.DataFrameSchema(
+        {
+            "canonical": required(
+                elementwise(lambda v: v in SIGNALS, "known_signal", f"must be one of {', '.join(SIGNALS)}"),
+                pa.Check(lambda s: ~s.duplicated(keep=False), name="unique_signal", error="a canonical signal is mapped twice"),
+            ),
+            "unit": required(
+                elementwise(
+                    lambda v: isinstance(v, str) and canonical_unit(v) is not None,
+                    "known_unit",
+                    f"must be one of {', '.join(UNITS)}",
+                ),
+                pa.Check(_unit_fits, name="unit_dimension", error="the unit does not measure what the signal is"),
+            ),
+            "sign": optional(elementwise(lambda v: v in (-1, 1) and not isinstance(v, bool), "sign", "must be 1 or -1")),
+            "scale": optional(elementwise(is_positive, "positive", "must be a number > 0")),
+        },
+        strict=True,
+        name="session.toml [channels]",
+    )
+
+
+def required_signals_schema() -> pa.DataFrameSchema:
+    """Indexed by the required canonical signals: is each one mapped in ``[channels]``?"""
+    return presence_schema(
+        "required_signal", f"every required signal ({', '.join(REQUIRED_SIGNALS)}) must be mapped", "session.toml [channels]"
+    )
+
+
+def _inside(session_dir: Path, file) -> bool:
+    """True when ``file`` names a path inside the session folder once symlinks are followed."""
+    if not isinstance(file, str) or file == "":
+        return False
+    relative = Path(file)
+    if relative.is_absolute() or ".." in relative.parts:
+        return False
+    root = session_dir.resolve()
+    return (session_dir / relative).resolve().is_relative_to(root)
+
+
+def _geometry_check(key: str) -> pa.Check:
+    """The key must be a positive number on runs whose test (an index level) needs it."""
+    needed_by = [test for test, keys in GEOMETRY.items() if key in keys]
+
+    def check(values: pd.Series) -> pd.Series:
+        needed = values.index.get_level_values("test").isin(needed_by)
+        return pd.Series(~needed, index=values.index) | values.map(is_positive)
+
+    return pa.Check(check, name="test_geometry", error=f"must be a number > 0 for {' and '.join(needed_by)} runs", ignore_na=False)
+
+
+def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series) -> pa.DataFrameSchema:
+    """The ``[[runs]]`` entries, indexed by (entry number, test), cross-checked against the questionnaire.
+
+    Every geometry key is a column (missing where an entry lacks it) so that a run without the
+    geometry of its test fails.
+    """
+    answered = questionnaire_run_ids.value_counts()
+    return pa.DataFrameSchema(
+        {
+            "run_id": required(
+                id_check(),
+                pa.Check(lambda s: ~s.duplicated(keep=False), name="unique_run_id", error="run ids must be unique in a session"),
+                elementwise(
+                    lambda v: answered.get(v, 0) == 1,
+                    "one_questionnaire_row",
+                    "every run must have exactly one questionnaire row",
+                ),
+            ),
+            "driver_id": required(id_check()),
+            "test": required(elementwise(lambda v: v in TESTS, "known_test", f"must be one of {', '.join(TESTS)}")),
+            "file": required(
+                elementwise(lambda v: _inside(session_dir, v), "file_inside_session", "must be a relative path inside the session folder"),
+                elementwise(
+                    lambda v: not _inside(session_dir, v) or (session_dir / v).is_file(),
+                    "file_exists",
+                    "the run file does not exist",
+                ),
+                elementwise(
+                    lambda v: not isinstance(v, str) or Path(v).suffix.lower() in RUN_FILE_SUFFIXES,
+                    "file_format",
+                    f"must end in one of {', '.join(RUN_FILE_SUFFIXES)}",
+                ),
+            ),
+            "target_speed_kmh": required(elementwise(is_positive, "positive", "must be a number > 0")),
+            **{key: pa.Column(object, _geometry_check(key), nullable=True) for key in GEOMETRY_KEYS},
+        },
+        strict=True,
+        name="session.toml [[runs]]",
+    )
