@@ -16,10 +16,12 @@ from __future__ import annotations
 
 import json
 import shutil
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
 import pandas as pd
 
 from pipeline.failures import Failure
@@ -32,6 +34,7 @@ from schemas.questionnaire import COLUMNS
 from schemas.session import GEOMETRY_KEYS
 
 STORE_FORMAT = 1
+READER_THREADS = 2
 SESSIONS_TABLE = "sessions.parquet"
 QUESTIONNAIRE_TABLE = "questionnaire.parquet"
 
@@ -103,21 +106,29 @@ def _process(folder: Path, raw_root: Path, tree: dict, settings: IngestSettings)
     questionnaire = pd.DataFrame()
     rejected = set(loaded.rejected_runs)
     if spec is not None:
-        raw_runs, files = {}, {}
-        for run in spec.runs:
-            files[run.run_id] = (folder / run.file).as_posix()
+        files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
+
+        def read(run):
             try:
-                raw_runs[run.run_id] = _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1])
+                return _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1])
             except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
-                failures.append(Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id))
-                rejected.add(run.run_id)
+                return Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id)
+
+        # pyarrow and asammdf parse without the GIL: two readers keep both cores busy.
+        with ThreadPoolExecutor(max_workers=READER_THREADS) as pool:
+            read_runs = dict(zip([r.run_id for r in spec.runs], pool.map(read, spec.runs)))
+        raw_runs = {r: raw for r, raw in read_runs.items() if isinstance(raw, RawRun)}
+        for run_id, unreadable in read_runs.items():
+            if isinstance(unreadable, Failure):
+                failures.append(unreadable)
+                rejected.add(run_id)
         canonical = canonical_runs(raw_runs, files, spec.channels, settings.rules)
         failures += canonical.failures
         rejected |= canonical.rejected
         kept = [r for r in spec.runs if r.run_id in canonical.stats.index]
         if kept:
-            samples = canonical.samples.assign(session_id=session_id)
-            samples = samples[["session_id", *samples.columns.drop("session_id")]]
+            samples = canonical.samples
+            samples.insert(0, "session_id", pd.Categorical.from_codes(np.zeros(len(samples), dtype=int), categories=[session_id]))
             runs = pd.DataFrame(
                 [
                     {
@@ -172,24 +183,36 @@ def _process(folder: Path, raw_root: Path, tree: dict, settings: IngestSettings)
     return _Batch(outcome, samples, runs, questionnaire, report)
 
 
-def _replace_rows(root: Path, name: str, session_id: str, rows: pd.DataFrame) -> None:
-    """Rewrite a store table with ``session_id``'s rows replaced by ``rows``."""
-    path = root / name
-    table = pd.read_parquet(path) if path.exists() else pd.DataFrame()
-    if len(table):
-        table = table[table["session_id"] != session_id]
-    table = pd.concat([t for t in (table, rows) if len(t)], ignore_index=True) if len(table) or len(rows) else rows
-    if len(table):
-        table = table.sort_values(["session_id", "run_id"], ignore_index=True)
-    if len(table) or path.exists():
-        write_parquet(path, table)
+@dataclass
+class _Tables:
+    """The store's run-level tables, held in memory for one ingest and rewritten on each commit."""
+
+    root: Path
+    frames: dict[str, pd.DataFrame]
+
+    @classmethod
+    def read(cls, root: Path) -> "_Tables":
+        names = (SESSIONS_TABLE, QUESTIONNAIRE_TABLE)
+        return cls(root, {n: pd.read_parquet(root / n) if (root / n).exists() else pd.DataFrame() for n in names})
+
+    def replace(self, name: str, session_id: str, rows: pd.DataFrame) -> None:
+        """Rewrite table ``name`` with ``session_id``'s rows replaced by ``rows``."""
+        table = self.frames[name]
+        kept = table[table["session_id"] != session_id] if len(table) else table
+        if not len(kept) and not len(rows) and not (self.root / name).exists():
+            return
+        table = pd.concat([t for t in (kept, rows) if len(t)], ignore_index=True) if len(kept) or len(rows) else rows
+        if len(table):
+            table = table.sort_values(["session_id", "run_id"], ignore_index=True)
+        self.frames[name] = table
+        write_parquet(self.root / name, table)
 
 
 def _outputs(root: Path, session_id: str) -> tuple[Path, Path]:
     return root / "samples" / f"{session_id}.parquet", root / "quarantine" / session_id
 
 
-def _commit(root: Path, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str) -> None:
+def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str) -> None:
     """Write one session's outputs, then record it in the manifest."""
     session_id = batch.outcome.session_id
     samples_path, quarantine = _outputs(root, session_id)
@@ -197,8 +220,8 @@ def _commit(root: Path, batch: _Batch, manifest: dict, inputs: dict[str, str], r
         write_parquet(samples_path, batch.samples)
     else:
         samples_path.unlink(missing_ok=True)
-    _replace_rows(root, SESSIONS_TABLE, session_id, batch.runs)
-    _replace_rows(root, QUESTIONNAIRE_TABLE, session_id, batch.questionnaire)
+    tables.replace(SESSIONS_TABLE, session_id, batch.runs)
+    tables.replace(QUESTIONNAIRE_TABLE, session_id, batch.questionnaire)
     if batch.report is not None:
         write_json(quarantine / "report.json", batch.report)
         batch.outcome.report = quarantine / "report.json"
@@ -217,14 +240,13 @@ def _commit(root: Path, batch: _Batch, manifest: dict, inputs: dict[str, str], r
     write_json(root / "manifest.json", manifest)
 
 
-def _remove(root: Path, session_id: str, manifest: dict) -> None:
+def _remove(root: Path, tables: _Tables, session_id: str, manifest: dict) -> None:
     samples_path, quarantine = _outputs(root, session_id)
     samples_path.unlink(missing_ok=True)
     if quarantine.exists():
         shutil.rmtree(quarantine)
-    empty = pd.DataFrame()
-    _replace_rows(root, SESSIONS_TABLE, session_id, empty)
-    _replace_rows(root, QUESTIONNAIRE_TABLE, session_id, empty)
+    tables.replace(SESSIONS_TABLE, session_id, pd.DataFrame())
+    tables.replace(QUESTIONNAIRE_TABLE, session_id, pd.DataFrame())
     del manifest["sessions"][session_id]
     write_json(root / "manifest.json", manifest)
 
@@ -254,9 +276,10 @@ def ingest(
         remove_stale_temporaries(out)
         manifest = read_manifest(out)
         manifest["rules"] = {**manifest.get("rules", {}), rules_hash: rules}
+        tables = _Tables.read(out)
         folders = session_folders(raw_root)
         for gone in sorted(set(manifest["sessions"]) - {f.name for f in folders}):
-            _remove(out, gone, manifest)
+            _remove(out, tables, gone, manifest)
             outcomes.append(SessionOutcome(gone, "removed"))
         bar = tqdm(folders, unit="session", disable=not progress, desc="ingest", leave=False)
         for folder in bar:
@@ -270,7 +293,7 @@ def ingest(
                 outcomes.append(SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"]))
                 continue
             batch = _process(folder, raw_root, tree, settings)
-            _commit(out, batch, manifest, inputs, rules_hash)
+            _commit(out, tables, batch, manifest, inputs, rules_hash)
             outcomes.append(batch.outcome)
         bar.close()
     quarantined = sorted(s for s, entry in manifest["sessions"].items() if entry["failures"])

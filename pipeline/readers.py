@@ -11,25 +11,24 @@ import io
 from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
+import pyarrow as pa
 
 
 @dataclass(frozen=True)
 class RawRun:
-    """A run file's mapped channels, one row per sample as in the file, and the channels it lacks."""
+    """A run file's mapped channels (an Arrow table, one row per sample as in the file) and the
+    mapped channels it lacks."""
 
-    frame: pd.DataFrame
+    table: pa.Table
     missing: tuple[str, ...]
 
 
-def _select(table, names: list[str]) -> RawRun:
+def _select(table: pa.Table, names: list[str]) -> RawRun:
     present = [n for n in names if n in table.column_names]
-    frame = table.select(present).to_pandas()
-    return RawRun(frame, tuple(n for n in names if n not in present))
+    return RawRun(table.select(present), tuple(n for n in names if n not in present))
 
 
 def read_csv(data: bytes, names: list[str]) -> RawRun:
-    import pyarrow as pa
     import pyarrow.csv as pacsv
 
     # Strings that mean "no sample" in logger exports become missing values, not parse errors.
@@ -38,7 +37,6 @@ def read_csv(data: bytes, names: list[str]) -> RawRun:
 
 
 def read_parquet(data: bytes, names: list[str]) -> RawRun:
-    import pyarrow as pa
     import pyarrow.parquet as pq
 
     return _select(pq.read_table(pa.BufferReader(data)), names)
@@ -64,7 +62,7 @@ def read_mdf(data: bytes, names: list[str], time_name: str | None, time_factor: 
     finally:
         mdf.close()
     if not signals:
-        return RawRun(pd.DataFrame(), missing)
+        return RawRun(pa.table({}), missing)
     if resample_hz is None:
         resample_hz = max(1.0 / float(np.median(np.diff(s.timestamps))) for s in signals if len(s.timestamps) > 1)
     start = max(float(s.timestamps[0]) for s in signals)
@@ -73,4 +71,4 @@ def read_mdf(data: bytes, names: list[str], time_name: str | None, time_factor: 
     columns = {n: np.asarray(s.interp(grid).samples, dtype=float) for n, s in zip(present, signals)}
     if time_name is not None and time_name not in columns:
         columns = {time_name: grid / time_factor, **columns}
-    return RawRun(pd.DataFrame(columns), missing)
+    return RawRun(pa.table(columns), missing)

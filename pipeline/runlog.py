@@ -10,8 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
 
-from pipeline.failures import Failure, validate
+from pipeline.failures import Failure, jsonable, validate
 from pipeline.readers import RawRun
 from pipeline.session import Channel
 from schemas.runlog import (
@@ -37,41 +38,36 @@ class CanonicalRuns:
     rejected: set[str]
 
 
-def _nan_gaps(frame: pd.DataFrame, nominal: np.ndarray, absent: dict[str, set[str]]) -> list[dict]:
+def _nan_gaps(frame: pd.DataFrame, nominal: np.ndarray, absent: dict[str, set[int]]) -> list[dict]:
     """Runs of missing values per (run, column): where they start and how long they last."""
-    run_ids = frame.index.get_level_values("run_id").to_numpy()
+    runs = frame.index.get_level_values("run").to_numpy()
     rows = frame.index.get_level_values("row").to_numpy()
     t = frame["t_s"].to_numpy()
     gaps = []
     for column in frame.columns.drop("t_s"):
-        missing = frame[column].isna().to_numpy() & ~np.isin(run_ids, list(absent.get(column, ())))
+        missing = frame[column].isna().to_numpy() & ~np.isin(runs, list(absent.get(column, ())))
         where = np.flatnonzero(missing)
         if where.size == 0:
             continue
-        breaks = np.flatnonzero((np.diff(where) != 1) | (run_ids[where[1:]] != run_ids[where[:-1]])) + 1
+        breaks = np.flatnonzero((np.diff(where) != 1) | (runs[where[1:]] != runs[where[:-1]])) + 1
         starts = where[np.r_[0, breaks]]
         lengths = np.diff(np.r_[0, breaks, where.size])
-        for start, length in zip(starts, lengths):
-            gaps.append(
-                {"run_id": run_ids[start], "column": column, "row": int(rows[start]), "time_s": float(t[start]), "missing_s": float(length * nominal[start])}
-            )
+        gaps += [
+            {"run": runs[i], "column": column, "row": rows[i], "time_s": t[i], "missing_s": n * nominal[i]}
+            for i, n in zip(starts, lengths)
+        ]
     return gaps
 
 
 def _time_gaps(frame: pd.DataFrame, nominal: np.ndarray, rules: RunLogRules) -> list[dict]:
     """Intervals long enough to have lost samples: the row after the gap and the time lost."""
     dt = intervals(frame["t_s"]).to_numpy()
-    where = np.flatnonzero(dt > (1.0 + rules.max_jitter) * nominal)
-    index = frame.index
+    runs = frame.index.get_level_values("run").to_numpy()
+    rows = frame.index.get_level_values("row").to_numpy()
+    t = frame["t_s"].to_numpy()
     return [
-        {
-            "run_id": index[i][0],
-            "column": "t_s",
-            "row": int(index[i][1]),
-            "time_s": float(frame["t_s"].iat[i]),
-            "missing_s": float(dt[i] - nominal[i]),
-        }
-        for i in where
+        {"run": runs[i], "column": "t_s", "row": rows[i], "time_s": t[i], "missing_s": dt[i] - nominal[i]}
+        for i in np.flatnonzero(dt > (1.0 + rules.max_jitter) * nominal)
     ]
 
 
@@ -95,6 +91,33 @@ def _fill(run: pd.DataFrame, nominal: float, rules: RunLogRules, absent: set[str
     return run
 
 
+def _column(table: pa.Table, name: str, numeric: bool) -> np.ndarray:
+    if name not in table.column_names:
+        return np.full(table.num_rows, np.nan if numeric else None, dtype=float if numeric else object)
+    column = table.column(name)
+    return column.to_numpy().astype(float) if numeric else np.asarray(column.to_pylist(), dtype=object)
+
+
+def _stack(tables: list[pa.Table], names: list[str]) -> pd.DataFrame:
+    """One frame of every run's raw channels, indexed by (run number, row counted from 1).
+
+    A channel a run lacks is missing (NaN) there; a channel that is text in any file stays text
+    (object) so that its bad cells can be reported as written.
+    """
+    lengths = [t.num_rows for t in tables]
+    index = pd.MultiIndex.from_arrays(
+        [np.repeat(np.arange(len(tables)), lengths), np.concatenate([np.arange(1, n + 1) for n in lengths])],
+        names=["run", "row"],
+    )
+    columns = {}
+    for name in names:
+        types = [t.schema.field(name).type for t in tables if name in t.column_names]
+        if types:
+            numeric = all(pa.types.is_integer(t) or pa.types.is_floating(t) or pa.types.is_null(t) for t in types)
+            columns[name] = np.concatenate([_column(t, name, numeric) for t in tables])
+    return pd.DataFrame(columns, index=index)
+
+
 def canonical_runs(
     raw_runs: dict[str, RawRun], files: dict[str, str], channels: tuple[Channel, ...], rules: RunLogRules
 ) -> CanonicalRuns:
@@ -103,62 +126,70 @@ def canonical_runs(
     ``files`` gives each run's file as the report names it.
     """
     failures: list[Failure] = []
-    rejected: set[str] = set()
+    run_ids = list(raw_runs)
+    bad: set[int] = set()
     by_canonical = {c.canonical: c for c in channels}
-    raw_to_canonical = {c.raw_name: c.canonical for c in channels}
     required_raw = [c.raw_name for c in channels if SIGNALS[c.canonical].required]
 
-    def place(case: dict, column: str | None = None, value_si=None, time_s=None) -> Failure:
-        run_id, row = case["index"] if isinstance(case["index"], tuple) else (case["index"], None)
-        rejected.add(run_id)
-        return Failure(files[run_id], case["rule"], case["message"], column or case["column"], row, time_s, case["value"], run_id, value_si)
+    def place(case: dict, column: str | None = None, value=None, value_si=None, time_s=None) -> Failure:
+        run, row = case["index"] if isinstance(case["index"], tuple) else (case["index"], None)
+        bad.add(run)
+        value = case["value"] if value is None else value
+        return Failure(files[run_ids[run]], case["rule"], case["message"], column or case["column"], row, time_s, value, run_ids[run], value_si)
 
     header = pd.DataFrame(
         {"present": [name not in raw.missing for raw in raw_runs.values() for name in required_raw]},
-        index=pd.MultiIndex.from_tuples([(r, n) for r in raw_runs for n in required_raw], names=["run_id", "column"]),
+        index=pd.MultiIndex.from_product([range(len(run_ids)), required_raw], names=["run", "column"]),
     )
     failures += validate(raw_header_schema(), header, lambda case: place({**case, "value": None}, column=case["index"][1]))
-    usable = {r: raw for r, raw in raw_runs.items() if r not in rejected}
-    if not usable:
-        return CanonicalRuns(pd.DataFrame(), pd.DataFrame(), failures, rejected)
+    if len(bad) == len(run_ids):
+        return _result(pd.DataFrame(), pd.DataFrame(), failures, run_ids, bad)
 
-    raw = pd.concat({r: run.frame for r, run in usable.items()}, names=["run_id", "row"])
-    raw.index = raw.index.set_levels(raw.index.levels[1] + 1, level="row")
-    absent = {raw_to_canonical[n]: {r for r, run in usable.items() if n in run.missing} for n in raw_to_canonical}
-    mapped = [c.raw_name for c in channels if c.raw_name in raw.columns]
-    failures += validate(raw_channels_schema(mapped), raw[mapped], place)
-
+    raw = _stack([r.table for r in raw_runs.values()], [c.raw_name for c in channels])
+    raw = raw[~raw.index.get_level_values("run").isin(list(bad))]
+    absent = {
+        c.canonical: {k for k, r in enumerate(raw_runs.values()) if c.raw_name in r.missing} for c in channels
+    }
+    text = [n for n in raw.columns if raw[n].dtype == object]
+    if text:
+        failures += validate(raw_channels_schema(text), raw[text], place)
     frame = pd.DataFrame(
-        {c.canonical: pd.to_numeric(raw[c.raw_name], errors="coerce").astype(float) * c.factor for c in channels if c.raw_name in raw.columns},
+        {
+            c.canonical: (pd.to_numeric(raw[c.raw_name], errors="coerce") if c.raw_name in text else raw[c.raw_name]).to_numpy(float) * c.factor
+            for c in sorted(channels, key=lambda c: list(SIGNALS).index(c.canonical))
+            if c.raw_name in raw.columns
+        },
         index=raw.index,
     )
-    frame = frame[[name for name in SIGNALS if name in frame.columns]]
 
     def place_sample(case: dict) -> Failure:
-        canonical = case["column"]
+        channel = by_canonical[case["column"]]
         index = case["index"]
-        time_s = None
-        raw_value = case["value"]
-        if isinstance(index, tuple) and index[1] is not None:
-            time_s = float(frame["t_s"].loc[index])
-            raw_value = raw[by_canonical[canonical].raw_name].loc[index]
-            raw_value = raw_value.item() if hasattr(raw_value, "item") else raw_value
-            if isinstance(raw_value, float) and not np.isfinite(raw_value):
-                raw_value = str(raw_value)
-        return place({**case, "value": raw_value}, column=by_canonical[canonical].raw_name, value_si=case["value"] if case["value"] != raw_value else None, time_s=time_s)
+        if not isinstance(index, tuple) or index[1] is None:
+            return place(case, column=channel.raw_name)
+        written = jsonable(raw[channel.raw_name].loc[index])
+        return place(
+            case,
+            column=channel.raw_name,
+            value=written,
+            value_si=case["value"] if case["value"] != written else None,
+            time_s=float(frame["t_s"].loc[index]),
+        )
 
     failures += validate(run_log_schema(rules), frame, place_sample)
 
     nominal = nominal_interval(frame["t_s"])
-    timing = pd.DataFrame({"sample_rate_hz": 1.0 / nominal.groupby(level="run_id", sort=False).first()})
-    time_column = by_canonical["t_s"].raw_name
-    failures += validate(timing_schema(rules), timing, lambda case: place({**case, "index": (case["index"], None)}, column=time_column))
+    timing = pd.DataFrame({"sample_rate_hz": 1.0 / nominal.groupby(level="run", sort=False).first()})
+    time_channel = by_canonical["t_s"].raw_name
+    failures += validate(timing_schema(rules), timing, lambda case: place({**case, "index": (case["index"], None)}, column=time_channel))
 
-    gap_rows = _nan_gaps(frame, nominal.to_numpy(), absent) + _time_gaps(frame, nominal.to_numpy(), rules)
     gaps = (
-        pd.DataFrame(gap_rows, columns=["run_id", "column", "row", "time_s", "missing_s"])
+        pd.DataFrame(
+            _nan_gaps(frame, nominal.to_numpy(), absent) + _time_gaps(frame, nominal.to_numpy(), rules),
+            columns=["run", "column", "row", "time_s", "missing_s"],
+        )
         .astype({"time_s": float, "missing_s": float})
-        .set_index(["run_id", "column", "row"])
+        .set_index(["run", "column", "row"])
     )
     failures += validate(
         gaps_schema(rules),
@@ -170,28 +201,31 @@ def canonical_runs(
         ),
     )
 
-    valid = [r for r in usable if r not in rejected]
-    gap_runs = set(gaps.index.get_level_values("run_id"))
-    pieces = []
-    for run_id in valid:
-        run = frame.xs(run_id, level="run_id")
-        if run_id in gap_runs:
-            absent_here = {c for c, runs in absent.items() if run_id in runs}
-            run = _fill(run, float(nominal.loc[run_id].iloc[0]), rules, absent_here)
-        else:
-            run = run.reset_index(drop=True).assign(interpolated=False)
-        pieces.append(run.assign(run_id=run_id))
-    if not pieces:
-        return CanonicalRuns(pd.DataFrame(), pd.DataFrame(), failures, rejected)
+    run_of_sample = frame.index.get_level_values("run")
+    valid = [k for k in range(len(run_ids)) if k not in bad]
+    to_fill = sorted(set(gaps.index.get_level_values("run")) & set(valid))
+    whole = frame[run_of_sample.isin([k for k in valid if k not in to_fill])]
+    pieces = [whole.reset_index("row", drop=True).reset_index().assign(interpolated=False)]
+    for k in to_fill:
+        absent_here = {c for c, runs in absent.items() if k in runs}
+        pieces.append(_fill(frame.xs(k, level="run"), float(nominal.xs(k, level="run").iloc[0]), rules, absent_here).assign(run=k))
     samples = pd.concat(pieces, ignore_index=True)
-    samples = samples[["run_id", *[c for c in samples.columns if c not in ("run_id", "interpolated")], "interpolated"]]
-    grouped = samples.groupby("run_id", sort=False)
+    if to_fill:
+        samples = samples.sort_values(["run", "t_s"], ignore_index=True)
+    grouped = samples.groupby("run", sort=True)
     stats = pd.DataFrame(
         {
             "n_samples": grouped.size(),
             "duration_s": grouped["t_s"].max() - grouped["t_s"].min(),
-            "sample_rate_hz": timing["sample_rate_hz"].reindex(valid),
+            "sample_rate_hz": timing["sample_rate_hz"],
             "interpolated_samples": grouped["interpolated"].sum(),
         }
-    )
-    return CanonicalRuns(samples, stats, failures, rejected)
+    ).loc[valid]
+    samples.insert(0, "run_id", pd.Categorical.from_codes(samples.pop("run").to_numpy(), categories=run_ids))
+    return _result(samples[[c for c in samples.columns if c != "interpolated"] + ["interpolated"]], stats, failures, run_ids, bad)
+
+
+def _result(samples: pd.DataFrame, stats: pd.DataFrame, failures: list[Failure], run_ids: list[str], bad: set[int]) -> CanonicalRuns:
+    if len(stats):
+        stats.index = [run_ids[k] for k in stats.index]
+    return CanonicalRuns(samples, stats, failures, {run_ids[k] for k in bad})

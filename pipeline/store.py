@@ -41,7 +41,14 @@ def write_json(path: Path, document: dict) -> None:
 
 
 def write_parquet(path: Path, frame) -> None:
-    atomic_write(path, lambda tmp: frame.to_parquet(tmp, index=False))
+    """Write a frame without its index; only text columns are dictionary-encoded (ids repeat,
+    measured floats do not, and trying costs most of the write)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    table = pa.Table.from_pandas(frame, preserve_index=False)
+    text = [f.name for f in table.schema if pa.types.is_string(f.type) or pa.types.is_large_string(f.type)]
+    atomic_write(path, lambda tmp: pq.write_table(table, tmp, use_dictionary=text))
 
 
 def remove_stale_temporaries(root: Path) -> None:

@@ -1,6 +1,6 @@
 """Schemas for a run log: its raw channels, its canonical samples, its timing and its gaps.
 
-All runs of a session are validated together, in one frame indexed by (run_id, row) with ``row``
+All runs of a session are validated together, in one frame indexed by (run, row): ``run`` numbers the runs, ``row``
 counted from 1 as the samples stand in the run file, so one pass reports every failure of every
 run and the cost of validation does not grow with the number of files.
 """
@@ -48,7 +48,7 @@ class RunLogRules:
 
 
 def raw_header_schema() -> pa.DataFrameSchema:
-    """Indexed by (run_id, raw channel): is each mapped channel in the run file?"""
+    """Indexed by (run, raw channel): is each mapped channel in the run file?"""
     return presence_schema("required_column", "the mapped channel is not in the run file", "run file")
 
 
@@ -61,12 +61,12 @@ def raw_channels_schema(raw_names: list[str]) -> pa.DataFrameSchema:
 
 def intervals(t_s: pd.Series) -> pd.Series:
     """Sample intervals within each run (NaN at a run's first sample)."""
-    return t_s.groupby(level="run_id", sort=False).diff()
+    return t_s.groupby(level="run", sort=False).diff()
 
 
 def nominal_interval(t_s: pd.Series) -> pd.Series:
     """Each run's median sample interval, broadcast to its samples."""
-    return intervals(t_s).groupby(level="run_id", sort=False).transform("median")
+    return intervals(t_s).groupby(level="run", sort=False).transform("median")
 
 
 def _finite() -> pa.Check:
@@ -118,7 +118,7 @@ def run_log_schema(rules: RunLogRules) -> pa.DataFrameSchema:
 
 
 def timing_schema(rules: RunLogRules) -> pa.DataFrameSchema:
-    """One row per run (index run_id) with its nominal sample rate."""
+    """One row per run (index run) with its nominal sample rate."""
     return pa.DataFrameSchema(
         {
             "sample_rate_hz": pa.Column(
@@ -135,7 +135,7 @@ def timing_schema(rules: RunLogRules) -> pa.DataFrameSchema:
 
 
 def gaps_schema(rules: RunLogRules) -> pa.DataFrameSchema:
-    """One row per gap of missing samples, indexed by (run_id, column, row where it starts)."""
+    """One row per gap of missing samples, indexed by (run, column, row where it starts)."""
     return pa.DataFrameSchema(
         {
             "missing_s": pa.Column(
