@@ -84,3 +84,7 @@ def _print_summary(result, out_dir: Path) -> None:
         click.echo(f"{len(current)} session(s) up to date" + ("" if done else " - nothing to do"))
     total = sum(o.runs_ingested for o in result.outcomes)
     click.echo(f"store {out_dir}: {total} runs; " + (f"quarantined sessions: {', '.join(result.quarantined_sessions)}" if result.quarantined_sessions else "nothing quarantined"))
+
+
+if __name__ == "__main__":
+    main()

@@ -37,7 +37,9 @@ class Failure:
     value_si: float | None = None
 
     def as_dict(self) -> dict:
-        return {k: v for k, v in asdict(self).items() if v is not None}
+        """The failure as JSON can hold it, without its empty fields."""
+        found = {k: jsonable(v) for k, v in asdict(self).items()}
+        return {k: v for k, v in found.items() if v is not None}
 
     def describe(self) -> str:
         """One readable line: where, which rule, what was found."""
@@ -121,10 +123,11 @@ def _first_cases(cases: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
     return kept, rest
 
 
-def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | None]) -> list[Failure]:
+def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | list[Failure]]) -> list[Failure]:
     """Validate ``frame`` lazily and turn every failure case into a :class:`Failure`.
 
-    ``locate`` receives ``{rule, message, column, index, value}`` and places it in a file. Past
+    ``locate`` receives ``{rule, message, column, index, value}`` and places it in a file (one
+    failure, or a list where one case stands for several places). Past
     MAX_CASES_PER_RULE cases of one rule in one column of one run, the rest are counted in one
     more failure without a row.
     """
@@ -151,8 +154,7 @@ def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | Non
                             "value": None,
                         }
                     )
-                    if failure is not None:
-                        found.append(failure)
+                    found += failure if isinstance(failure, list) else [failure]
         for case in kept.itertuples(index=False):
             rule, message = _rule(str(case.check), checks)
             column = case.column if isinstance(case.column, str) else None
@@ -168,7 +170,6 @@ def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | Non
                     "value": jsonable(value),
                 }
             )
-            if failure is not None:
-                found.append(failure)
+            found += failure if isinstance(failure, list) else [failure]
         return sorted(set(found), key=lambda f: (f.file, f.run_id or "", f.row or 0, f.column or "", f.rule))
     return []

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import tomllib
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -35,6 +36,7 @@ from schemas.session import GEOMETRY_KEYS
 
 STORE_FORMAT = 1
 READER_THREADS = 2
+PREFETCH_SESSIONS = 1
 SESSIONS_TABLE = "sessions.parquet"
 QUESTIONNAIRE_TABLE = "questionnaire.parquet"
 
@@ -74,18 +76,64 @@ class _Batch:
     report: dict | None
 
 
-def _read_run(spec: SessionSpec, folder: Path, file: str, data: bytes | None) -> RawRun:
-    if data is None:  # a symbolic link that the schema found to stay inside the session
-        with open(folder / file, "rb") as handle:
-            data = handle.read()
-    names = [c.raw_name for c in spec.channels]
+def _read_table(file: str, data: bytes, names: list[str]) -> RawRun | None:
+    """A CSV or Parquet run file's mapped channels; None for the formats that need more."""
     suffix = Path(file).suffix.lower()
     if suffix == ".csv":
         return read_csv(data, names)
     if suffix == ".parquet":
         return read_parquet(data, names)
+    return None
+
+
+def _read_run(spec: SessionSpec, folder: Path, file: str, data: bytes | None, settings: IngestSettings) -> RawRun:
+    if data is None:  # a symbolic link that the schema found to stay inside the session
+        with open(folder / file, "rb") as handle:
+            data = handle.read()
+    names = [c.raw_name for c in spec.channels]
+    table = _read_table(file, data, names)
+    if table is not None:
+        return table
     time = next(c for c in spec.channels if c.canonical == "t_s")
-    return read_mdf(data, names, time.raw_name, time.factor, spec.resample_hz)
+    return read_mdf(data, names, time.raw_name, time.factor, spec.resample_hz, settings.rules.mdf_dropout_factor)
+
+
+@dataclass
+class _Scan:
+    """A session folder hashed, and, when it needs processing, its CSV/Parquet run files parsed."""
+
+    folder: Path
+    tree: dict
+    inputs: dict[str, str]
+    up_to_date: SessionOutcome | None
+    parsed: dict[tuple[str, tuple[str, ...]], RawRun | Exception]
+
+
+def _parse_ahead(tree: dict) -> dict[tuple[str, tuple[str, ...]], RawRun | Exception]:
+    """Parse the CSV and Parquet files that session.toml names, before it is validated.
+
+    Only bytes already read from inside the folder are parsed (``hash_tree`` follows no link), so
+    this reads nothing a failed rule would have kept out; ``_process`` uses a result only for the
+    same file and channel names that the validated session asks for.
+    """
+    try:
+        document = tomllib.loads(tree["session.toml"][1].decode("utf-8"))
+        names = tuple(document["channels"])
+        files = {run["file"] for run in document["runs"]}
+    except Exception:  # unusable metadata: _process reports it
+        return {}
+    parsed = {}
+    for file in files:
+        data = tree.get(file, (None, None))[1] if isinstance(file, str) else None
+        if data is None:
+            continue
+        try:
+            table = _read_table(file, data, list(names))
+        except Exception as error:
+            table = error
+        if table is not None:
+            parsed[(file, names)] = table
+    return parsed
 
 
 def _held_back(loaded: LoadedSession, ingested: set[str]) -> list[dict]:
@@ -95,8 +143,9 @@ def _held_back(loaded: LoadedSession, ingested: set[str]) -> list[dict]:
     return loaded.answers[~loaded.answers["run_id"].isin(ingested)].to_dict(orient="records")
 
 
-def _process(folder: Path, raw_root: Path, tree: dict, settings: IngestSettings) -> _Batch:
+def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     """Validate one session and build its outputs in memory; reads only the session's files."""
+    folder, tree = scan.folder, scan.tree
     loaded: LoadedSession = load_session(folder)
     failures = list(loaded.failures)
     spec = loaded.spec
@@ -108,9 +157,14 @@ def _process(folder: Path, raw_root: Path, tree: dict, settings: IngestSettings)
     if spec is not None:
         files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
 
+        names = tuple(c.raw_name for c in spec.channels)
+
         def read(run):
             try:
-                return _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1])
+                found = scan.parsed.get((run.file, names))
+                if isinstance(found, Exception):
+                    raise found
+                return found or _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1], settings)
             except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
                 return Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id)
 
@@ -281,20 +335,43 @@ def ingest(
         for gone in sorted(set(manifest["sessions"]) - {f.name for f in folders}):
             _remove(out, tables, gone, manifest)
             outcomes.append(SessionOutcome(gone, "removed"))
-        bar = tqdm(folders, unit="session", disable=not progress, desc="ingest", leave=False)
-        for folder in bar:
+        previous = dict(manifest["sessions"])
+
+        def scan(folder: Path) -> _Scan:
             tree = hash_tree(folder)
             inputs = {name: digest for name, (digest, _) in tree.items()}
-            known = manifest["sessions"].get(folder.name)
+            known = previous.get(folder.name)
             samples_path, quarantine = _outputs(out, folder.name)
             expected = [samples_path] if known and known["runs_ingested"] else []
             expected += [quarantine / "report.json"] if known and known["failures"] else []
             if known and known["rules_hash"] == rules_hash and known["inputs"] == inputs and all(p.exists() for p in expected):
-                outcomes.append(SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"]))
-                continue
-            batch = _process(folder, raw_root, tree, settings)
-            _commit(out, tables, batch, manifest, inputs, rules_hash)
-            outcomes.append(batch.outcome)
-        bar.close()
+                done = SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"])
+                return _Scan(folder, {}, inputs, done, {})
+            return _Scan(folder, tree, inputs, None, _parse_ahead(tree))
+
+        # Three stages, one thread each, so that both cores work: the next session is read and
+        # parsed (pyarrow, without the GIL) and the previous one written while this one is
+        # validated. Commits stay in order, one at a time, as a crash must find them.
+        with ThreadPoolExecutor(1) as reader, ThreadPoolExecutor(1) as writer:
+            scans = [reader.submit(scan, folder) for folder in folders[:PREFETCH_SESSIONS]]
+            commit = None
+            bar = tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False)
+            for k, folder in enumerate(folders):
+                if k + PREFETCH_SESSIONS < len(folders):
+                    scans.append(reader.submit(scan, folders[k + PREFETCH_SESSIONS]))
+                scanned = scans[k].result()
+                scans[k] = None
+                if scanned.up_to_date is not None:
+                    outcomes.append(scanned.up_to_date)
+                else:
+                    batch = _process(scanned, raw_root, settings)
+                    if commit is not None:
+                        commit.result()
+                    commit = writer.submit(_commit, out, tables, batch, manifest, scanned.inputs, rules_hash)
+                    outcomes.append(batch.outcome)
+                bar.update()
+            if commit is not None:
+                commit.result()
+            bar.close()
     quarantined = sorted(s for s, entry in manifest["sessions"].items() if entry["failures"])
     return IngestResult(outcomes, quarantined)

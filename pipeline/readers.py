@@ -8,7 +8,7 @@ file lacks. Nothing is converted here.
 from __future__ import annotations
 
 import io
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pyarrow as pa
@@ -16,11 +16,13 @@ import pyarrow as pa
 
 @dataclass(frozen=True)
 class RawRun:
-    """A run file's mapped channels (an Arrow table, one row per sample as in the file) and the
-    mapped channels it lacks."""
+    """A run file's mapped channels (an Arrow table, one row per sample as in the file), the
+    mapped channels it lacks, and the units the file itself states for its channels (MDF4 does;
+    CSV and Parquet do not)."""
 
     table: pa.Table
     missing: tuple[str, ...]
+    units: dict[str, str] = field(default_factory=dict)
 
 
 def _select(table: pa.Table, names: list[str]) -> RawRun:
@@ -42,13 +44,31 @@ def read_parquet(data: bytes, names: list[str]) -> RawRun:
     return _select(pq.read_table(pa.BufferReader(data)), names)
 
 
-def read_mdf(data: bytes, names: list[str], time_name: str | None, time_factor: float, resample_hz: float | None) -> RawRun:
+def _outside_samples(timestamps: np.ndarray, grid: np.ndarray, gap_factor: float) -> np.ndarray:
+    """Grid points that fall inside a gap of the channel's own samples.
+
+    A gap is an interval longer than ``gap_factor`` times the channel's median interval; the
+    points within it are missing samples, left to the gap rule instead of being bridged here.
+    """
+    dt = np.diff(timestamps)
+    if dt.size == 0:
+        return np.zeros(grid.size, dtype=bool)
+    gap_after = dt > gap_factor * np.median(dt)
+    before = np.clip(np.searchsorted(timestamps, grid, side="right") - 1, 0, dt.size - 1)
+    return gap_after[before] & (grid > timestamps[before]) & (grid < timestamps[before + 1])
+
+
+def read_mdf(
+    data: bytes, names: list[str], time_name: str | None, time_factor: float, resample_hz: float | None, gap_factor: float
+) -> RawRun:
     """Resample an MDF4 file's channel groups onto one uniform time base.
 
     The time base spans the interval every mapped channel covers (no extrapolation), at
-    ``resample_hz`` or, by default, the rate of the fastest mapped channel; values are
-    interpolated linearly (asammdf's ``Signal.interp``). The master time (seconds) is reported
-    under ``time_name``, in the unit the channel map declares for it (``time_factor`` to SI).
+    ``resample_hz`` or, by default, the rate of the fastest mapped channel; values (physical, after
+    the file's own conversions) are interpolated linearly, integers too. Grid points inside a gap
+    of a channel's own samples (see ``_outside_samples``) are missing. The master time (seconds)
+    is reported under ``time_name``, in the unit the channel map declares for it (``time_factor``
+    to SI).
     """
     from asammdf import MDF
 
@@ -68,7 +88,14 @@ def read_mdf(data: bytes, names: list[str], time_name: str | None, time_factor: 
     start = max(float(s.timestamps[0]) for s in signals)
     end = min(float(s.timestamps[-1]) for s in signals)
     grid = start + np.arange(int(np.floor((end - start) * resample_hz + 1e-9)) + 1) / resample_hz
-    columns = {n: np.asarray(s.interp(grid).samples, dtype=float) for n, s in zip(present, signals)}
+    columns = {}
+    for name, signal in zip(present, signals):
+        timestamps = np.asarray(signal.timestamps, dtype=float)
+        # np.interp, not Signal.interp: asammdf rounds an integer channel's interpolation back to integers.
+        values = np.interp(grid, timestamps, np.asarray(signal.samples, dtype=float))
+        values[_outside_samples(timestamps, grid, gap_factor)] = np.nan
+        columns[name] = values
     if time_name is not None and time_name not in columns:
         columns = {time_name: grid / time_factor, **columns}
-    return RawRun(pa.table(columns), missing)
+    units = {n: s.unit for n, s in zip(present, signals) if s.unit}
+    return RawRun(pa.table(columns), missing, units)

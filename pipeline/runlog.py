@@ -17,6 +17,7 @@ from pipeline.readers import RawRun
 from pipeline.session import Channel
 from schemas.runlog import (
     RunLogRules,
+    file_units_schema,
     gaps_schema,
     intervals,
     nominal_interval,
@@ -127,6 +128,8 @@ def canonical_runs(
     """
     failures: list[Failure] = []
     run_ids = list(raw_runs)
+    if not run_ids:
+        return CanonicalRuns(pd.DataFrame(), pd.DataFrame(), failures, set())
     bad: set[int] = set()
     by_canonical = {c.canonical: c for c in channels}
     required_raw = [c.raw_name for c in channels if SIGNALS[c.canonical].required]
@@ -142,6 +145,17 @@ def canonical_runs(
         index=pd.MultiIndex.from_product([range(len(run_ids)), required_raw], names=["run", "column"]),
     )
     failures += validate(raw_header_schema(), header, lambda case: place({**case, "value": None}, column=case["index"][1]))
+    stated = [(k, c.raw_name, raw.units[c.raw_name], c.unit) for k, raw in enumerate(raw_runs.values()) for c in channels if c.raw_name in raw.units]
+    if stated:
+        units = pd.DataFrame(
+            {"declared": [d for *_, d in stated]},
+            index=pd.MultiIndex.from_tuples([s[:3] for s in stated], names=["run", "column", "logged"]),
+        )
+        failures += validate(
+            file_units_schema(),
+            units,
+            lambda case: place({**case, "index": (case["index"][0], None), "value": case["index"][2]}, column=case["index"][1]),
+        )
     if len(bad) == len(run_ids):
         return _result(pd.DataFrame(), pd.DataFrame(), failures, run_ids, bad)
 
@@ -173,7 +187,7 @@ def canonical_runs(
             column=channel.raw_name,
             value=written,
             value_si=case["value"] if case["value"] != written else None,
-            time_s=float(frame["t_s"].loc[index]),
+            time_s=jsonable(float(frame["t_s"].loc[index])),
         )
 
     failures += validate(run_log_schema(rules), frame, place_sample)

@@ -138,9 +138,13 @@ def load_session(session_dir: Path) -> LoadedSession:
     def locate_field(case: dict) -> Failure:
         return Failure(toml_name, case["rule"], case["message"], case["column"], None, None, case["value"])
 
-    def locate_channel(case: dict) -> Failure:
-        raw = case["index"][0] if isinstance(case["index"], tuple) else None
-        return Failure(toml_name, case["rule"], case["message"], f'channels."{raw}".{case["column"]}', None, None, case["value"])
+    def locate_channel(case: dict) -> list[Failure]:
+        # An unknown key is reported once by pandera, for the column: name every channel that has it.
+        raws = [case["index"][0]] if isinstance(case["index"], tuple) else [r for r, c in channels.items() if case["column"] in c]
+        return [
+            Failure(toml_name, case["rule"], case["message"], f'channels."{raw}".{case["column"]}', None, None, case["value"])
+            for raw in raws
+        ]
 
     def locate_signal(case: dict) -> Failure:
         return Failure(toml_name, case["rule"], case["message"], "channels", None, None, case["index"])
@@ -185,12 +189,17 @@ def load_session(session_dir: Path) -> LoadedSession:
     run_drivers = {r.get("run_id"): r.get("driver_id") for r in runs if isinstance(r.get("run_id"), str)}
     rejected: set[str] = set()
 
-    def locate_run(case: dict) -> Failure:
-        entry = case["index"][0] if isinstance(case["index"], tuple) else None
-        run_id = runs[entry - 1].get("run_id") if entry else None
-        if isinstance(run_id, str):
-            rejected.add(run_id)
-        return Failure(toml_name, case["rule"], case["message"], case["column"], entry, None, case["value"], run_id if isinstance(run_id, str) else None)
+    def locate_run(case: dict) -> list[Failure]:
+        # An unknown key is reported once by pandera, for the column: name every entry that has it.
+        entries = [case["index"][0]] if isinstance(case["index"], tuple) else [k for k, r in enumerate(runs, 1) if case["column"] in r]
+        found = []
+        for entry in entries:
+            run_id = runs[entry - 1].get("run_id")
+            run_id = run_id if isinstance(run_id, str) else None
+            if run_id is not None:
+                rejected.add(run_id)
+            found.append(Failure(toml_name, case["rule"], case["message"], case["column"], entry, None, case["value"], run_id))
+        return found
 
     failures += validate(runs_schema(session_dir, answers["run_id"]), run_frame, locate_run)
     bad_entries = {f.row for f in failures if f.row is not None}

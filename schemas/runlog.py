@@ -1,8 +1,9 @@
 """Schemas for a run log: its raw channels, its canonical samples, its timing and its gaps.
 
-All runs of a session are validated together, in one frame indexed by (run, row): ``run`` numbers the runs, ``row``
-counted from 1 as the samples stand in the run file, so one pass reports every failure of every
-run and the cost of validation does not grow with the number of files.
+All runs of a session are validated together, in one frame indexed by (run, row) -- ``run``
+numbers the runs, ``row`` counts samples from 1 as they stand in the run file -- so one pass
+reports every failure of every run and the cost of validation does not grow with the number of
+files.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import pandera.pandas as pa
 
 from schemas.checks import presence_schema
 from schemas.signals import SIGNALS
+from schemas.units import canonical_unit
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,10 @@ class RunLogRules:
     max_gap_s : float
         Longest run of missing samples (empty cells, or a time gap) that is filled by linear
         interpolation; a longer one rejects the run.
+    mdf_dropout_factor : float
+        In an MDF4 channel, an interval longer than this many times the channel's median interval
+        is a dropout: the resampled points within it are missing samples. Bus channels (CAN)
+        arrive with jitter of twice their period and more, so this is looser than ``max_jitter``.
     """
 
     max_speed_mps: float = 70.0
@@ -45,11 +51,34 @@ class RunLogRules:
     min_sample_rate_hz: float = 20.0
     max_jitter: float = 0.5
     max_gap_s: float = 0.1
+    mdf_dropout_factor: float = 3.0
 
 
 def raw_header_schema() -> pa.DataFrameSchema:
     """Indexed by (run, raw channel): is each mapped channel in the run file?"""
     return presence_schema("required_column", "the mapped channel is not in the run file", "run file")
+
+
+def file_units_schema() -> pa.DataFrameSchema:
+    """Indexed by (run, raw channel): the unit session.toml declares and the unit the file states.
+
+    A file that states a unit drivefeel knows must agree with the declaration; a unit outside
+    the table cannot be judged and passes.
+    """
+
+    def agrees(declared: pd.Series) -> pd.Series:
+        return pd.Series(
+            [
+                canonical_unit(logged) is None or canonical_unit(logged) == canonical_unit(d)
+                for d, logged in zip(declared, declared.index.get_level_values("logged"))
+            ],
+            index=declared.index,
+        )
+
+    return pa.DataFrameSchema(
+        {"declared": pa.Column(str, pa.Check(agrees, name="unit_matches_file", error="the file states another unit for this channel"))},
+        name="run file",
+    )
 
 
 def raw_channels_schema(raw_names: list[str]) -> pa.DataFrameSchema:

@@ -68,7 +68,7 @@ def _unit_fits(units: pd.Series) -> pd.Series:
     signals = units.index.get_level_values("canonical")
     return pd.Series(
         [
-            canonical_unit(u) is None or s not in SIGNALS or UNITS[canonical_unit(u)][0] == SIGNALS[s].dimension
+            not isinstance(u, str) or canonical_unit(u) is None or s not in SIGNALS or UNITS[canonical_unit(u)][0] == SIGNALS[s].dimension
             for u, s in zip(units, signals)
         ],
         index=units.index,
@@ -134,17 +134,13 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series) -> pa.DataF
     Every geometry key is a column (missing where an entry lacks it) so that a run without the
     geometry of its test fails.
     """
-    answered = questionnaire_run_ids.value_counts()
+    answered = set(questionnaire_run_ids)
     return pa.DataFrameSchema(
         {
             "run_id": required(
                 id_check(),
                 pa.Check(lambda s: ~s.duplicated(keep=False), name="unique_run_id", error="run ids must be unique in a session"),
-                elementwise(
-                    lambda v: answered.get(v, 0) == 1,
-                    "one_questionnaire_row",
-                    "every run must have exactly one questionnaire row",
-                ),
+                elementwise(lambda v: v in answered, "has_questionnaire_row", "the run has no row in questionnaire.csv"),
             ),
             "driver_id": required(id_check()),
             "test": required(elementwise(lambda v: v in TESTS, "known_test", f"must be one of {', '.join(TESTS)}")),

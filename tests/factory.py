@@ -90,10 +90,11 @@ def write_session(
     document: dict | None = None,
     answers: pd.DataFrame | None = None,
     signals: dict[str, pd.DataFrame] | None = None,
+    folder_name: str | None = None,
 ) -> Path:
-    """Write a session folder; anything not given is the valid default."""
+    """Write a session folder (named after its session_id unless told); anything not given is the valid default."""
     document = document or session_document()
-    folder = root / document["session_id"]
+    folder = root / (folder_name or document["session_id"])
     (folder / "runs").mkdir(parents=True, exist_ok=True)
     (folder / "session.toml").write_text(tomli_w.dumps(document))
     (questionnaire(document) if answers is None else answers).to_csv(folder / "questionnaire.csv", index=False)
@@ -103,7 +104,8 @@ def write_session(
             continue
         frame = signals.get(run["run_id"])
         if frame is None:
-            frame = run_signals(run.get("test", "turning"), run.get("target_speed_kmh", 30.0), seed=i)
+            speed = run.get("target_speed_kmh")
+            frame = run_signals(run.get("test", "turning"), speed if isinstance(speed, float) and speed > 0 else 30.0, seed=i)
         path = folder / run["file"]
         path.parent.mkdir(parents=True, exist_ok=True)
         if path.suffix == ".parquet":
