@@ -168,9 +168,12 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
             except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
                 return Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id)
 
-        # pyarrow and asammdf parse without the GIL: two readers keep both cores busy.
+        # What was not parsed ahead (MDF4, links): pyarrow and asammdf parse without the GIL,
+        # so two readers keep both cores busy.
+        later = [r for r in spec.runs if (r.file, names) not in scan.parsed]
         with ThreadPoolExecutor(max_workers=READER_THREADS) as pool:
-            read_runs = dict(zip([r.run_id for r in spec.runs], pool.map(read, spec.runs)))
+            read_later = dict(zip([r.run_id for r in later], pool.map(read, later)))
+        read_runs = {r.run_id: read_later[r.run_id] if r.run_id in read_later else read(r) for r in spec.runs}
         raw_runs = {r: raw for r, raw in read_runs.items() if isinstance(raw, RawRun)}
         for run_id, unreadable in read_runs.items():
             if isinstance(unreadable, Failure):

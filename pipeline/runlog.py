@@ -193,7 +193,7 @@ def canonical_runs(
     failures += validate(run_log_schema(rules), frame, place_sample)
 
     nominal = nominal_interval(frame["t_s"])
-    timing = pd.DataFrame({"sample_rate_hz": 1.0 / nominal.groupby(level="run", sort=False).first()})
+    timing = pd.DataFrame({"sample_rate_hz": 1.0 / nominal.groupby(level="run", sort=True).first()})
     time_channel = by_canonical["t_s"].raw_name
     failures += validate(timing_schema(rules), timing, lambda case: place({**case, "index": (case["index"], None)}, column=time_channel))
 

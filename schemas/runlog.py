@@ -89,13 +89,21 @@ def raw_channels_schema(raw_names: list[str]) -> pa.DataFrameSchema:
 
 
 def intervals(t_s: pd.Series) -> pd.Series:
-    """Sample intervals within each run (NaN at a run's first sample)."""
-    return t_s.groupby(level="run", sort=False).diff()
+    """Sample intervals within each run (NaN at a run's first sample); a run's rows are contiguous."""
+    t = t_s.to_numpy(dtype=float)
+    runs = t_s.index.get_level_values("run").to_numpy()
+    dt = np.empty_like(t)
+    dt[:1] = np.nan
+    np.subtract(t[1:], t[:-1], out=dt[1:])
+    dt[1:][runs[1:] != runs[:-1]] = np.nan
+    return pd.Series(dt, index=t_s.index)
 
 
 def nominal_interval(t_s: pd.Series) -> pd.Series:
     """Each run's median sample interval, broadcast to its samples."""
-    return intervals(t_s).groupby(level="run", sort=False).transform("median")
+    dt = intervals(t_s)
+    runs = t_s.index.get_level_values("run").to_numpy()
+    return pd.Series(dt.groupby(runs, sort=False).transform("median").to_numpy(), index=t_s.index)
 
 
 def _finite() -> pa.Check:

@@ -7,6 +7,7 @@ failure names the key (column) and the entry (row).
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import pandas as pd
@@ -135,6 +136,10 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series) -> pa.DataF
     geometry of its test fails.
     """
     answered = set(questionnaire_run_ids)
+    resolved = functools.cache(lambda file: _inside(session_dir, file))
+
+    def inside(file) -> bool:
+        return isinstance(file, str) and resolved(file)
     return pa.DataFrameSchema(
         {
             "run_id": required(
@@ -145,9 +150,9 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series) -> pa.DataF
             "driver_id": required(id_check()),
             "test": required(elementwise(lambda v: v in TESTS, "known_test", f"must be one of {', '.join(TESTS)}")),
             "file": required(
-                elementwise(lambda v: _inside(session_dir, v), "file_inside_session", "must be a relative path inside the session folder"),
+                elementwise(inside, "file_inside_session", "must be a relative path inside the session folder"),
                 elementwise(
-                    lambda v: not _inside(session_dir, v) or (session_dir / v).is_file(),
+                    lambda v: not inside(v) or (session_dir / v).is_file(),
                     "file_exists",
                     "the run file does not exist",
                 ),
