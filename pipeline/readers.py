@@ -66,16 +66,15 @@ def read_mdf(
     The time base spans the interval every mapped channel covers (no extrapolation), at
     ``resample_hz`` or, by default, the rate of the fastest mapped channel; values (physical, after
     the file's own conversions) are interpolated linearly, integers too. Grid points inside a gap
-    of a channel's own samples (see ``_outside_samples``) are missing. The master time (seconds)
-    is reported under ``time_name``, in the unit the channel map declares for it (``time_factor``
-    to SI).
+    of a channel's own samples (see ``_outside_samples``) are missing. Time comes from the groups'
+    master channels (seconds), whatever their name, and is reported under ``time_name``, in the
+    unit the channel map declares for it (``time_factor`` to SI).
     """
     from asammdf import MDF
 
     mdf = MDF(io.BytesIO(data))
     try:
-        masters = {mdf.groups[g].channels[mdf.masters_db[g]].name for g in mdf.masters_db}
-        wanted = [n for n in names if n != time_name or n not in masters]
+        wanted = [n for n in names if n != time_name]
         present = [n for n in wanted if n in mdf.channels_db]
         missing = tuple(n for n in wanted if n not in mdf.channels_db)
         signals = [mdf.get(n) for n in present]

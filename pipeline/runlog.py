@@ -144,7 +144,9 @@ def canonical_runs(
         {"present": [name not in raw.missing for raw in raw_runs.values() for name in required_raw]},
         index=pd.MultiIndex.from_product([range(len(run_ids)), required_raw], names=["run", "column"]),
     )
-    failures += validate(raw_header_schema(), header, lambda case: place({**case, "value": None}, column=case["index"][1]))
+    failures += validate(
+        raw_header_schema(), header, lambda case: place({**case, "index": (case["index"][0], None), "value": None}, column=case["index"][1])
+    )
     stated = [(k, c.raw_name, raw.units[c.raw_name], c.unit) for k, raw in enumerate(raw_runs.values()) for c in channels if c.raw_name in raw.units]
     if stated:
         units = pd.DataFrame(

@@ -314,7 +314,7 @@ def test_required_column_missing_from_file(store):
     result = broken_run(store, lambda f: f.drop(columns="YawRate"))
     assert_run_kept_out(store, result, "r3")
     failure = only(store.failures(rule="required_column"))
-    assert failure["file"].endswith("s1/runs/r3.csv") and failure["column"] == "YawRate"
+    assert failure["file"].endswith("s1/runs/r3.csv") and failure["column"] == "YawRate" and "row" not in failure
 
 
 def test_optional_column_missing_from_file(store):
