@@ -17,7 +17,7 @@ from __future__ import annotations
 import json
 import shutil
 import tomllib
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -100,13 +100,14 @@ def _read_run(spec: SessionSpec, folder: Path, file: str, data: bytes | None, se
 
 @dataclass
 class _Scan:
-    """A session folder hashed, and, when it needs processing, its CSV/Parquet run files parsed."""
+    """A session folder hashed, and, when it needs processing, its CSV/Parquet run files being
+    parsed (a future of ``_parse_ahead``'s result)."""
 
     folder: Path
     tree: dict
     inputs: dict[str, str]
     up_to_date: SessionOutcome | None
-    parsed: dict[tuple[str, tuple[str, ...]], RawRun | Exception]
+    parsed: Future | None
 
 
 def _parse_ahead(tree: dict) -> dict[tuple[str, tuple[str, ...]], RawRun | Exception]:
@@ -158,10 +159,11 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
         files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
 
         names = tuple(c.raw_name for c in spec.channels)
+        parsed = scan.parsed.result() if scan.parsed is not None else {}
 
         def read(run):
             try:
-                found = scan.parsed.get((run.file, names))
+                found = parsed.get((run.file, names))
                 if isinstance(found, Exception):
                     raise found
                 return found or _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1], settings)
@@ -170,7 +172,7 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
 
         # What was not parsed ahead (MDF4, links): pyarrow and asammdf parse without the GIL,
         # so two readers keep both cores busy.
-        later = [r for r in spec.runs if (r.file, names) not in scan.parsed]
+        later = [r for r in spec.runs if (r.file, names) not in parsed]
         with ThreadPoolExecutor(max_workers=READER_THREADS) as pool:
             read_later = dict(zip([r.run_id for r in later], pool.map(read, later)))
         read_runs = {r.run_id: read_later[r.run_id] if r.run_id in read_later else read(r) for r in spec.runs}
@@ -349,13 +351,13 @@ def ingest(
             expected += [quarantine / "report.json"] if known and known["failures"] else []
             if known and known["rules_hash"] == rules_hash and known["inputs"] == inputs and all(p.exists() for p in expected):
                 done = SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"])
-                return _Scan(folder, {}, inputs, done, {})
-            return _Scan(folder, tree, inputs, None, _parse_ahead(tree))
+                return _Scan(folder, {}, inputs, done, None)
+            return _Scan(folder, tree, inputs, None, parser.submit(_parse_ahead, tree))
 
-        # Three stages, one thread each, so that both cores work: the next session is read and
-        # parsed (pyarrow, without the GIL) and the previous one written while this one is
-        # validated. Commits stay in order, one at a time, as a crash must find them.
-        with ThreadPoolExecutor(1) as reader, ThreadPoolExecutor(1) as writer:
+        # Four stages, one thread each, so that both cores work: the next sessions are read and
+        # hashed, and parsed (pyarrow, without the GIL), and the previous one is written while
+        # this one is validated. Commits stay in order, one at a time, as a crash must find them.
+        with ThreadPoolExecutor(1) as reader, ThreadPoolExecutor(1) as parser, ThreadPoolExecutor(1) as writer:
             scans = [reader.submit(scan, folder) for folder in folders[:PREFETCH_SESSIONS]]
             commit = None
             bar = tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False)

@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from pipeline.failures import Failure, validate
-from schemas.questionnaire import COLUMNS, ITEMS, parse_answer, questionnaire_schema
+from schemas.questionnaire import COLUMNS, ITEMS, parse_answers, questionnaire_schema
 from schemas.session import (
     DEFAULT_SCALE,
     GEOMETRY_KEYS,
@@ -248,5 +248,5 @@ def load_session(session_dir: Path) -> LoadedSession:
     kept = kept[kept["run_id"].isin({r.run_id for r in run_specs})]
     questionnaire = kept.reset_index(drop=True)[list(COLUMNS)]
     for item in ITEMS:
-        questionnaire[item] = questionnaire[item].map(parse_answer).astype("int64")
+        questionnaire[item] = parse_answers(questionnaire[item]).astype("int64")
     return LoadedSession(spec, questionnaire, failures, rejected, answers.reset_index(drop=True))

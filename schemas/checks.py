@@ -21,10 +21,6 @@ def elementwise(predicate, name: str, error: str) -> pa.Check:
     return pa.Check(check, name=name, error=error)
 
 
-def is_id(value) -> bool:
-    return isinstance(value, str) and ID_PATTERN.fullmatch(value) is not None
-
-
 def is_text(value) -> bool:
     return isinstance(value, str) and value.strip() != ""
 
@@ -54,7 +50,11 @@ def is_date(value) -> bool:
 
 
 def id_check() -> pa.Check:
-    return elementwise(is_id, "id_pattern", f"must match {ID_PATTERN.pattern}")
+    def check(series: pd.Series) -> pd.Series:
+        text = series.map(lambda v: v if isinstance(v, str) else "")  # non-text is no id
+        return series.isna() | text.str.fullmatch(ID_PATTERN.pattern)
+
+    return pa.Check(check, name="id_pattern", error=f"must match {ID_PATTERN.pattern}")
 
 
 def required(*checks: pa.Check, required_: bool = True) -> pa.Column:

@@ -8,19 +8,16 @@ from __future__ import annotations
 import pandas as pd
 import pandera.pandas as pa
 
-from schemas.checks import elementwise, id_check, required
+from schemas.checks import id_check, required
 
 ITEMS: tuple[str, ...] = ("q1", "q2", "q3", "q4", "q5")
 COLUMNS: tuple[str, ...] = ("run_id", "driver_id") + ITEMS
 
 
-def parse_answer(text) -> int | None:
-    """The integer an answer cell holds ("7" or "7.0"), or None when it holds no integer."""
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        return None
-    return int(value) if value.is_integer() else None
+def parse_answers(cells: pd.Series) -> pd.Series:
+    """The integers answer cells hold ("7" or "7.0"); NaN where a cell holds no integer."""
+    values = pd.to_numeric(cells, errors="coerce").astype(float)
+    return values.where(values % 1 == 0)
 
 
 def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str]) -> pa.DataFrameSchema:
@@ -31,26 +28,24 @@ def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str]) ->
     """
     low, high = scale
     answer = [
-        elementwise(lambda v: parse_answer(v) is not None, "answer_integer", "must be an integer"),
-        elementwise(
-            lambda v: parse_answer(v) is None or low <= parse_answer(v) <= high,
-            "answer_on_scale",
-            f"must be on the session's scale {low}..{high}",
+        pa.Check(lambda s: parse_answers(s).notna(), name="answer_integer", error="must be an integer"),
+        pa.Check(
+            lambda s: parse_answers(s).isna() | parse_answers(s).between(low, high),
+            name="answer_on_scale",
+            error=f"must be on the session's scale {low}..{high}",
         ),
     ]
     return pa.DataFrameSchema(
         {
             "run_id": required(
                 id_check(),
-                elementwise(lambda v: v in run_drivers, "has_run", "names no run of session.toml"),
+                pa.Check(lambda s: s.isin(list(run_drivers)), name="has_run", error="names no run of session.toml"),
                 pa.Check(lambda s: ~s.duplicated(keep=False), name="one_row_per_run", error="a run has more than one row"),
             ),
             "driver_id": required(
                 id_check(),
                 pa.Check(
-                    lambda s: pd.Series(
-                        [run_drivers.get(r, d) == d for r, d in zip(s.index.get_level_values("run_id"), s)], index=s.index
-                    ),
+                    lambda s: pd.Series(s.index.get_level_values("run_id").map(run_drivers), index=s.index).fillna(s) == s,
                     name="driver_matches_run",
                     error="differs from the run's driver in session.toml",
                 ),
