@@ -8,7 +8,9 @@ script builds a synthetic raw store in a temporary directory (default 4 sessions
 * the baseline: ``pyarrow.csv.read_csv`` of every run file, nothing else;
 * a cold ingest: ``pipeline.ingest.ingest`` of the raw store into a new, empty store;
 
-and prints the best (and median) time of each, rows per second, and the ratio ingest / baseline.
+and prints the best (and median) wall time of each, rows per second, the ratio ingest / baseline,
+and the CPU time of each (on a shared machine the wall ratio moves with the neighbours' load;
+the CPU ratio says how much work ingestion adds).
 A last, smaller line times an ingest of the unchanged store (every session up to date).
 
 Both are timed in this process after a warm-up ingest of one small session, so that importing
@@ -83,10 +85,10 @@ def check(result: IngestResult, status: str, runs: int) -> None:
 
 
 def timed(call, *args):
-    """Return ``call(*args)`` and the seconds it took."""
-    start = time.perf_counter()
+    """Return ``call(*args)``, the wall seconds it took and the CPU seconds this process spent on it."""
+    start, cpu = time.perf_counter(), time.process_time()
     value = call(*args)
-    return value, time.perf_counter() - start
+    return value, time.perf_counter() - start, time.process_time() - cpu
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -107,15 +109,17 @@ def main(argv: list[str] | None = None) -> None:
         build_raw(tmp / "warmup", 1, 2, args.duration_s)
         check(ingest(tmp / "warmup", tmp / "warmup-store"), "ingested", 2)
 
-        baseline, cold = [], []
+        baseline, cold, baseline_cpu, cold_cpu = [], [], [], []
         for k in range(args.repeat):
-            rows, seconds = timed(read_baseline, files)
+            rows, seconds, cpu = timed(read_baseline, files)
             baseline.append(seconds)
+            baseline_cpu.append(cpu)
             out = tmp / f"store-{k}"
-            result, seconds = timed(ingest, raw, out)
+            result, seconds, cpu = timed(ingest, raw, out)
             cold.append(seconds)
+            cold_cpu.append(cpu)
             check(result, "ingested", n_runs)
-        result, again = timed(ingest, raw, out)
+        result, again, _ = timed(ingest, raw, out)
         check(result, "up_to_date", n_runs)
 
     best_base, best_cold = min(baseline), min(cold)
@@ -127,6 +131,8 @@ def main(argv: list[str] | None = None) -> None:
     print(f"  baseline  pyarrow.csv.read_csv  {best_base:7.3f} s ({statistics.median(baseline):.3f} s)  {rows / best_base:>12,.0f} rows/s")
     print(f"  ingest    cold, empty store     {best_cold:7.3f} s ({statistics.median(cold):.3f} s)  {rows / best_cold:>12,.0f} rows/s")
     print(f"  ratio     ingest / baseline     {ratio:7.2f} x   target <= {TARGET:g}x: {'met' if ratio <= TARGET else 'NOT met'}")
+    cpu_base, cpu_cold = min(baseline_cpu), min(cold_cpu)
+    print(f"  cpu time  baseline {cpu_base:.3f} s, ingest {cpu_cold:.3f} s: {cpu_cold / cpu_base:.2f} x (both cores counted)")
     print(f"  (ingest of the unchanged store, all up to date: {again:.3f} s)")
 
 

@@ -89,13 +89,13 @@ def _rule(check: str, checks: dict[str, tuple[str, str]]) -> tuple[str, str]:
     return rule, RULE_MESSAGES.get(rule, check)
 
 
-def _index(value: Any) -> Any:
-    """pandera reports a MultiIndex entry as the text of its tuple."""
-    if isinstance(value, str) and value.startswith("("):
-        return ast.literal_eval(value)
+def _index(value: Any, multi: bool) -> Any:
+    """The index entry of a failure case; pandera reports a MultiIndex entry as the text of its tuple."""
     if isinstance(value, float) and math.isnan(value):
         return None
-    return value
+    if multi and isinstance(value, str):
+        return ast.literal_eval(value)
+    return value.item() if isinstance(value, np.generic) else value
 
 
 RULE_MESSAGES = {
@@ -138,7 +138,8 @@ def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | lis
     except pandera.errors.SchemaErrors as errors:
         checks = _schema_checks(schema)
         cases = errors.failure_cases.copy()
-        cases["index"] = cases["index"].map(_index)
+        multi = isinstance(frame.index, pd.MultiIndex)
+        cases["index"] = cases["index"].map(lambda value: _index(value, multi))
         found = []
         kept, rest = _first_cases(cases)
         if len(rest):

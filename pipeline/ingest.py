@@ -157,11 +157,10 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     rejected = set(loaded.rejected_runs)
     if spec is not None:
         files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
-
         names = tuple(c.raw_name for c in spec.channels)
         parsed = scan.parsed.result() if scan.parsed is not None else {}
 
-        def read(run):
+        def read(run) -> RawRun | Failure:
             try:
                 found = parsed.get((run.file, names))
                 if isinstance(found, Exception):
@@ -170,12 +169,10 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
             except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
                 return Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id)
 
-        # What was not parsed ahead (MDF4, links): pyarrow and asammdf parse without the GIL,
-        # so two readers keep both cores busy.
-        later = [r for r in spec.runs if (r.file, names) not in parsed]
+        # What was not parsed ahead (MDF4, links inside the folder) is parsed here, two files at
+        # a time: pyarrow and asammdf work without the GIL.
         with ThreadPoolExecutor(max_workers=READER_THREADS) as pool:
-            read_later = dict(zip([r.run_id for r in later], pool.map(read, later)))
-        read_runs = {r.run_id: read_later[r.run_id] if r.run_id in read_later else read(r) for r in spec.runs}
+            read_runs = dict(zip([r.run_id for r in spec.runs], pool.map(read, spec.runs)))
         raw_runs = {r: raw for r, raw in read_runs.items() if isinstance(raw, RawRun)}
         for run_id, unreadable in read_runs.items():
             if isinstance(unreadable, Failure):
@@ -219,7 +216,6 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
             questionnaire = questionnaire.assign(session_id=session_id)[["session_id", *COLUMNS]]
     n_ingested = len(runs)
     interpolated = int(runs["interpolated_samples"].sum()) if n_ingested else 0
-    declared = len(spec.runs) + len(loaded.rejected_runs) if spec is not None else 0
     if spec is None:
         status = "quarantined"
     elif failures:
@@ -233,7 +229,6 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
             "session_id": session_id,
             "status": status,
             "session_quarantined": spec is None,
-            "runs_declared": declared,
             "runs_ingested": n_ingested,
             "quarantined_runs": sorted(rejected),
             "quarantined_questionnaire_rows": _held_back(loaded, set(runs["run_id"]) if n_ingested else set()),

@@ -140,7 +140,7 @@ def load_session(session_dir: Path) -> LoadedSession:
 
     def locate_channel(case: dict) -> list[Failure]:
         # An unknown key is reported once by pandera, for the column: name every channel that has it.
-        raws = [case["index"][0]] if isinstance(case["index"], tuple) else [r for r, c in channels.items() if case["column"] in c]
+        raws = [case["index"]] if case["index"] is not None else [r for r, c in channels.items() if case["column"] in c]
         return [
             Failure(toml_name, case["rule"], case["message"], f'channels."{raw}".{case["column"]}', None, None, case["value"])
             for raw in raws
@@ -162,8 +162,9 @@ def load_session(session_dir: Path) -> LoadedSession:
         failures.append(Failure(toml_name, "structure", "needs one or more [[runs]] tables", "runs"))
         runs = []
     if channels:
-        index = pd.MultiIndex.from_tuples([(raw, str(c.get("canonical"))) for raw, c in channels.items()], names=["raw", "canonical"])
-        failures += validate(channels_schema(), _object_frame(list(channels.values()), index), locate_channel)
+        index = pd.Index(list(channels), name="raw")
+        signals = pd.Series({raw: c.get("canonical") for raw, c in channels.items()}, dtype=object)
+        failures += validate(channels_schema(signals), _object_frame(list(channels.values()), index), locate_channel)
     mapped = {c.get("canonical") for c in channels.values()}
     present = pd.DataFrame({"present": [s in mapped for s in REQUIRED_SIGNALS]}, index=pd.Index(REQUIRED_SIGNALS))
     failures += validate(required_signals_schema(), present, locate_signal)
@@ -181,17 +182,14 @@ def load_session(session_dir: Path) -> LoadedSession:
         return LoadedSession(None, empty, failures, answers=answers)
 
     # Session level passed: from here on a failure keeps one run or one questionnaire row out.
-    answers.index = pd.MultiIndex.from_arrays([range(1, len(answers) + 1), answers["run_id"]], names=["row", "run_id"])
-    run_index = pd.MultiIndex.from_arrays(
-        [range(1, len(runs) + 1), [str(r.get("test")) for r in runs]], names=["entry", "test"]
-    )
-    run_frame = _object_frame(runs, run_index, GEOMETRY_KEYS)
+    answers.index = pd.RangeIndex(1, len(answers) + 1, name="row")
+    run_frame = _object_frame(runs, pd.RangeIndex(1, len(runs) + 1, name="entry"), GEOMETRY_KEYS)
     run_drivers = {r.get("run_id"): r.get("driver_id") for r in runs if isinstance(r.get("run_id"), str)}
     rejected: set[str] = set()
 
     def locate_run(case: dict) -> list[Failure]:
         # An unknown key is reported once by pandera, for the column: name every entry that has it.
-        entries = [case["index"][0]] if isinstance(case["index"], tuple) else [k for k, r in enumerate(runs, 1) if case["column"] in r]
+        entries = [case["index"]] if case["index"] is not None else [k for k, r in enumerate(runs, 1) if case["column"] in r]
         found = []
         for entry in entries:
             run_id = runs[entry - 1].get("run_id")
@@ -201,19 +199,21 @@ def load_session(session_dir: Path) -> LoadedSession:
             found.append(Failure(toml_name, case["rule"], case["message"], case["column"], entry, None, case["value"], run_id))
         return found
 
-    failures += validate(runs_schema(session_dir, answers["run_id"]), run_frame, locate_run)
+    failures += validate(runs_schema(session_dir, answers["run_id"], run_frame["test"]), run_frame, locate_run)
     bad_entries = {f.row for f in failures if f.row is not None}
     bad_rows: set[int] = set()
 
     def locate_answer(case: dict) -> Failure:
-        row, run_id = case["index"] if isinstance(case["index"], tuple) else (None, None)
+        row = case["index"]
+        run_id = answers.at[row, "run_id"] if row is not None else None
         if row is not None:
             bad_rows.add(row)
             if run_id in run_drivers:
                 rejected.add(run_id)
         return Failure(q_name, case["rule"], case["message"], case["column"], row, None, case["value"], run_id if run_id in run_drivers else None)
 
-    failures += validate(questionnaire_schema(scale, run_drivers), answers, locate_answer)
+    expected = answers["run_id"].map(lambda r: run_drivers.get(r) if isinstance(r, str) else None)
+    failures += validate(questionnaire_schema(scale, run_drivers, expected), answers, locate_answer)
 
     channel_specs = tuple(
         Channel(raw, c["canonical"], canonical_unit(c["unit"]), si_factor(c["unit"]) * c.get("sign", 1) * c.get("scale", 1.0))
@@ -244,7 +244,7 @@ def load_session(session_dir: Path) -> LoadedSession:
         channels=channel_specs,
         runs=run_specs,
     )
-    kept = answers[[r not in bad_rows for r in answers.index.get_level_values("row")]]
+    kept = answers[~answers.index.isin(list(bad_rows))]
     kept = kept[kept["run_id"].isin({r.run_id for r in run_specs})]
     questionnaire = kept.reset_index(drop=True)[list(COLUMNS)]
     for item in ITEMS:

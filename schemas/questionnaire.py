@@ -5,6 +5,8 @@ The file is read as text so that a bad answer is reported as it was written ("7.
 
 from __future__ import annotations
 
+import math
+
 import pandas as pd
 import pandera.pandas as pa
 
@@ -14,23 +16,36 @@ ITEMS: tuple[str, ...] = ("q1", "q2", "q3", "q4", "q5")
 COLUMNS: tuple[str, ...] = ("run_id", "driver_id") + ITEMS
 
 
+def _answer(text) -> float:
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        return math.nan
+    return value if value.is_integer() else math.nan
+
+
 def parse_answers(cells: pd.Series) -> pd.Series:
     """The integers answer cells hold ("7" or "7.0"); NaN where a cell holds no integer."""
-    values = pd.to_numeric(cells, errors="coerce").astype(float)
-    return values.where(values % 1 == 0)
+    return cells.map(_answer).astype(float)
 
 
-def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str]) -> pa.DataFrameSchema:
+def _on_scale(values: pd.Series, low: int, high: int) -> pd.Series:
+    """An integer answer lies on the scale; a cell without one is answer_integer's to report."""
+    return values.isna() | values.between(low, high)
+
+
+def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str], expected_drivers: pd.Series) -> pa.DataFrameSchema:
     """Rows must name a run of the session, once, with its driver, and answer every item on ``scale``.
 
-    The frame is indexed by (row, run_id), the row counted from 1 after the header.
-    ``run_drivers`` maps each run id declared in ``session.toml`` to its driver id.
+    The frame is indexed by row, counted from 1 after the header. ``run_drivers`` maps each run id
+    declared in ``session.toml`` to its driver id; ``expected_drivers`` is, per row, the driver of
+    the run the row names (missing where it names none).
     """
     low, high = scale
     answer = [
         pa.Check(lambda s: parse_answers(s).notna(), name="answer_integer", error="must be an integer"),
         pa.Check(
-            lambda s: parse_answers(s).isna() | parse_answers(s).between(low, high),
+            lambda s: _on_scale(parse_answers(s), low, high),
             name="answer_on_scale",
             error=f"must be on the session's scale {low}..{high}",
         ),
@@ -45,7 +60,7 @@ def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str]) ->
             "driver_id": required(
                 id_check(),
                 pa.Check(
-                    lambda s: pd.Series(s.index.get_level_values("run_id").map(run_drivers), index=s.index).fillna(s) == s,
+                    lambda s: expected_drivers.reindex(s.index).isna() | (expected_drivers.reindex(s.index) == s),
                     name="driver_matches_run",
                     error="differs from the run's driver in session.toml",
                 ),

@@ -64,20 +64,17 @@ def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
     )
 
 
-def _unit_fits(units: pd.Series) -> pd.Series:
-    """Element-wise: the unit measures the dimension of the signal named in the index."""
-    signals = units.index.get_level_values("canonical")
-    return pd.Series(
-        [
-            not isinstance(u, str) or canonical_unit(u) is None or s not in SIGNALS or UNITS[canonical_unit(u)][0] == SIGNALS[s].dimension
-            for u, s in zip(units, signals)
-        ],
-        index=units.index,
-    )
+def _unit_fits(unit, signal) -> bool:
+    """The unit measures the dimension of the signal (or one of them is unknown: other rules say so)."""
+    known = canonical_unit(unit) if isinstance(unit, str) else None
+    return known is None or signal not in SIGNALS or UNITS[known][0] == SIGNALS[signal].dimension
 
 
-def channels_schema() -> pa.DataFrameSchema:
-    """The ``[channels]`` map, indexed by (raw name, canonical name): unit and optional sign/scale."""
+def channels_schema(signals: pd.Series) -> pa.DataFrameSchema:
+    """The ``[channels]`` map, indexed by raw name: canonical name, unit and optional sign/scale.
+
+    ``signals`` gives the canonical name each raw channel is mapped to (for the unit's dimension).
+    """
     return pa.DataFrameSchema(
         {
             "canonical": required(
@@ -90,7 +87,11 @@ def channels_schema() -> pa.DataFrameSchema:
                     "known_unit",
                     f"must be one of {', '.join(UNITS)}",
                 ),
-                pa.Check(_unit_fits, name="unit_dimension", error="the unit does not measure what the signal is"),
+                pa.Check(
+                    lambda units: pd.Series([_unit_fits(u, signals.get(raw)) for raw, u in units.items()], index=units.index),
+                    name="unit_dimension",
+                    error="the unit does not measure what the signal is",
+                ),
             ),
             "sign": optional(elementwise(lambda v: v in (-1, 1) and not isinstance(v, bool), "sign", "must be 1 or -1")),
             "scale": optional(elementwise(is_positive, "positive", "must be a number > 0")),
@@ -118,20 +119,20 @@ def _inside(session_dir: Path, file) -> bool:
     return (session_dir / relative).resolve().is_relative_to(root)
 
 
-def _geometry_check(key: str) -> pa.Check:
-    """The key must be a positive number on runs whose test (an index level) needs it."""
+def _geometry_check(key: str, tests: pd.Series) -> pa.Check:
+    """The key must be a positive number on runs whose test (``tests``, by entry) needs it."""
     needed_by = [test for test, keys in GEOMETRY.items() if key in keys]
 
     def check(values: pd.Series) -> pd.Series:
-        needed = values.index.get_level_values("test").isin(needed_by)
-        return pd.Series(~needed, index=values.index) | values.map(is_positive)
+        return ~tests.reindex(values.index).isin(needed_by) | values.map(is_positive)
 
     return pa.Check(check, name="test_geometry", error=f"must be a number > 0 for {' and '.join(needed_by)} runs", ignore_na=False)
 
 
-def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series) -> pa.DataFrameSchema:
-    """The ``[[runs]]`` entries, indexed by (entry number, test), cross-checked against the questionnaire.
+def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.Series) -> pa.DataFrameSchema:
+    """The ``[[runs]]`` entries, indexed by entry number, cross-checked against the questionnaire.
 
+    ``tests`` gives each entry's test, which decides the geometry it needs.
     Every geometry key is a column (missing where an entry lacks it) so that a run without the
     geometry of its test fails.
     """
@@ -163,7 +164,7 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series) -> pa.DataF
                 ),
             ),
             "target_speed_kmh": required(elementwise(is_positive, "positive", "must be a number > 0")),
-            **{key: pa.Column(object, _geometry_check(key), nullable=True) for key in GEOMETRY_KEYS},
+            **{key: pa.Column(object, _geometry_check(key, tests), nullable=True) for key in GEOMETRY_KEYS},
         },
         strict=True,
         name="session.toml [[runs]]",

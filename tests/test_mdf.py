@@ -217,14 +217,20 @@ def test_integer_channel_is_interpolated_linearly(tmp_path):
     np.testing.assert_allclose(samples["vx_mps"] * 3.6, expected_kmh, rtol=0, atol=1e-6)
 
 
-def test_dropout_in_an_mdf_channel_is_not_bridged_silently(tmp_path):
+def with_group_a_lost(start_s: float, end_s: float) -> list[list[Signal]]:
+    """The multi-rate groups with group A's samples strictly between the two times lost."""
     groups = multirate_groups()
     ta = group_a_times()
-    keep = (ta < 1.5) | (ta > 2.5)  # one second of speed lost
+    keep = (ta <= start_s) | (ta >= end_s)
     groups[0] = [
         Signal(speed_kmh(ta[keep]), ta[keep], name="Speed", unit="km/h"),
         Signal(wheel_deg(ta[keep]), ta[keep], name="SteeringWheel", unit="deg"),
     ]
+    return groups
+
+
+def test_dropout_in_an_mdf_channel_is_not_bridged_silently(tmp_path):
+    groups = with_group_a_lost(1.49, 2.51)  # one second of speed lost
     write_mdf_session(tmp_path / "raw", mdf_document(), {"r1": groups})
     out = tmp_path / "out"
     result = ingest(tmp_path / "raw", out)
@@ -394,13 +400,7 @@ def test_unit_stated_in_the_file_must_match_the_declaration(tmp_path):
 
 
 def test_short_mdf_dropout_is_filled_and_flagged(tmp_path):
-    groups = multirate_groups()
-    ta = group_a_times()
-    keep = (ta < 1.5) | (ta > 1.58)  # four 50 Hz samples lost: an interval of 0.1 s, 5x the period
-    groups[0] = [
-        Signal(speed_kmh(ta[keep]), ta[keep], name="Speed", unit="km/h"),
-        Signal(wheel_deg(ta[keep]), ta[keep], name="SteeringWheel", unit="deg"),
-    ]
+    groups = with_group_a_lost(1.49, 1.59)  # four 50 Hz samples lost: an interval of 0.1 s, 5x the period
     write_mdf_session(tmp_path / "raw", mdf_document(), {"r1": groups})
     out = tmp_path / "out"
     result = ingest(tmp_path / "raw", out)
