@@ -147,7 +147,7 @@ def _held_back(loaded: LoadedSession, ingested: set[str]) -> list[dict]:
 def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     """Validate one session and build its outputs in memory; reads only the session's files."""
     folder, tree = scan.folder, scan.tree
-    loaded: LoadedSession = load_session(folder)
+    loaded: LoadedSession = load_session(folder, {name: data for name, (_, data) in tree.items()})
     failures = list(loaded.failures)
     spec = loaded.spec
     session_id = folder.name

@@ -11,6 +11,7 @@ from __future__ import annotations
 import datetime as dt
 import io
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,6 +23,7 @@ from schemas.session import (
     DEFAULT_SCALE,
     GEOMETRY_KEYS,
     channels_schema,
+    inside_folder,
     required_signals_schema,
     runs_schema,
     session_fields_schema,
@@ -105,11 +107,19 @@ def _object_frame(rows: list[dict], index: pd.Index, columns: tuple[str, ...] = 
     return frame.astype(object).where(frame.notna(), None)
 
 
-def _read_questionnaire(path: Path, name: str) -> tuple[pd.DataFrame | None, list[Failure]]:
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        return None, [Failure(name, "file_exists", "the questionnaire file does not exist")]
+def _contents(session_dir: Path, name: str, files: Mapping[str, bytes | None], shown: str) -> bytes | Failure:
+    """A metadata file's bytes, as read with the session's hashes; a link must stay inside the folder."""
+    if name not in files:
+        return Failure(shown, "file_exists", "the file does not exist")
+    data = files[name]
+    if data is None:
+        if not inside_folder(session_dir, name):
+            return Failure(shown, "file_inside_session", "a link leading out of the session folder")
+        data = (session_dir / name).read_bytes()
+    return data
+
+
+def _read_questionnaire(data: bytes, name: str) -> tuple[pd.DataFrame | None, list[Failure]]:
     try:
         frame = pd.read_csv(io.BytesIO(data), dtype=str, keep_default_na=False, skipinitialspace=True).astype(object)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
@@ -118,20 +128,23 @@ def _read_questionnaire(path: Path, name: str) -> tuple[pd.DataFrame | None, lis
     return frame, []
 
 
-def load_session(session_dir: Path) -> LoadedSession:
-    """Read and validate one session folder's metadata and questionnaire.
+def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> LoadedSession:
+    """Validate one session folder's metadata and questionnaire.
 
-    Failures name files as ``session_dir`` joined with the file's name in the session.
+    ``files`` holds the folder's files by relative name, with their bytes (None for a symbolic
+    link), as they were read for the manifest's hashes. Failures name files as ``session_dir``
+    joined with the file's name in the session.
     """
     def rel(name: str) -> str:
         return (session_dir / name).as_posix()
 
     empty = pd.DataFrame(columns=list(COLUMNS))
     toml_name = rel(SESSION_FILE)
+    data = _contents(session_dir, SESSION_FILE, files, toml_name)
+    if isinstance(data, Failure):
+        return LoadedSession(None, empty, [data])
     try:
-        document = tomllib.loads((session_dir / SESSION_FILE).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        return LoadedSession(None, empty, [Failure(toml_name, "file_exists", f"a session folder needs a {SESSION_FILE}")])
+        document = tomllib.loads(data.decode("utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
         return LoadedSession(None, empty, [Failure(toml_name, "toml_syntax", f"not valid TOML: {error}")])
 
@@ -171,7 +184,8 @@ def load_session(session_dir: Path) -> LoadedSession:
 
     scale = tuple(fields.get("questionnaire.scale", DEFAULT_SCALE)) if not failures else DEFAULT_SCALE
     q_name = rel(QUESTIONNAIRE_FILE)
-    answers, q_failures = _read_questionnaire(session_dir / QUESTIONNAIRE_FILE, q_name)
+    data = _contents(session_dir, QUESTIONNAIRE_FILE, files, q_name)
+    answers, q_failures = (None, [data]) if isinstance(data, Failure) else _read_questionnaire(data, q_name)
     failures += q_failures
     if answers is not None:
         missing = [c for c in COLUMNS if c not in answers.columns]

@@ -108,7 +108,7 @@ def required_signals_schema() -> pa.DataFrameSchema:
     )
 
 
-def _inside(session_dir: Path, file) -> bool:
+def inside_folder(session_dir: Path, file) -> bool:
     """True when ``file`` names a path inside the session folder once symlinks are followed."""
     if not isinstance(file, str) or file == "":
         return False
@@ -137,7 +137,7 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.S
     geometry of its test fails.
     """
     answered = set(questionnaire_run_ids)
-    resolved = functools.cache(lambda file: _inside(session_dir, file))
+    resolved = functools.cache(lambda file: inside_folder(session_dir, file))
 
     def inside(file) -> bool:
         return isinstance(file, str) and resolved(file)

@@ -532,3 +532,22 @@ def test_symlink_inside_is_followed(store):
     (folder / "runs" / "r2.csv").rename(folder / "runs" / "take2.csv")
     os.symlink("take2.csv", folder / "runs" / "r2.csv")
     assert store.ingest().clean
+
+
+def test_metadata_link_leading_out(store, tmp_path):
+    outside = tmp_path / "elsewhere.csv"
+    factory.questionnaire(factory.session_document()).to_csv(outside, index=False)
+    folder = factory.write_session(store.raw)
+    (folder / "questionnaire.csv").unlink()
+    os.symlink(outside, folder / "questionnaire.csv")
+    result = store.ingest()
+    assert_session_quarantined(store, result)
+    assert only(store.failures(rule="file_inside_session"))["file"].endswith("s1/questionnaire.csv")
+
+
+def test_questionnaire_that_is_not_csv(store):
+    folder = factory.write_session(store.raw)
+    (folder / "questionnaire.csv").write_text('run_id,driver_id,q1,q2,q3,q4,q5\n"r1,d1,1,1,1,1,1\n')
+    result = store.ingest()
+    assert_session_quarantined(store, result)
+    assert only(store.failures(rule="csv_syntax"))["file"].endswith("s1/questionnaire.csv")
