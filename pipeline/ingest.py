@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import shutil
 import tomllib
+import traceback
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -237,6 +238,28 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     return _Batch(outcome, samples, runs, questionnaire, report)
 
 
+def _process_or_quarantine(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
+    """``_process``, with a session that trips a fault of drivefeel's own quarantined and reported
+    (with the traceback, for a bug report) so that the other sessions still go in."""
+    try:
+        return _process(scan, raw_root, settings)
+    except Exception as error:
+        session_id = scan.folder.name
+        failure = Failure(scan.folder.as_posix(), "internal_error", f"drivefeel failed on this session: {error!r}; please report it")
+        report = {
+            "session_id": session_id,
+            "status": "quarantined",
+            "session_quarantined": True,
+            "runs_ingested": 0,
+            "quarantined_runs": [],
+            "quarantined_questionnaire_rows": [],
+            "failures": [failure.as_dict()],
+            "traceback": traceback.format_exc(),
+        }
+        outcome = SessionOutcome(session_id, "quarantined", failures=[failure])
+        return _Batch(outcome, None, pd.DataFrame(), pd.DataFrame(), report)
+
+
 @dataclass
 class _Tables:
     """The store's run-level tables, held in memory for one ingest and rewritten on each commit."""
@@ -364,7 +387,7 @@ def ingest(
                 if scanned.up_to_date is not None:
                     outcomes.append(scanned.up_to_date)
                 else:
-                    batch = _process(scanned, raw_root, settings)
+                    batch = _process_or_quarantine(scanned, raw_root, settings)
                     if commit is not None:
                         commit.result()
                     commit = writer.submit(_commit, out, tables, batch, manifest, scanned.inputs, rules_hash)

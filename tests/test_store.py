@@ -233,3 +233,20 @@ def test_stale_temporary_files_are_cleared(store):
     stale.write_bytes(b"half")
     store.ingest()
     assert not stale.exists()
+
+
+def test_a_fault_of_drivefeel_quarantines_one_session(store, monkeypatch):
+    two_sessions(store)
+    canonical_runs = pipeline.ingest.canonical_runs
+
+    def fails_on_s1(raw_runs, files, *args):
+        if any("/s1/" in f for f in files.values()):
+            raise ZeroDivisionError("a bug")
+        return canonical_runs(raw_runs, files, *args)
+
+    monkeypatch.setattr(pipeline.ingest, "canonical_runs", fails_on_s1)
+    result = store.ingest()
+    assert {o.session_id: o.status for o in result.outcomes} == {"s1": "quarantined", "s2": "ingested"}
+    report = store.report("s1")
+    assert report["failures"][0]["rule"] == "internal_error" and "ZeroDivisionError" in report["traceback"]
+    assert_readable(store.out)
