@@ -20,6 +20,14 @@ BUILTIN_RULES = {
     "column_in_schema": "known_column",
     "not_nullable": "not_null",
 }
+RULE_MESSAGES = {
+    "required_column": "a required column is missing",
+    "known_column": "not a known key or column",
+    "not_null": "a value is required here",
+    "numeric": "must be a number",
+    "dtype": "has the wrong type",
+}
+MAX_CASES_PER_RULE = 20
 
 
 @dataclass(frozen=True)
@@ -98,31 +106,6 @@ def _index(value: Any, multi: bool) -> Any:
     return value.item() if isinstance(value, np.generic) else value
 
 
-RULE_MESSAGES = {
-    "required_column": "a required column is missing",
-    "known_column": "not a known key or column",
-    "not_null": "a value is required here",
-    "numeric": "must be a number",
-    "dtype": "has the wrong type",
-}
-
-
-MAX_CASES_PER_RULE = 20
-
-
-def _first_cases(cases: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """At most MAX_CASES_PER_RULE cases per (run or row group, column, check), and the counts left out.
-
-    A run logged in the wrong unit breaks a range rule on every sample; twenty of them say it.
-    """
-    group = cases["index"].map(lambda i: i[0] if isinstance(i, tuple) else None)
-    keys = [group.rename("group"), cases["column"].fillna("").rename("c"), cases["check"].astype(str).rename("k")]
-    rank = cases.groupby(keys, sort=False, dropna=False).cumcount()
-    kept = cases[rank < MAX_CASES_PER_RULE]
-    rest = cases[rank >= MAX_CASES_PER_RULE]
-    return kept, rest
-
-
 def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | list[Failure]]) -> list[Failure]:
     """Validate ``frame`` lazily and turn every failure case into a :class:`Failure`.
 
@@ -140,37 +123,36 @@ def validate(schema, frame: pd.DataFrame, locate: Callable[[dict], Failure | lis
         cases = errors.failure_cases.copy()
         multi = isinstance(frame.index, pd.MultiIndex)
         cases["index"] = cases["index"].map(lambda value: _index(value, multi))
-        found = []
-        kept, rest = _first_cases(cases)
-        if len(rest):
-            for (column, check), group in rest.groupby([rest["column"].fillna(""), rest["check"].astype(str)], sort=False):
-                by_group = group["index"].map(lambda i: i[0] if isinstance(i, tuple) else None)
-                for first, count in by_group.value_counts(sort=False).items():
-                    failure = locate(
-                        {
-                            "rule": _rule(check, checks)[0],
-                            "message": f"{count} more rows break this rule",
-                            "column": column or None,
-                            "index": (first, None) if first is not None else None,
-                            "value": None,
-                        }
-                    )
-                    found += failure if isinstance(failure, list) else [failure]
-        for case in kept.itertuples(index=False):
-            rule, message = _rule(str(case.check), checks)
-            column = case.column if isinstance(case.column, str) else None
-            value = case.failure_case
+        # One group per run (a MultiIndex's first level) or per row (a flat index), column and
+        # check: a run logged in the wrong unit breaks a range rule on every sample, and twenty of
+        # them say it. A flat frame's rows are kept out one by one, so none of theirs is cut.
+        cases["group"] = cases["index"].map(lambda i: i[0] if isinstance(i, tuple) else i)
+        cases["column"] = cases["column"].where(cases["column"].map(lambda c: isinstance(c, str)), None)
+        cases["check"] = cases["check"].astype(str)
+        keys = ["group", "column", "check"]
+        rank = cases.groupby(keys, sort=False, dropna=False).cumcount()
+        found: list[Failure] = []
+
+        def add(case: dict) -> None:
+            failure = locate(case)
+            found.extend(failure if isinstance(failure, list) else [failure])
+
+        for case in cases[rank < MAX_CASES_PER_RULE].itertuples(index=False):
+            rule, message = _rule(case.check, checks)
+            column, value = case.column, case.failure_case
             if rule in ("required_column", "known_column"):
                 column, value = str(value), None
-            failure = locate(
+            add({"rule": rule, "message": message, "column": column, "index": case.index, "value": jsonable(value)})
+        rest = cases[rank >= MAX_CASES_PER_RULE].groupby(keys, sort=False, dropna=False).size()
+        for (group, column, check), count in rest.items():
+            add(
                 {
-                    "rule": rule,
-                    "message": message,
+                    "rule": _rule(check, checks)[0],
+                    "message": f"{count} more rows break this rule",
                     "column": column,
-                    "index": case.index,
-                    "value": jsonable(value),
+                    "index": None if pd.isna(group) else (group, None) if multi else group,
+                    "value": None,
                 }
             )
-            found += failure if isinstance(failure, list) else [failure]
         return sorted(set(found), key=lambda f: (f.file, f.run_id or "", f.row or 0, f.column or "", f.rule))
     return []

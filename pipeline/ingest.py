@@ -226,16 +226,22 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures)
     report = None
     if failures:
-        report = {
-            "session_id": session_id,
-            "status": status,
-            "session_quarantined": spec is None,
-            "runs_ingested": n_ingested,
-            "quarantined_runs": sorted(rejected),
-            "quarantined_questionnaire_rows": _held_back(loaded, set(runs["run_id"]) if n_ingested else set()),
-            "failures": [f.as_dict() for f in failures],
-        }
+        held_back = _held_back(loaded, set(runs["run_id"]) if n_ingested else set())
+        report = _report(outcome, spec is None, sorted(rejected), held_back)
     return _Batch(outcome, samples, runs, questionnaire, report)
+
+
+def _report(outcome: SessionOutcome, session_quarantined: bool, runs: list[str], held_back: list[dict]) -> dict:
+    """``quarantine/<session_id>/report.json``: every failure, and what was kept out."""
+    return {
+        "session_id": outcome.session_id,
+        "status": outcome.status,
+        "session_quarantined": session_quarantined,
+        "runs_ingested": outcome.runs_ingested,
+        "quarantined_runs": runs,
+        "quarantined_questionnaire_rows": held_back,
+        "failures": [f.as_dict() for f in outcome.failures],
+    }
 
 
 def _process_or_quarantine(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
@@ -244,19 +250,9 @@ def _process_or_quarantine(scan: _Scan, raw_root: Path, settings: IngestSettings
     try:
         return _process(scan, raw_root, settings)
     except Exception as error:
-        session_id = scan.folder.name
         failure = Failure(scan.folder.as_posix(), "internal_error", f"drivefeel failed on this session: {error!r}; please report it")
-        report = {
-            "session_id": session_id,
-            "status": "quarantined",
-            "session_quarantined": True,
-            "runs_ingested": 0,
-            "quarantined_runs": [],
-            "quarantined_questionnaire_rows": [],
-            "failures": [failure.as_dict()],
-            "traceback": traceback.format_exc(),
-        }
-        outcome = SessionOutcome(session_id, "quarantined", failures=[failure])
+        outcome = SessionOutcome(scan.folder.name, "quarantined", failures=[failure])
+        report = {**_report(outcome, True, [], []), "traceback": traceback.format_exc()}
         return _Batch(outcome, None, pd.DataFrame(), pd.DataFrame(), report)
 
 

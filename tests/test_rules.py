@@ -551,3 +551,12 @@ def test_questionnaire_that_is_not_csv(store):
     result = store.ingest()
     assert_session_quarantined(store, result)
     assert only(store.failures(rule="csv_syntax"))["file"].endswith("s1/questionnaire.csv")
+
+
+def test_every_failing_row_is_kept_out(store):
+    """Failures are summarised past twenty per run, never past twenty questionnaire rows."""
+    document = factory.session_document(n_runs=25)
+    answers = factory.questionnaire(document).assign(q1=11)
+    result, _ = ingest_with(store, document, answers)
+    assert result.outcomes[0].runs_ingested == 0
+    assert sorted(f["row"] for f in store.failures(rule="answer_on_scale")) == list(range(1, 26))
