@@ -27,7 +27,9 @@ test: $(STAMP)
 	$(PY) -m pytest
 
 bench: $(STAMP)
+	$(PY) -m pip install --quiet -e '.[dev,bench]'
 	$(PY) bench/ingest.py
 	$(PY) bench/plant.py
 	$(PY) bench/simulate.py
 	$(PY) bench/train.py
+	$(PY) bench/planner.py

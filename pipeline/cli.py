@@ -187,6 +187,52 @@ def export_command(model_uri: str, out_path: Path, tracking_uri: str | None) -> 
     click.echo(f"wrote {out_path}: {model.classifier}, classes {', '.join(model.classes)}")
 
 
+@main.command()
+@click.argument("scenario")
+@click.option("--model", "model_path", type=click.Path(dir_okay=False, path_type=Path), help="The champion's export (JSON) for the planner's confidence term; without it R = 0.")
+@click.option("--out", "out_dir", default="data/processed/simulations", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Folder for the run's folder <out>/<scenario>/.")
+@click.option("--plant", "plant_model", type=click.Choice(["mb", "st"]), default="mb", show_default=True, help="Plant: CommonRoad multi-body, or single-track (fast).")
+def simulate(scenario: str, model_path: Path | None, out_dir: Path, plant_model: str) -> None:
+    """Run one closed loop (planner, tracker, plant) on SCENARIO and summarise it.
+
+    SCENARIO is a bundled scenario's name (e.g. single_obstacle_30kmh), a scenario TOML file or a
+    CommonRoad XML file (straight roads only). Writes log.parquet, horizons.parquet,
+    fallbacks.parquet and summary.json to <out>/<scenario>/.
+    """
+    from planner.scenario import ScenarioError
+    from planner.simulate import format_summary, resolve_scenario
+
+    try:
+        loaded = resolve_scenario(scenario)
+    except ScenarioError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
+    confidence, provenance = None, {"scenario": scenario, "plant": plant_model, "model": None}
+    if model_path is not None:
+        from models.export import ExportError, load
+
+        try:
+            confidence = load(model_path)
+        except (ExportError, OSError, ValueError) as error:
+            click.echo(f"error: {model_path}: {error}", err=True)
+            sys.exit(2)
+        from pipeline.store import sha256
+
+        provenance["model"] = {"path": str(model_path), "classifier": confidence.classifier, "sha256": sha256(model_path.read_bytes())}
+    import dataclasses
+
+    from planner.plant import PlantSettings
+    from planner.simulate import LoopSettings, run_closed_loop, write_run
+    from planner.vehicle import vehicle
+
+    car = vehicle()
+    provenance["vehicle"] = car.name
+    result = run_closed_loop(loaded, car, confidence, dataclasses.replace(LoopSettings(), plant=PlantSettings(model=plant_model)))
+    paths = write_run(result, out_dir / loaded.name, provenance)
+    click.echo(format_summary(result.summary))
+    click.echo(f"wrote {', '.join(str(p) for p in paths.values())}")
+
+
 @main.command("config")
 @click.pass_context
 def config_command(ctx: click.Context) -> None:

@@ -1,4 +1,4 @@
-"""The local path planner: a nonlinear MPC in CasADi, solved with IPOPT.
+"""The local path planner: a nonlinear MPC in CasADi, solved with fatrop (or IPOPT).
 
 Over a horizon of N steps of the prediction model (:mod:`planner.prediction`, the dynamic
 single-track model at the car's speed) it minimises
@@ -14,13 +14,15 @@ single-track model at the car's speed) it minimises
 
 Constraints: the model's dynamics (multiple shooting), the steering angle and rate as bounds, and
 as soft constraints (slack, heavily penalised; hard ones made solves infeasible in a prototype):
-lateral acceleration, sideslip, yaw rate, the road edges, a keep-out beside each obstacle (the
+lateral acceleration, sideslip, yaw rate, the road edges (less the road field's edge margin, so
+that a plan pushed towards an edge by an obstacle's field still keeps its corners on the road), a keep-out beside each obstacle (the
 field alone can be tunnelled through between prediction points), and the last point to steer: at
 the first predicted point at or past the larger last point to steer
 (:func:`planner.steering_point.required_onset_m`), the steering must point to the passing side.
 
-Passing sides are decided before the solve, one per obstacle: the side with more room between
-the obstacle and the road edge. A centred obstacle makes the side a saddle point of the cost (a
+Passing sides are decided before the solve, one per obstacle: for an obstacle in the ego's
+lane, the side with more room between the obstacle and the road edge; for one beside the lane,
+the lane's side. A centred obstacle makes the side a saddle point of the cost (a
 prototype flipped to "stay in lane" on a tiny change of the initial guess), so the keep-out is
 one-sided: at every predicted point whose position along the road lies beside the obstacle
 (combined half-length plus the longitudinal margin, judged on the warm start's positions), the
@@ -29,22 +31,37 @@ constraint is linear in y, so no solve can slip to the other side. The first ini
 lane change to the first obstacle's side; later solves warm-start from the shifted previous
 solution.
 
+Solvers: the NLP is laid out stage by stage (see :meth:`PathPlanner._build`), which lets fatrop,
+an interior-point method that factorises the KKT system by a Riccati recursion over the stages,
+solve it 2-4 times faster than IPOPT's general sparse factorisation, to the same plan (closed
+runs agree to 3e-7 m). fatrop drops Hessian entries that couple two stages; the one such term is
+the confidence cost at the last point (it reads the last input), so with a confidence model its
+Newton steps there are inexact, while its gradients, and so the optimum, are exact. The NLP's
+functions can be compiled to C (:mod:`planner.codegen`), which the planner does when
+``PlannerSettings.compile`` is set, falling back to the interpreted functions whenever that fails.
+
 This module is the planner alone; the closed loop with the path tracker and the plant comes with
 :mod:`planner.simulate`.
 """
 
 from __future__ import annotations
 
+import os
+import subprocess
 import time
 from dataclasses import dataclass
 
 import casadi
 import numpy as np
 
-from planner import fields, prediction
+from planner import codegen, fields, prediction
 from planner.scenario import Scenario
 from planner.steering_point import PhysicalLimits, lateral_offset_needed_m, required_onset_m
 from planner.vehicle import VehicleParams
+
+
+#: The NLP solvers the planner can use (CasADi ``nlpsol`` plugins).
+SOLVERS = ("fatrop", "ipopt")
 
 
 @dataclass(frozen=True)
@@ -82,7 +99,29 @@ class PlannerSettings:
     limits : PhysicalLimits
         What the physical last point to steer assumes.
     max_iterations : int
-        IPOPT's iteration limit.
+        The solver's iteration limit.
+    solver : str
+        "fatrop" or "ipopt". Measured on this 2-core machine (``bench/planner.py``, a
+        receding-horizon run of 130 solves at 30 km/h, 131 at 60 km/h, with a neighbour's job
+        running): fatrop interpreted 6.2 ms median / 13 ms p95 at 30 km/h, 8 median and 14 most
+        iterations, against IPOPT interpreted 14 / 19 ms; compiled, fatrop 3.8 / 5.6 ms and
+        IPOPT 11 / 16 ms (IPOPT's own linear algebra dominates it). Both give the same plan.
+        ``sqpmethod`` was tried and left out: with qrqp it failed on most solves (up to 67 s
+        each), with OSQP it took 80 ms, DAQP refuses the indefinite exact Hessian.
+    compile : bool
+        Generate C for the NLP's functions, compile it and load it from the cache
+        (:mod:`planner.codegen`). It costs 5-6 s of gcc once per distinct problem (the obstacles,
+        road and weights are constants in the source, so every scenario has its own library)
+        and saves 1.5-2.5 ms per solve, so it pays after some 3000 solves, about 20 closed-loop
+        runs of one scenario. Off by default, so that a test run or a one-off evaluation does not
+        wait for the compiler; the benchmark and repeated evaluations turn it on. The cold first
+        solve (6-9 ms) is below 50 ms either way; the compile is not part of it.
+    compiler : str
+        The C compiler (a name on PATH or a path); empty: ``$DRIVEFEEL_CC``, else gcc, cc or
+        clang. A missing or failing one falls back to the interpreted solver.
+    compile_flags : tuple of str
+        -O1: gcc takes 5.5 s against 8.8 s at -O2 and 9.4 s at -O3, for solves within the
+        machine's noise of theirs (3.6-4.4 ms at -O1, 3.4-4.9 ms at -O2 and -O3).
     """
 
     horizon_steps: int = 30
@@ -100,6 +139,14 @@ class PlannerSettings:
     fields: fields.FieldSettings = fields.FieldSettings()
     limits: PhysicalLimits = PhysicalLimits()
     max_iterations: int = 200
+    solver: str = "fatrop"
+    compile: bool = False
+    compiler: str = ""
+    compile_flags: tuple[str, ...] = ("-O1",)
+
+    def __post_init__(self):
+        if self.solver not in SOLVERS:
+            raise ValueError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
 
 
 @dataclass
@@ -117,6 +164,10 @@ class Plan:
 
 class PathPlanner:
     """The MPC planner of one scenario (its road, obstacles, speed and weights).
+
+    After construction, ``backend`` is "compiled" or "interpreted", ``backend_reason`` says why
+    (the library's path, or why compiling was off or failed) and ``compile_time_s`` is the
+    compiler's wall time (0 when it did not run).
 
     Parameters
     ----------
@@ -138,7 +189,7 @@ class PathPlanner:
         self.right_edge_y_m = float(scenario.road.right_edge_xy_m[0][1])
         self.left_edge_y_m = float(scenario.road.left_edge_xy_m[0][1])
         self.obstacle_sides = np.array([self._passing_side(o) for o in scenario.obstacles])
-        in_the_way = [i for i, o in enumerate(scenario.obstacles) if self._in_the_way(o)]
+        in_the_way = [i for i, o in enumerate(scenario.obstacles) if self.in_the_way(o)]
         first = min(in_the_way, key=lambda i: scenario.obstacles[i].x_m, default=None)
         self.side = float(self.obstacle_sides[first]) if first is not None else 1.0
         self._build(confidence)
@@ -153,86 +204,141 @@ class PathPlanner:
         return along, across
 
     def _passing_side(self, obstacle) -> float:
-        """+1 (left) or -1 (right): the side with more room between the obstacle and the road edge."""
+        """+1 (left) or -1 (right): the ego lane's side of an obstacle beside it; of one in the
+        way, the side with more room between the obstacle and the road edge."""
+        if not self.in_the_way(obstacle):
+            return 1.0 if self.lane_y_m > obstacle.y_m else -1.0
         _, across = self._half_extents(obstacle)
         room_left = self.left_edge_y_m - (obstacle.y_m + across)
         room_right = (obstacle.y_m - across) - self.right_edge_y_m
         return 1.0 if room_left >= room_right else -1.0
 
-    def _in_the_way(self, obstacle) -> bool:
+    def in_the_way(self, obstacle) -> bool:
         """Whether ``obstacle`` overlaps the ego's lane-centre line, ego width included."""
         _, across = self._half_extents(obstacle)
         return abs(obstacle.y_m - self.lane_y_m) < across - self.settings.fields.lateral_margin_m
 
     def _build(self, confidence) -> None:
+        """Assemble the NLP stage by stage and create its solver (see :attr:`backend`).
+
+        The decision vector is ordered by stage, ``x_0, u_0, slack_0, x_1, ..., x_N, slack_N``,
+        and the constraints too: ``x_{k+1} - F(x_k, u_k)`` first, then stage k's path constraints
+        (stage 0's begin with ``x_0 = state``). fatrop needs that order to detect the OCP's
+        structure; the other solvers do not mind it. One SX function holds a stage's cost and path
+        constraints and the MX graph calls it N + 1 times, so the generated C stays small (the
+        flat SX graph took 87-144 s of gcc against 3-6 s); the interpreted solver expands the
+        graph back to SX, which CasADi's virtual machine runs 5-10 times faster than MX.
+        """
         s, v, w = self.settings, self.vehicle, self.scenario.weights
         n = s.horizon_steps
+        n_obstacles = len(self.scenario.obstacles)
+        n_slack = 6 + n_obstacles  # ay, sideslip, yaw rate, road, onset, approach, keep-out per obstacle
         step = prediction.discrete(v, self.dt_s, self.speed_mps)
         out = prediction.outputs(v)
-        X = casadi.SX.sym("X", 6, n + 1)
-        U = casadi.SX.sym("U", 1, n)
-        n_obstacles = len(self.scenario.obstacles)
-        slack = casadi.SX.sym("slack", 6 + n_obstacles, n + 1)  # ay, sideslip, yaw rate, road, onset, approach, keep-out per obstacle
-        x0 = casadi.SX.sym("x0", 6)
-        onset_mask = casadi.SX.sym("onset_mask", n + 1)
-        approach = casadi.SX.sym("approach", n + 1)
-        beside = casadi.SX.sym("beside", n_obstacles, n + 1)
         use_confidence = confidence is not None and w.R > 0
-        g, lbg, ubg = [X[:, 0] - x0], [0.0] * 6, [0.0] * 6
-        j_track = j_obstacle = j_road = j_confidence = casadi.SX(0)
+
+        # one stage: its share of the cost and its path constraints, with their bounds
+        xk, uk, sk = casadi.SX.sym("x", 6), casadi.SX.sym("u", 1), casadi.SX.sym("slack", n_slack)
+        onset_k, approach_k, beside_k = casadi.SX.sym("onset"), casadi.SX.sym("approach"), casadi.SX.sym("beside", n_obstacles)
+        indices, sideslip = out(xk, uk, self.speed_mps)
+        px, py, psi = xk[0], xk[1], xk[2]
+        j_track = (py - self.lane_y_m) ** 2 + s.heading_weight * psi**2 + s.steer_rate_weight * uk**2
+        j_obstacle = sum((fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for o in self.scenario.obstacles), casadi.SX(0))
+        j_road = fields.road_potential(py, self.right_edge_y_m, self.left_edge_y_m, v.width_m, s.fields)
+        j_confidence = w.R * confidence.function(indices)[2] if use_confidence else 0
+        penalty = s.slack_weight * (casadi.sum1(sk) + casadi.sumsqr(sk))
+        g, lbg, ubg = [], [], []
+        for value, bound, sl in ((indices[1], s.max_lateral_acceleration_mps2, sk[0]), (sideslip, s.max_sideslip_rad, sk[1]), (indices[2], s.max_yaw_rate_radps, sk[2])):
+            g += [value - sl, value + sl]
+            lbg += [-casadi.inf, -bound]
+            ubg += [bound, casadi.inf]
+        g += [py + v.width_m / 2 - sk[3], py - v.width_m / 2 + sk[3]]
+        lbg += [-casadi.inf, self.right_edge_y_m + s.fields.edge_margin_m]
+        ubg += [self.left_edge_y_m - s.fields.edge_margin_m, casadi.inf]
+        for i, o in enumerate(self.scenario.obstacles):
+            g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[6 + i])
+        g.append(onset_k * (self.side * xk[5] - s.onset_steer_rad) + sk[4])
+        g.append(approach_k * (self.side * psi + s.approach_heading_tolerance_rad) + sk[5])
+        lbg += [0.0] * (n_obstacles + 2)
+        ubg += [casadi.inf] * (n_obstacles + 2)
+        cost = w.Q * j_track + w.S * j_obstacle + w.L * j_road + j_confidence + penalty
+        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k], [cost, casadi.vertcat(*g)])
+
+        # the horizon: stage k < N holds (x_k, u_k, slack_k), stage N holds (x_N, slack_N)
+        width = 6 + 1 + n_slack
+        n_z = n * width + 6 + n_slack
+        z = casadi.MX.sym("z", n_z)
+        p = casadi.MX.sym("p", 6 + 2 * (n + 1) + n_obstacles * (n + 1))
+        x0, onset_mask, approach = p[:6], p[6 : 7 + n], p[7 + n : 8 + 2 * n]
+        beside = casadi.reshape(p[8 + 2 * n :], n_obstacles, n + 1)
+        self._x_index = np.array([k * width + np.arange(6) for k in range(n + 1)]).T  # (6, N+1) rows of z
+        self._u_index = (np.arange(n) * width + 6)[None, :]  # (1, N)
+        slack_index = [k * width + 7 + np.arange(n_slack) for k in range(n)] + [n * width + 6 + np.arange(n_slack)]
+        X = [z[self._x_index[:, k]] for k in range(n + 1)]
+        U = [z[int(self._u_index[0, k])] for k in range(n)]
+        S = [z[index] for index in slack_index]
+        objective, constraints, lower, upper = 0, [], [], []
         for k in range(n + 1):
-            xk = X[:, k]
-            uk = U[:, min(k, n - 1)]
             if k < n:
-                g.append(step(xk, U[:, k]) - X[:, k + 1])
-                lbg += [0.0] * 6
-                ubg += [0.0] * 6
-            indices, sideslip = out(xk, uk, self.speed_mps)
-            px, py, psi = xk[0], xk[1], xk[2]
-            j_track += (py - self.lane_y_m) ** 2 + s.heading_weight * psi**2 + s.steer_rate_weight * uk**2
-            j_obstacle += sum((fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for o in self.scenario.obstacles), casadi.SX(0))
-            j_road += fields.road_potential(py, self.right_edge_y_m, self.left_edge_y_m, v.width_m, s.fields)
-            if use_confidence:
-                j_confidence += confidence.function(indices)[2]
-            limits = (
-                (indices[1], s.max_lateral_acceleration_mps2, slack[0, k]),
-                (sideslip, s.max_sideslip_rad, slack[1, k]),
-                (indices[2], s.max_yaw_rate_radps, slack[2, k]),
-            )
-            for value, bound, sl in limits:
-                g += [value - sl, value + sl]
-                lbg += [-casadi.inf, -bound]
-                ubg += [bound, casadi.inf]
-            g += [py + v.width_m / 2 - slack[3, k], py - v.width_m / 2 + slack[3, k]]
-            lbg += [-casadi.inf, self.right_edge_y_m]
-            ubg += [self.left_edge_y_m, casadi.inf]
-            for i, o in enumerate(self.scenario.obstacles):
-                g.append(beside[i, k] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + slack[6 + i, k])
-                lbg.append(0.0)
-                ubg.append(casadi.inf)
-            g.append(onset_mask[k] * (self.side * xk[5] - s.onset_steer_rad) + slack[4, k])
-            g.append(approach[k] * (self.side * psi + s.approach_heading_tolerance_rad) + slack[5, k])
-            lbg += [0.0, 0.0]
-            ubg += [casadi.inf, casadi.inf]
-        penalty = s.slack_weight * (casadi.sum1(casadi.sum2(slack)) + casadi.sumsqr(slack))
-        objective = w.Q * j_track + w.S * j_obstacle + w.L * j_road + (w.R * j_confidence if use_confidence else 0) + penalty
-        z = casadi.veccat(X, U, slack)
-        parameters = casadi.veccat(x0, onset_mask, approach, beside)
-        self._terms = casadi.Function("terms", [z, parameters], [j_track, j_obstacle, j_road, j_confidence])
-        self._n_slack = slack.numel()
-        self._n_x = X.numel()
-        self._n_u = U.numel()
-        options = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.warm_start_init_point": "yes"}
-        self._solver = casadi.nlpsol("planner", "ipopt", {"x": z, "p": parameters, "f": objective, "g": casadi.vertcat(*g)}, options)
-        self._lbg, self._ubg = np.array(lbg, float), np.array(ubg, float)
-        steer_max, rate_max = v.max_steer_rad, v.max_steer_rate_radps
-        lbx = np.full(z.numel(), -np.inf)
-        ubx = np.full(z.numel(), np.inf)
-        steer_rows = np.arange(5, self._n_x, 6)
-        lbx[steer_rows], ubx[steer_rows] = -steer_max, steer_max
-        lbx[self._n_x : self._n_x + self._n_u], ubx[self._n_x : self._n_x + self._n_u] = -rate_max, rate_max
-        lbx[self._n_x + self._n_u :] = 0.0
+                constraints.append(X[k + 1] - step(X[k], U[k]))
+                lower += [0.0] * 6
+                upper += [0.0] * 6
+            if k == 0:
+                constraints.append(X[0] - x0)
+                lower += [0.0] * 6
+                upper += [0.0] * 6
+            cost_k, g_k = stage(X[k], U[min(k, n - 1)], S[k], onset_mask[k], approach[k], beside[:, k])
+            objective += cost_k
+            constraints.append(g_k)
+            lower += lbg
+            upper += ubg
+        self._n_z = n_z
+        self._lbg, self._ubg = np.array(lower, float), np.array(upper, float)
+        lbx, ubx = np.full(n_z, -np.inf), np.full(n_z, np.inf)
+        lbx[self._x_index[5]], ubx[self._x_index[5]] = -v.max_steer_rad, v.max_steer_rad
+        lbx[self._u_index[0]], ubx[self._u_index[0]] = -v.max_steer_rate_radps, v.max_steer_rate_radps
+        lbx[np.concatenate(slack_index)] = 0.0
         self._lbx, self._ubx = lbx, ubx
+        nlp = {"x": z, "p": p, "f": objective, "g": casadi.vertcat(*constraints)}
+        self._solver, self.backend, self.backend_reason, self.compile_time_s = self._create_solver(nlp)
+
+    def _solver_options(self) -> dict:
+        """The chosen solver's options: quiet, at most ``max_iterations``, warm-started where it can be."""
+        s = self.settings
+        if s.solver == "ipopt":
+            return {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.warm_start_init_point": "yes"}
+        equality = [bool(e) for e in self._lbg == self._ubg]  # fatrop's structure detection needs them tagged
+        return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": {"print_level": 0, "max_iter": s.max_iterations}}
+
+    def _create_solver(self, nlp: dict) -> tuple[casadi.Function, str, str, float]:
+        """The solver, compiled if asked and possible, else interpreted: (solver, backend, reason, compile seconds).
+
+        Compiling generates C for the NLP's functions (objective, constraints and their
+        derivatives) and loads them from a cached shared library (:mod:`planner.codegen`). Any
+        failure on the way (no compiler, a compiler error, a library that does not load) falls
+        back to the interpreted solver and says why, so compiling never breaks a run.
+        """
+        s, options = self.settings, self._solver_options()
+        reason = "compile is off"
+        if s.compile:
+            compiler = codegen.find_compiler(s.compiler)
+            if compiler is None:
+                reason = f"no C compiler found ({s.compiler or os.environ.get(codegen.COMPILER_ENV) or ' / '.join(codegen.DEFAULT_COMPILERS)})"
+            else:
+                try:
+                    symbolic = casadi.nlpsol("planner", s.solver, nlp, options)
+                    generator = casadi.CodeGenerator("planner_nlp")
+                    generator.add(symbolic.oracle())
+                    for name in symbolic.get_function():
+                        generator.add(symbolic.get_function(name))
+                    library = codegen.shared_library(generator.dump(), f"planner_{s.solver}", compiler, tuple(s.compile_flags))
+                    solver = casadi.nlpsol("planner", s.solver, str(library.path), options)
+                    how = f"compiled with {compiler} {' '.join(s.compile_flags)} in {library.compile_time_s:.1f} s" if library.compiled else "loaded from the cache"
+                    return solver, "compiled", f"{how}: {library.path}", library.compile_time_s
+                except (OSError, subprocess.SubprocessError, RuntimeError) as error:
+                    detail = error.stderr.decode(errors="replace")[-500:] if isinstance(error, subprocess.CalledProcessError) else str(error)
+                    reason = f"compilation failed ({detail.strip()})"
+        return casadi.nlpsol("planner", s.solver, nlp, {**options, "expand": True}), "interpreted", reason, 0.0
 
     def _onset_mask(self, state: np.ndarray) -> np.ndarray:
         """1 at the first predicted point at or past the last point to steer, while steering has not begun."""
@@ -242,7 +348,7 @@ class PathPlanner:
             return mask
         front = state[0] + self.vehicle.length_m / 2 + self.speed_mps * self.dt_s * np.arange(n + 1)
         for o in self.scenario.obstacles:
-            if not self._in_the_way(o):
+            if not self.in_the_way(o):
                 continue
             near_face = o.x_m - o.length_m / 2
             offset = lateral_offset_needed_m(o.y_m, o.width_m, self.lane_y_m, self.vehicle.width_m, s.limits.clearance_m)
@@ -266,7 +372,7 @@ class PathPlanner:
         """
         mask = np.zeros(predicted_x_m.size)
         for o in self.scenario.obstacles:
-            if self._in_the_way(o):
+            if self.in_the_way(o):
                 mask = np.maximum(mask, predicted_x_m < o.x_m - self._half_extents(o)[0])
         mask[0] = 0.0
         return mask
@@ -277,7 +383,8 @@ class PathPlanner:
         X = np.zeros((6, n + 1))
         X[0] = state[0] + self.speed_mps * dt * np.arange(n + 1)
         target = self.lane_y_m + self.side * self.scenario.road.lanes[self.scenario.ego.lane].width_m
-        X[1] = np.linspace(state[1], target if self.scenario.obstacles else state[1], n + 1)
+        in_the_way = any(self.in_the_way(o) for o in self.scenario.obstacles)
+        X[1] = np.linspace(state[1], target if in_the_way else state[1], n + 1)
         return X, np.zeros((1, n))
 
     def _shifted(self, X: np.ndarray, U: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -290,14 +397,21 @@ class PathPlanner:
         return X_next, U_next
 
     def plan(self, state: np.ndarray) -> Plan:
-        """Solve from ``state`` (the prediction model's six states); never raises on a solver failure."""
-        n = self.settings.horizon_steps
+        """Solve from ``state`` (the prediction model's six states); never raises on a solver failure.
+
+        A failed solve (the solver's report, an exception from it, or a non-finite solution)
+        returns ``success=False`` and keeps the previous warm start. A non-finite ``state`` is
+        refused before the solver sees it: fatrop does not fail on NaN data, it loops.
+        """
         state = np.asarray(state, float)
         if self._guess is None:
             X, U = self._initial_guess(state)
         else:
             X, U = self._guess
-        z0 = np.concatenate([X.ravel(order="F"), U.ravel(order="F"), np.zeros(self._n_slack)])
+        if not np.isfinite(state).all():
+            return Plan(X.T, U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
+        z0 = np.zeros(self._n_z)
+        z0[self._x_index], z0[self._u_index] = X, U
         predicted_x = X[0] - X[0, 0] + state[0]  # the warm start's progress, from where the car is now
         p = np.concatenate([state, self._onset_mask(state), self._approach(predicted_x), self._beside(predicted_x).ravel(order="F")])
         arguments = {"x0": z0, "p": p, "lbx": self._lbx, "ubx": self._ubx, "lbg": self._lbg, "ubg": self._ubg}
@@ -311,10 +425,9 @@ class PathPlanner:
         elapsed = time.perf_counter() - start
         stats = self._solver.stats()
         z = np.array(result["x"]).ravel()
-        X = z[: self._n_x].reshape((6, n + 1), order="F")
-        U = z[self._n_x : self._n_x + self._n_u].reshape((1, n), order="F")
-        success = bool(stats["success"])
+        X, U = z[self._x_index], z[self._u_index]
+        success = bool(stats["success"]) and bool(np.isfinite(z).all())
         if success:
             self._guess = self._shifted(X, U)
             self._multipliers = np.array(result["lam_g"]).ravel()
-        return Plan(X.T, U.ravel(), success, str(stats["return_status"]), int(stats["iter_count"]), elapsed, float(result["f"]))
+        return Plan(X.T, U.ravel(), success, str(stats["return_status"]), int(stats.get("iter_count", 0)), elapsed, float(result["f"]))

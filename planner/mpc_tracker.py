@@ -86,18 +86,21 @@ class TrackerSettings:
     horizon_steps : int
         Steps of the prediction horizon, N.
     dt_s : float
-        Step of the horizon and period of the control loop: 0.05 s (20 Hz). With N = 20 the
-        horizon previews 1 s, 17 m at 60 km/h. At 0.02 s the same N previews 0.4 s, and the
-        tracker then cut a 50 m bend at 30 km/h by 7 cm instead of 3 cm and overshot a 0.5 m
-        offset at 130 km/h by 9 cm instead of 5 cm. The exact discretisation puts no bound on
-        the step.
+        Step of the horizon and period of the control loop: 0.02 s (50 Hz, as the method asks of
+        a tracker). With N = 50 the horizon previews 1 s, 17 m at 60 km/h. The preview matters
+        more than the step: with N = 20 at 0.02 s (0.4 s) the tracker cut a 50 m bend at 30 km/h
+        by 7 cm instead of 3 cm and overshot a 0.5 m offset at 130 km/h by 9 cm instead of 5 cm,
+        and N = 25 (0.5 s, 1.4 m at 10 km/h) ran the 10 km/h avoidance off the road in closed
+        loop. The exact discretisation puts no bound on the step.
     lateral_error_weight_1pm2 : float
         Weight on ``e_y``: 1 / (0.2 m)^2.
     heading_error_weight_1prad2 : float
         Weight on ``e_psi`` minus its steady value: 1 / (0.05 rad)^2.
-    steer_increment_weight_1prad2 : float
-        Weight on the steering increment per step: 1 / (0.01 rad)^2, i.e. 0.2 rad/s, half the
-        actuator's limit. It must be positive, which keeps the QP strictly convex.
+    steer_rate_weight_s2prad2 : float
+        Weight on the steering rate: 1 / (0.2 rad/s)^2, half the actuator's limit. The cost sums
+        the increments per step, so each weighs this over ``dt_s``^2 (1e4 per rad^2 at 0.05 s):
+        the cost then means the same at any step. It must be positive, which keeps the QP
+        strictly convex.
     steer_weight_1prad2 : float
         Weight on the steering angle minus the steady angle: 1 / (1 rad)^2, a light regulariser.
     solver : {"daqp", "qpoases"}
@@ -107,19 +110,19 @@ class TrackerSettings:
         prints its licence banner for every solver it builds.
     """
 
-    horizon_steps: int = 20
-    dt_s: float = 0.05
+    horizon_steps: int = 50
+    dt_s: float = 0.02
     lateral_error_weight_1pm2: float = 25.0
     heading_error_weight_1prad2: float = 400.0
-    steer_increment_weight_1prad2: float = 1.0e4
+    steer_rate_weight_s2prad2: float = 25.0
     steer_weight_1prad2: float = 1.0
     solver: Literal["daqp", "qpoases"] = "daqp"
 
     def __post_init__(self):
         if self.horizon_steps < 1 or not self.dt_s > 0:
             raise ValueError("the horizon needs at least one step and a positive dt_s")
-        if min(self.lateral_error_weight_1pm2, self.heading_error_weight_1prad2, self.steer_weight_1prad2) < 0 or not self.steer_increment_weight_1prad2 > 0:
-            raise ValueError("the weights must be >= 0, the steering increment's > 0")
+        if min(self.lateral_error_weight_1pm2, self.heading_error_weight_1prad2, self.steer_weight_1prad2) < 0 or not self.steer_rate_weight_s2prad2 > 0:
+            raise ValueError("the weights must be >= 0, the steering rate's > 0")
         if self.solver not in SOLVERS:
             raise ValueError(f"unknown tracker solver {self.solver!r}; known: {', '.join(SOLVERS)}")
 
@@ -335,7 +338,7 @@ class PathTracker:
         x0 = np.array([e_y, e_psi, vy, yaw_rate, self.steer_cmd_rad])
         free, forced = self._prediction_matrices(model, x0, kappa)
         # cost sum_k |x_k - target_k|^2_Q + r du_k^2, where x = free + forced du
-        r = self.settings.steer_increment_weight_1prad2
+        r = self.settings.steer_rate_weight_s2prad2 / dt**2
         weighted = self._q[None, :, None] * forced
         hessian = 2 * (np.einsum("kin,kim->nm", forced, weighted) + r * np.eye(n))
         gradient = 2 * np.einsum("kim,ki->m", weighted, free - x_target)

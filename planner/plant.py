@@ -47,6 +47,8 @@ LOGGED_SIGNALS = ("t_s", "vx_mps", "ay_mps2", "yaw_rate_radps", "x_m", "y_m", "p
 TRUTH_SIGNALS = ("vy_mps", "sideslip_rad", "steer_cmd_rad")
 
 RK4_STABILITY_BOUND = 2.78  # |h lambda| on the negative real axis
+#: The plant's models are singular at standstill; it runs above this speed.
+MIN_SPEED_MPS = 0.5
 
 
 @dataclass(frozen=True)
@@ -106,14 +108,16 @@ class Plant:
     x_m, y_m, psi_rad : float
         Initial position of the centre of gravity and heading.
     min_speed_mps : float, optional
-        The lowest speed the run will see, for the step size; default the initial speed.
+        The lowest speed the run will see, for the step size; default the initial speed. When
+        the car slows below the speed the step was sized for (a braking fallback), the step
+        shrinks to suit the new speed.
     """
 
     def __init__(self, vehicle: VehicleParams, settings: PlantSettings = PlantSettings(), *, speed_mps: float, x_m: float = 0.0, y_m: float = 0.0, psi_rad: float = 0.0, min_speed_mps: float | None = None):
         if settings.model not in ("mb", "st"):
             raise ValueError(f"unknown plant model {settings.model!r}; known: mb, st")
-        if speed_mps <= 0.5:
-            raise ValueError(f"the plant needs a speed above 0.5 m/s, got {speed_mps}")
+        if speed_mps <= MIN_SPEED_MPS:
+            raise ValueError(f"the plant needs a speed above {MIN_SPEED_MPS} m/s, got {speed_mps}")
         self.vehicle = vehicle
         self.settings = settings
         self._p = vehicle.commonroad()
@@ -131,15 +135,20 @@ class Plant:
         else:
             self._f = _st_dynamics()
             self._x = [float(v) for v in core]
-        self.step_s = min(settings.max_step_s, settings.stability_fraction * RK4_STABILITY_BOUND / self._stiffest_mode_1ps(min_speed_mps or speed_mps))
+        self._sized_for_mps = min_speed_mps or speed_mps
+        self.step_s = self._step_for(self._sized_for_mps)
         self.t_s = 0.0
         self.target_speed_mps = speed_mps
         self.steer_cmd_rad = 0.0
+        self.acceleration_cmd_mps2: float | None = None
         self._speed_error_integral = 0.0
 
     @property
     def steer_rate_limit_radps(self) -> float:
         return self._p.steering.v_max
+
+    def _step_for(self, speed_mps: float) -> float:
+        return min(self.settings.max_step_s, self.settings.stability_fraction * RK4_STABILITY_BOUND / self._stiffest_mode_1ps(speed_mps))
 
     def _stiffest_mode_1ps(self, speed_mps: float) -> float:
         p, g = self._p, 9.81
@@ -158,15 +167,28 @@ class Plant:
         """Steering velocity from the actuator, acceleration from the speed holder."""
         limit = self.steer_rate_limit_radps
         steer_rate = min(limit, max(-limit, (self.steer_cmd_rad - x[2]) / self.settings.steer_lag_s))
+        if self.acceleration_cmd_mps2 is not None:
+            return steer_rate, self.acceleration_cmd_mps2
         error = self.target_speed_mps - self._vx(x)
         accel = self.settings.speed_kp_1ps * error + self.settings.speed_ki_1ps2 * self._speed_error_integral
         return steer_rate, accel
 
-    def advance(self, steer_cmd_rad: float, duration_s: float, target_speed_mps: float | None = None) -> None:
-        """Hold ``steer_cmd_rad`` (and the target speed) for ``duration_s``, integrating with RK4."""
+    def advance(self, steer_cmd_rad: float, duration_s: float, target_speed_mps: float | None = None, acceleration_mps2: float | None = None) -> None:
+        """Hold ``steer_cmd_rad`` (and the target speed) for ``duration_s``, integrating with RK4.
+
+        ``acceleration_mps2`` commands the longitudinal acceleration directly instead of the speed
+        holder (a braking manoeuvre); once given, it holds until a target speed is given again.
+        """
         self.steer_cmd_rad = float(steer_cmd_rad)
         if target_speed_mps is not None:
             self.target_speed_mps = float(target_speed_mps)
+            self.acceleration_cmd_mps2 = None
+        if acceleration_mps2 is not None:
+            self.acceleration_cmd_mps2 = float(acceleration_mps2)
+        speed = self._vx(self._x)
+        if speed < self._sized_for_mps:  # slower than the step was sized for (braking): shrink it
+            self._sized_for_mps = max(speed, MIN_SPEED_MPS)
+            self.step_s = self._step_for(self._sized_for_mps)
         n = max(1, math.ceil(duration_s / self.step_s - 1e-9))
         h = duration_s / n
         f, p = self._f, self._p
@@ -178,7 +200,8 @@ class Plant:
             k3 = f([a + 0.5 * h * b for a, b in zip(x, k2)], u, p)
             k4 = f([a + h * b for a, b in zip(x, k3)], u, p)
             x = [a + h / 6.0 * (b1 + 2.0 * b2 + 2.0 * b3 + b4) for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, k4)]
-            self._speed_error_integral += h * (self.target_speed_mps - self._vx(x))
+            if self.acceleration_cmd_mps2 is None:
+                self._speed_error_integral += h * (self.target_speed_mps - self._vx(x))
         if not all(math.isfinite(v) for v in x):
             raise FloatingPointError(f"the {self.settings.model} plant diverged at t = {self.t_s:.3f} s (step {h:.2e} s)")
         self._x = x

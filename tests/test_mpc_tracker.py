@@ -315,11 +315,11 @@ def test_infeasible_qp_reports_a_solver_failure_and_holds_the_command(solver):
     assert tracker.step(measurement(), straight_line()).status == OPTIMAL
 
 
-def test_settings_reject_an_unknown_solver_and_a_zero_increment_weight():
+def test_settings_reject_an_unknown_solver_and_a_zero_steering_rate_weight():
     with pytest.raises(ValueError, match="unknown tracker solver 'osqp'"):
         TrackerSettings(solver="osqp")
-    with pytest.raises(ValueError, match="increment"):
-        TrackerSettings(steer_increment_weight_1prad2=0.0)
+    with pytest.raises(ValueError, match="steering rate"):
+        TrackerSettings(steer_rate_weight_s2prad2=0.0)
 
 
 @pytest.mark.parametrize("solver", SOLVERS)

@@ -228,6 +228,21 @@ def test_mb_step_shrinks_with_speed_and_follows_the_lowest_speed_of_the_run():
     assert starts_fast.step_s == slow
 
 
+@pytest.mark.parametrize("model", ["mb", "st"])
+def test_a_commanded_deceleration_brakes_at_that_rate_and_the_step_shrinks_as_the_car_slows(model):
+    p = plant(model, SPEED_60_KMH_MPS)
+    sized_for_60 = p.step_s
+    speeds = []
+    for _ in range(30):  # 3 s at 4 m/s^2: from 16.7 down to 4.7 m/s
+        p.advance(0.0, 0.1, acceleration_mps2=-4.0)
+        speeds.append(p.measure()["vx_mps"])
+    assert np.diff(speeds) == pytest.approx(-0.4, rel=0.1)  # the multi-body wheels lose 5 %
+    assert p.step_s < sized_for_60 or p.step_s == PlantSettings().max_step_s
+    assert p.step_s == pytest.approx(plant(model, speeds[-2]).step_s, rel=1e-9)
+    p.advance(0.0, 1.0, target_speed_mps=speeds[-1])  # a target speed hands back to the speed holder
+    assert p.acceleration_cmd_mps2 is None and abs(p.measure()["vx_mps"] - speeds[-1]) < 0.1
+
+
 def test_mb_step_at_10_kmh_keeps_every_linearised_mode_inside_rk4s_stability_region():
     """The step rule's premise: the wheel-spin estimate is the model's stiffest mode."""
     p = vehicle().commonroad()

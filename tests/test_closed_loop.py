@@ -1,0 +1,187 @@
+"""The closed loop (planner, tracker, plant) on every bundled scenario, random layouts, an
+infeasible wall, CommonRoad files and the ``drivefeel simulate`` command.
+
+The loops run on the single-track plant (the fast option); one runs on the multi-body plant,
+the default. The planner's own-model tests are in ``test_mpc_planner.py``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from click.testing import CliRunner
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from models import export
+from models.classifiers import CLASSIFIERS
+from pipeline.cli import main
+from planner.plant import PlantSettings
+from planner.scenario import ScenarioError, StaticObstacle, along_straight_road, bundled, load_bundled
+from planner.simulate import LANE_KEEPING_BRAKE, STOPPED, LoopSettings, format_summary, resolve_scenario, run_closed_loop
+from planner.vehicle import vehicle
+from tests.test_export import labelled_indices
+
+CAR = vehicle()
+FAST = LoopSettings(plant=PlantSettings(model="st"))
+COMMONROAD = Path(__file__).resolve().parents[2] / "shared" / "data" / "commonroad"
+needs_commonroad = pytest.mark.skipif(not COMMONROAD.is_dir(), reason=f"the shared CommonRoad scenarios are not at {COMMONROAD}")
+
+
+@pytest.fixture(scope="module", params=[p.stem for p in bundled()])
+def loop(request):
+    scenario = load_bundled(request.param)
+    return scenario, run_closed_loop(scenario, CAR, settings=FAST)
+
+
+def test_no_collision_road_edge_never_crossed_and_back_in_the_original_lane(loop):
+    scenario, result = loop
+    s = result.summary
+    assert s["status"] == "completed" and s["fallbacks"] == 0, result.fallbacks
+    assert not s["collision"] and s["min_clearance_m"] > 0.3
+    assert not s["left_road"] and s["min_road_margin_m"] > 0.0
+    assert s["back_in_lane_s"] is not None and s["back_in_lane_s"] > 0.0  # it left the lane and came back
+    assert abs(s["final_lateral_offset_m"]) < 0.3
+
+
+def test_steering_starts_no_later_than_the_larger_last_point_to_steer(loop):
+    scenario, result = loop
+    s = result.summary
+    larger = max(s["psychological_last_point_m"], s["physical_last_point_m"])
+    assert s["steering_onset_m"] >= larger
+
+
+def test_the_log_holds_states_inputs_horizons_and_solver_reports(loop):
+    scenario, result = loop
+    log, horizons = result.log, result.horizons
+    assert np.allclose(np.diff(log["t_s"]), FAST.tracker.dt_s)
+    for column in ("x_m", "y_m", "psi_rad", "vx_mps", "ay_mps2", "yaw_rate_radps", "steer_rad", "steer_cmd_rad", "lateral_jerk_mps3", "mode", "plan_status", "plan_iterations", "plan_solve_s", "tracker_status"):
+        assert column in log.columns
+    planned = log["plan_solve_s"].notna()
+    per_plan = round(FAST.planner_period_s / FAST.tracker.dt_s)
+    assert planned.sum() == horizons["plan"].nunique() == len(range(0, len(log), per_plan))
+    assert (horizons.groupby("plan").size() == FAST.planner.horizon_steps + 1).all()
+    assert horizons["accepted"].all()
+    # every plan starts from the state measured when it was made
+    first = horizons[horizons["k"] == 0]
+    assert np.array_equal(first["t_s"], log.loc[planned, "t_s"])
+    assert np.allclose(first[["x_m", "y_m", "psi_rad"]], log.loc[planned, ["x_m", "y_m", "psi_rad"]])
+
+
+def test_the_summary_fits_one_screen(loop):
+    scenario, result = loop
+    text = format_summary(result.summary)
+    assert len(text.splitlines()) <= 12 and scenario.name in text and "collision          no" in text
+
+
+def test_the_multi_body_plant_the_default_avoids_too():
+    scenario = load_bundled("single_obstacle_60kmh")
+    s = run_closed_loop(scenario, CAR).summary
+    assert s["settings"]["plant"]["model"] == "mb"
+    assert not s["collision"] and not s["left_road"] and s["back_in_lane_s"] is not None
+    assert s["steering_onset_m"] >= max(s["psychological_last_point_m"], s["physical_last_point_m"])
+
+
+def test_a_wall_across_the_road_ends_in_the_braking_fallback_not_an_exception():
+    base = load_bundled("single_obstacle_30kmh")
+    road = base.road
+    right, left = road.right_edge_xy_m[0][1], road.left_edge_xy_m[0][1]
+    wall = StaticObstacle(x_m=55.0, y_m=(right + left) / 2, length_m=1.0, width_m=left - right, name="wall")
+    result = run_closed_loop(dataclasses.replace(base, name="wall", obstacles=(wall,)), CAR, settings=FAST)
+    s = result.summary
+    assert s["status"] == STOPPED
+    assert result.fallbacks["fallback"].iloc[-1] == LANE_KEEPING_BRAKE
+    assert result.fallbacks["reason"].str.contains("wall").any()
+    assert not s["collision"] and s["min_clearance_m"] > 0.0
+    assert result.log["vx_mps"].iloc[-1] <= FAST.stop_speed_mps
+    assert (result.log.loc[result.log["mode"] == LANE_KEEPING_BRAKE, "brake_mps2"] >= FAST.comfortable_brake_mps2).all()
+
+
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    speed_kmh=st.sampled_from([30.0, 60.0]),
+    x_m=st.floats(45.0, 70.0),
+    y_m=st.floats(-0.6, 0.6),
+    length_m=st.floats(2.0, 5.0),
+    width_m=st.floats(1.0, 2.0),
+    second=st.one_of(st.none(), st.floats(30.0, 45.0)),
+)
+def test_random_layouts_with_a_gap_never_crash_and_never_collide(speed_kmh, x_m, y_m, length_m, width_m, second):
+    """One obstacle in the ego's lane (the other lane free beside it), and maybe a second in the
+    other lane far enough behind it to come back in between."""
+    base = load_bundled("single_obstacle_30kmh")
+    obstacles = [StaticObstacle(x_m=x_m, y_m=y_m, length_m=length_m, width_m=width_m, name="first")]
+    if second is not None:
+        obstacles.append(StaticObstacle(x_m=x_m + second, y_m=3.5, length_m=4.0, width_m=1.8, name="second"))
+    speed = speed_kmh / 3.6
+    duration = (obstacles[-1].x_m + 30.0) / speed
+    scenario = dataclasses.replace(base, obstacles=tuple(obstacles), ego=dataclasses.replace(base.ego, speed_mps=speed), duration_s=min(duration, 14.0))
+    result = run_closed_loop(scenario, CAR, settings=FAST)
+    assert not result.summary["collision"], (result.summary, result.fallbacks)
+
+
+def test_a_confidence_model_enters_the_planner_and_the_loop_still_avoids():
+    X, y = labelled_indices()
+    model = export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes"))
+    scenario = load_bundled("single_obstacle_30kmh")
+    result = run_closed_loop(scenario, CAR, model, FAST)
+    without = run_closed_loop(scenario, CAR, settings=FAST)
+    assert not result.summary["collision"] and not result.summary["left_road"]
+    assert not np.allclose(result.log["y_m"], without.log["y_m"], atol=1e-3)  # the term changes the path
+
+
+@needs_commonroad
+def test_a_straight_commonroad_road_runs_and_a_bend_is_refused_by_rule():
+    tutorial = resolve_scenario(str(COMMONROAD / "ZAM_Tutorial-1_2_T-1.xml"))
+    s = run_closed_loop(dataclasses.replace(tutorial, duration_s=3.0), CAR, settings=FAST).summary
+    assert s["status"] == "completed" and not s["collision"] and not s["left_road"]
+    with pytest.raises(ScenarioError) as error:
+        resolve_scenario(str(COMMONROAD / "ZAM_Over-1_1.xml"))
+    assert error.value.rule == "straight_road" and "ZAM_Over-1_1.xml" in str(error.value)
+
+
+def test_a_straight_road_in_another_direction_is_turned_along_x():
+    base = load_bundled("single_obstacle_30kmh")
+    angle = 0.6
+    c, s = np.cos(angle), np.sin(angle)
+
+    def turn(points):
+        return tuple((c * x - s * y, s * x + c * y) for x, y in points)
+
+    road = dataclasses.replace(base.road, lanes=tuple(dataclasses.replace(lane, centre_xy_m=turn(lane.centre_xy_m)) for lane in base.road.lanes), right_edge_xy_m=turn(base.road.right_edge_xy_m), left_edge_xy_m=turn(base.road.left_edge_xy_m))
+    (o,) = base.obstacles
+    turned = dataclasses.replace(base, road=road, obstacles=(dataclasses.replace(o, x_m=c * o.x_m - s * o.y_m, y_m=s * o.x_m + c * o.y_m, psi_rad=angle),), ego=dataclasses.replace(base.ego, psi_rad=angle))
+    back = along_straight_road(turned)
+    assert back.obstacles[0].x_m == pytest.approx(o.x_m) and back.obstacles[0].y_m == pytest.approx(o.y_m, abs=1e-9)
+    assert back.obstacles[0].psi_rad == pytest.approx(0.0) and back.ego.psi_rad == pytest.approx(0.0)
+    assert np.allclose(back.road.left_edge_xy_m, base.road.left_edge_xy_m)
+    assert along_straight_road(base) is base
+
+
+def test_simulate_command_writes_the_log_and_summary(tmp_path):
+    result = CliRunner().invoke(main, ["simulate", "single_obstacle_80kmh", "--plant", "st", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert "collision          no" in result.output and "steering onset" in result.output
+    folder = tmp_path / "single_obstacle_80kmh"
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary["collision"] is False and summary["provenance"]["plant"] == "st"
+    log = pd.read_parquet(folder / "log.parquet")
+    assert len(log) == round(summary["duration_s"] / FAST.tracker.dt_s) + 1
+    assert pd.read_parquet(folder / "horizons.parquet")["plan"].nunique() == summary["planner_solves"]
+    assert not list(folder.glob(".*"))  # no temporary files left
+
+
+def test_simulate_command_refuses_bad_input_with_a_message(tmp_path):
+    runner = CliRunner()
+    unknown = runner.invoke(main, ["simulate", "no_such_scenario", "--out", str(tmp_path)])
+    assert unknown.exit_code == 2 and "no_such_scenario" in unknown.output and "Traceback" not in unknown.output
+    bad_model = tmp_path / "model.json"
+    bad_model.write_text("{}")
+    refused = runner.invoke(main, ["simulate", "single_obstacle_30kmh", "--model", str(bad_model), "--out", str(tmp_path)])
+    assert refused.exit_code == 2 and "model.json" in refused.output
+    assert not (tmp_path / "single_obstacle_30kmh").exists()

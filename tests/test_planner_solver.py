@@ -1,0 +1,129 @@
+"""The planner's solver backends: fatrop (interpreted and compiled) plans as IPOPT does, the
+compiled library is cached and reused, and without a working compiler the planner falls back to
+the interpreted solver and still plans."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from planner import codegen, prediction
+from planner.mpc_planner import PathPlanner, PlannerSettings
+from planner.scenario import load_bundled
+from planner.vehicle import vehicle
+
+CAR = vehicle()
+SCENARIO = load_bundled("single_obstacle_30kmh")
+#: 6 s of replanning at 30 km/h: the approach, the last point to steer and the swerve.
+STEPS = 60
+
+
+def receding_horizon(planner: PathPlanner, steps: int = STEPS) -> tuple[np.ndarray, list]:
+    """Replan every step from the predicted state, applying each plan's first input."""
+    step = prediction.discrete(CAR, planner.dt_s, planner.speed_mps)
+    x = np.array([SCENARIO.ego.x_m, SCENARIO.ego.y_m, SCENARIO.ego.psi_rad, 0.0, 0.0, 0.0])
+    states, plans = [x], []
+    for _ in range(steps):
+        plans.append(planner.plan(x))
+        x = np.array(step(x, plans[-1].inputs[0])).ravel()
+        states.append(x)
+    return np.array(states), plans
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    """One empty cache directory for the module, so the compiled library is built once here."""
+    directory = tmp_path_factory.mktemp("casadi_cache")
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv(codegen.CACHE_DIR_ENV, str(directory))
+        yield directory
+
+
+@pytest.fixture(scope="module")
+def reference():
+    """IPOPT's closed trajectory, interpreted: the plan every backend must reproduce."""
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="ipopt"))
+    assert planner.backend == "interpreted"
+    return receding_horizon(planner)
+
+
+@pytest.fixture(scope="module")
+def compiled(cache):
+    """A compiled fatrop planner, built into the empty cache, and its library's modification time."""
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", compile=True))
+    libraries = list(cache.glob("*.so"))
+    return planner, libraries, {p: p.stat().st_mtime_ns for p in libraries}
+
+
+def assert_same_plans(result, reference) -> None:
+    """Same closed trajectory to 1 mm / 0.1 mrad, every solve successful, with iterations and time reported."""
+    states, plans = result
+    assert all(p.success for p in plans), {p.status for p in plans}
+    assert all(p.iterations > 0 and p.solve_time_s > 0 and np.isfinite(p.cost) for p in plans)
+    np.testing.assert_allclose(states, reference[0], atol=1e-4, rtol=0)
+    np.testing.assert_allclose(plans[0].states, reference[1][0].states, atol=1e-4, rtol=0)
+
+
+def test_interpreted_fatrop_plans_as_ipopt(reference):
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop"))
+    assert planner.backend == "interpreted" and planner.compile_time_s == 0.0
+    assert_same_plans(receding_horizon(planner), reference)
+
+
+def test_compiled_fatrop_plans_as_ipopt(compiled, reference):
+    planner, libraries, _ = compiled
+    assert planner.backend == "compiled", planner.backend_reason
+    assert len(libraries) == 1 and planner.compile_time_s > 0
+    assert_same_plans(receding_horizon(planner), reference)
+
+
+def test_a_second_planner_reuses_the_cached_library(compiled, cache):
+    _, libraries, mtimes = compiled
+    again = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", compile=True))
+    assert again.backend == "compiled" and again.compile_time_s == 0.0
+    assert "cache" in again.backend_reason
+    assert list(cache.glob("*.so")) == libraries
+    assert {p: p.stat().st_mtime_ns for p in libraries} == mtimes  # not rewritten
+    assert again.plan(np.zeros(6)).success
+
+
+@pytest.mark.skipif(codegen.find_compiler() is None, reason="no C compiler")
+def test_the_cache_key_follows_the_source_and_the_flags(tmp_path):
+    compiler = codegen.find_compiler()
+    first = codegen.shared_library("int one(void) { return 1; }\n", "probe", compiler, ("-O1",), tmp_path)
+    again = codegen.shared_library("int one(void) { return 1; }\n", "probe", compiler, ("-O1",), tmp_path)
+    changed = codegen.shared_library("int one(void) { return 2; }\n", "probe", compiler, ("-O1",), tmp_path)
+    flags = codegen.shared_library("int one(void) { return 1; }\n", "probe", compiler, ("-O2",), tmp_path)
+    assert first.compiled and not again.compiled and again.path == first.path
+    assert changed.compiled and flags.compiled and len({first.path, changed.path, flags.path}) == 3
+    assert sorted(tmp_path.iterdir()) == sorted([first.path, changed.path, flags.path])  # no temporary files left
+
+
+def test_missing_compiler_falls_back_and_still_plans(cache):
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(compile=True, compiler="/nonexistent/cc"))
+    assert planner.backend == "interpreted"
+    assert "no C compiler" in planner.backend_reason
+    _, plans = receding_horizon(planner, steps=3)
+    assert all(p.success for p in plans)
+
+
+def test_failing_compiler_falls_back_and_still_plans(tmp_path, monkeypatch):
+    monkeypatch.setenv(codegen.CACHE_DIR_ENV, str(tmp_path))
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(compile=True, compiler="false"))  # exits 1
+    assert planner.backend == "interpreted"
+    assert "compilation failed" in planner.backend_reason
+    assert not list(tmp_path.glob("*.so"))
+    assert planner.plan(np.zeros(6)).success
+
+
+@pytest.mark.parametrize("solver", ["fatrop", "ipopt"])
+def test_a_solver_failure_is_reported_not_raised(solver):
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver=solver))
+    plan = planner.plan(np.full(6, np.nan))
+    assert not plan.success
+    assert plan.status and plan.states.shape == (planner.settings.horizon_steps + 1, 6)
+
+
+def test_an_unknown_solver_is_refused():
+    with pytest.raises(ValueError, match="solver"):
+        PlannerSettings(solver="sqpmethod")
