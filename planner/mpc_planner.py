@@ -100,6 +100,15 @@ class PlannerSettings:
         What the physical last point to steer assumes.
     max_iterations : int
         The solver's iteration limit.
+    tolerance : float
+        The solver's convergence tolerance: 1e-6 (both solvers default to 1e-8). The plans are
+        in metres and radians, and the receding-horizon paths at 30 and 60 km/h did not change
+        in the third decimal of a metre, for one iteration fewer per solve.
+    barrier_init : float
+        fatrop's initial barrier parameter: 1e-3 instead of its 1e-1, since every solve but the
+        first starts from the shifted previous solution, close to the new one. With the
+        tolerance above it took fatrop from 8-9 to 6-7 iterations and its median solve down by
+        a quarter (6.1 to 4.9 ms at 30 km/h, 4.7 to 3.7 ms at 60 km/h, interpreted).
     solver : str
         "fatrop" or "ipopt". Measured on this 2-core machine (``bench/planner.py``, a
         receding-horizon run of 130 solves at 30 km/h, 131 at 60 km/h, with a neighbour's job
@@ -139,6 +148,8 @@ class PlannerSettings:
     fields: fields.FieldSettings = fields.FieldSettings()
     limits: PhysicalLimits = PhysicalLimits()
     max_iterations: int = 200
+    tolerance: float = 1e-6
+    barrier_init: float = 1e-3
     solver: str = "fatrop"
     compile: bool = False
     compiler: str = ""
@@ -306,9 +317,9 @@ class PathPlanner:
         """The chosen solver's options: quiet, at most ``max_iterations``, warm-started where it can be."""
         s = self.settings
         if s.solver == "ipopt":
-            return {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.warm_start_init_point": "yes"}
+            return {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.tol": s.tolerance, "ipopt.warm_start_init_point": "yes"}
         equality = [bool(e) for e in self._lbg == self._ubg]  # fatrop's structure detection needs them tagged
-        return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": {"print_level": 0, "max_iter": s.max_iterations}}
+        return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": {"print_level": 0, "max_iter": s.max_iterations, "tol": s.tolerance, "mu_init": s.barrier_init}}
 
     def _create_solver(self, nlp: dict) -> tuple[casadi.Function, str, str, float]:
         """The solver, compiled if asked and possible, else interpreted: (solver, backend, reason, compile seconds).

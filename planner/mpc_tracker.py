@@ -42,7 +42,10 @@ transient, and it made the error in a lane change on the multi-body plant 1.7 ti
 QP. The QP is condensed: the N steering increments are the only unknowns. The increment bounds
 are simple bounds. The angle bounds act on the increments' cumulative sums, through a constant
 lower-triangular constraint matrix. The solver and its sparsity are built once; each step changes
-only the numbers.
+only the numbers. The condensed prediction matrices and the Hessian depend on the speed alone,
+so they are built once per speed (to the mm/s) and kept: a step then costs the projection, two
+matrix-vector products and the solve, 0.23 ms in all with DAQP at N = 50 (1.8 ms when each step
+rebuilt them), of which DAQP itself takes 0.06 ms and CasADi's call the rest.
 """
 
 from __future__ import annotations
@@ -188,6 +191,23 @@ class ReferencePath:
         return np.interp(s_m, self.s_m, self.curvature_1pm)
 
 
+#: Condensed predictions kept per tracker (one per speed, to the mm/s); a braking run passes through
+#: many speeds, and the cache then starts afresh.
+HORIZON_CACHE_SIZE = 512
+
+
+@dataclass(frozen=True, eq=False)
+class _Horizon:
+    """The condensed prediction at one speed (see :meth:`PathTracker._condensed`)."""
+
+    from_state: np.ndarray
+    from_curvature: np.ndarray
+    forced: np.ndarray
+    weighted_forced: np.ndarray
+    hessian: casadi.DM
+    per_curvature: np.ndarray
+
+
 @dataclass(frozen=True, eq=False)
 class ErrorModel:
     """The discrete error model over one step, ``x+ = A x + B du + E kappa`` (see the module)."""
@@ -315,6 +335,7 @@ class PathTracker:
         self._a = casadi.sparsify(casadi.DM(np.tril(np.ones((n, n)))))  # the angles' cumulative sums
         options = {"error_on_fail": False} | ({"printLevel": "none"} if settings.solver == "qpoases" else {})
         self._solver = casadi.conic("path_tracker", settings.solver, {"h": casadi.Sparsity.dense(n, n), "a": self._a.sparsity()}, options)
+        self._horizons: dict[float, _Horizon] = {}
 
     def step(self, measurement: dict[str, float], reference: ReferencePath) -> TrackerOutput:
         """One control step: the steering command for ``measurement`` on ``reference``.
@@ -328,20 +349,15 @@ class PathTracker:
         if not all(math.isfinite(v) for v in values) or speed <= 0:
             return self._failure(INVALID_MEASUREMENT, 0, 0.0)
         s0, e_y, e_psi = reference.frenet(x_m, y_m, psi_rad)
-        a_c, b_c, e_c = _continuous_error_model(self._jacobians, speed)
-        model = _discretise(a_c, b_c, e_c, dt)
-        per_curvature = _steady_state(a_c, e_c)
+        horizon = self._horizon(speed)
         # the curvature over each step, taken at its middle; the targets, at the steps' ends
         kappa = reference.curvature_at(s0 + speed * dt * (np.arange(n) + 0.5))
-        x_target = reference.curvature_at(s0 + speed * dt * np.arange(1, n + 1))[:, None] * per_curvature[None, :]
-
+        x_target = reference.curvature_at(s0 + speed * dt * np.arange(1, n + 1))[:, None] * horizon.per_curvature[None, :]
         x0 = np.array([e_y, e_psi, vy, yaw_rate, self.steer_cmd_rad])
-        free, forced = self._prediction_matrices(model, x0, kappa)
+        free = horizon.from_state @ x0 + horizon.from_curvature @ kappa  # x_1..x_N (flat) without increments
         # cost sum_k |x_k - target_k|^2_Q + r du_k^2, where x = free + forced du
-        r = self.settings.steer_rate_weight_s2prad2 / dt**2
-        weighted = self._q[None, :, None] * forced
-        hessian = 2 * (np.einsum("kin,kim->nm", forced, weighted) + r * np.eye(n))
-        gradient = 2 * np.einsum("kim,ki->m", weighted, free - x_target)
+        gradient = 2 * horizon.weighted_forced.T @ (free - x_target.ravel())
+        hessian = horizon.hessian
         start = time.perf_counter()
         try:
             solution = self._solver(
@@ -363,24 +379,50 @@ class PathTracker:
         if not stats["success"] or not np.isfinite(increments).all():
             return self._failure(SOLVER_FAILED, iterations, solve_time)
         self.steer_cmd_rad = float(self.steer_cmd_rad + increments[0])
-        errors = np.vstack([[e_y, e_psi], (free + forced @ increments)[:, :2]])
+        errors = np.vstack([[e_y, e_psi], (free + horizon.forced @ increments).reshape(n, -1)[:, :2]])
         return TrackerOutput(self.steer_cmd_rad, OPTIMAL, iterations, solve_time, errors)
 
-    def _prediction_matrices(self, model: ErrorModel, x0: np.ndarray, kappa: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The states ``x_1..x_N = free + forced @ du``: ``free`` (N, 5) and ``forced`` (N, 5, N).
+    def _horizon(self, speed_mps: float) -> _Horizon:
+        """The condensed prediction at ``speed_mps``, built once per millimetre per second of speed
+        (the car holds its speed, so building the QP costs a few matrix-vector products per step)."""
+        key = round(speed_mps, 3)
+        if key not in self._horizons:
+            if len(self._horizons) >= HORIZON_CACHE_SIZE:
+                self._horizons.clear()
+            self._horizons[key] = self._condensed(key)
+        return self._horizons[key]
 
-        ``forced[k, :, j] = A^(k-j) B`` for ``j <= k``, the response to the increment ``j``. It is
-        block Toeplitz, so it is built from the N impulse responses.
+    def _condensed(self, speed_mps: float) -> _Horizon:
+        """States ``x_1..x_N`` (flattened) ``= from_state x0 + from_curvature kappa + forced du``.
+
+        ``forced`` row block k, column j is ``A^(k-j) B`` for ``j <= k``, the response to the
+        increment ``j``; ``from_curvature`` likewise with ``E``. Both are block Toeplitz, so they are
+        built from the N impulse responses.
         """
-        n = self.settings.horizon_steps
-        free = np.empty((n, len(ERROR_STATES)))
-        impulse = np.empty((n, len(ERROR_STATES)))
-        x, response = x0, model.b
+        n, dt = self.settings.horizon_steps, self.settings.dt_s
+        a_c, b_c, e_c = _continuous_error_model(self._jacobians, speed_mps)
+        model = _discretise(a_c, b_c, e_c, dt)
+        powers = np.empty((n + 1, len(ERROR_STATES), len(ERROR_STATES)))
+        powers[0] = np.eye(len(ERROR_STATES))
         for k in range(n):
-            x = model.a @ x + model.e * kappa[k]
-            free[k], impulse[k] = x, response
-            response = model.a @ response
-        return free, np.where(self._causal[:, None, :], impulse[self._lag].transpose(0, 2, 1), 0.0)
+            powers[k + 1] = model.a @ powers[k]
+
+        def toeplitz(column: np.ndarray) -> np.ndarray:
+            impulse = powers[:n] @ column  # (n, 5): A^i column
+            blocks = np.where(self._causal[:, None, :], impulse[self._lag].transpose(0, 2, 1), 0.0)
+            return blocks.reshape(n * len(ERROR_STATES), n)
+
+        forced = toeplitz(model.b)
+        weighted = np.tile(self._q, n)[:, None] * forced
+        r = self.settings.steer_rate_weight_s2prad2 / dt**2
+        return _Horizon(
+            from_state=powers[1:].reshape(n * len(ERROR_STATES), -1),
+            from_curvature=toeplitz(model.e),
+            forced=forced,
+            weighted_forced=weighted,
+            hessian=casadi.DM(2 * (forced.T @ weighted + r * np.eye(n))),  # converted once
+            per_curvature=_steady_state(a_c, e_c),
+        )
 
     def _failure(self, status: str, iterations: int | None, solve_time_s: float) -> TrackerOutput:
         """Hold the previous command and say why."""
