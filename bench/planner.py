@@ -40,7 +40,7 @@ import casadi  # noqa: E402
 import numpy as np  # noqa: E402
 
 from planner import codegen, fields, prediction  # noqa: E402
-from planner.mpc_planner import PathPlanner, PlannerSettings  # noqa: E402
+from planner.mpc_planner import SLACK_GROUPS, PathPlanner, PlannerSettings  # noqa: E402
 from planner.mpc_tracker import PathTracker, ReferencePath  # noqa: E402
 from planner.scenario import load_bundled  # noqa: E402
 from planner.vehicle import vehicle  # noqa: E402
@@ -104,7 +104,7 @@ class OptiIpopt:
         X = [z[planner._x_index[:, k].tolist()] for k in range(n + 1)]
         U = [z[int(planner._u_index[0, k])] for k in range(n)]
         slack_rows = np.flatnonzero((planner._lbx == 0) & (planner._ubx == np.inf))
-        S = casadi.reshape(z[slack_rows.tolist()], 6 + n_obstacles, n + 1)
+        S = casadi.reshape(z[slack_rows.tolist()], len(SLACK_GROUPS), n + 1)
         step, out = prediction.discrete(v, planner.dt_s, planner.speed_mps), prediction.outputs(v)
         beside = casadi.reshape(p[8 + 2 * n :], n_obstacles, n + 1)
         opti.subject_to(X[0] == p[:6])
@@ -117,19 +117,20 @@ class OptiIpopt:
             cost += w.Q * ((x[1] - planner.lane_y_m) ** 2 + s.heading_weight * x[2] ** 2 + s.steer_rate_weight * u**2)
             cost += w.S * sum(fields.obstacle_potential(x[0], x[1], o, v.length_m, v.width_m, s.fields) for o in sc.obstacles)
             cost += w.L * fields.road_potential(x[1], planner.right_edge_y_m, planner.left_edge_y_m, v.width_m, s.fields)
-            for value, bound, slack in ((indices[1], s.max_lateral_acceleration_mps2, sl[0]), (sideslip, s.max_sideslip_rad, sl[1]), (indices[2], s.max_yaw_rate_radps, sl[2])):
+            for value, bound in ((indices[1], s.max_lateral_acceleration_mps2), (sideslip, s.max_sideslip_rad), (indices[2], s.max_yaw_rate_radps)):
+                slack = sl[0] * bound / s.max_lateral_acceleration_mps2
                 opti.subject_to(value - slack <= bound)
                 opti.subject_to(value + slack >= -bound)
-            opti.subject_to(x[1] + v.width_m / 2 - sl[3] <= planner.left_edge_y_m)
-            opti.subject_to(x[1] - v.width_m / 2 + sl[3] >= planner.right_edge_y_m)
+            opti.subject_to(x[1] + v.width_m / 2 - sl[1] <= planner.left_edge_y_m - s.fields.edge_margin_m)
+            opti.subject_to(x[1] - v.width_m / 2 + sl[1] >= planner.right_edge_y_m + s.fields.edge_margin_m)
             for i, o in enumerate(sc.obstacles):
-                opti.subject_to(beside[i, k] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[6 + i] >= 0)
-            opti.subject_to(p[6 + k] * (planner.side * x[5] - s.onset_steer_rad) + sl[4] >= 0)
-            opti.subject_to(p[7 + n + k] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[5] >= 0)
+                opti.subject_to(beside[i, k] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2] >= 0)
+            opti.subject_to(p[6 + k] * (planner.side * x[5] - s.onset_steer_rad) + sl[2] >= 0)
+            opti.subject_to(p[7 + n + k] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2] >= 0)
         finite = np.flatnonzero(np.isfinite(planner._lbx) | np.isfinite(planner._ubx)).tolist()
         opti.subject_to(opti.bounded(planner._lbx[finite], z[finite], planner._ubx[finite]))
         opti.minimize(cost)
-        opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes", "max_iter": s.max_iterations, "warm_start_init_point": "yes"})
+        opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes", "max_iter": s.max_iterations, "tol": s.tolerance, "warm_start_init_point": "yes"})
         self.opti, self.z, self.p, self._lam = opti, z, p, None
 
     def __call__(self, x0, p, **_):
@@ -161,7 +162,7 @@ def do_mpc_planner(planner: PathPlanner):
     except ImportError:
         return None
     s, v, w, sc = planner.settings, planner.vehicle, planner.scenario.weights, planner.scenario
-    n, n_obstacles, n_slack = s.horizon_steps, len(sc.obstacles), 6 + len(sc.obstacles)
+    n, n_obstacles, n_slack = s.horizon_steps, len(sc.obstacles), len(SLACK_GROUPS)
     model = do_mpc.model.Model("discrete")
     x = model.set_variable("_x", "x", (6, 1))
     u = model.set_variable("_u", "rate")
@@ -174,19 +175,22 @@ def do_mpc_planner(planner: PathPlanner):
     potential += w.L * fields.road_potential(x[1], planner.right_edge_y_m, planner.left_edge_y_m, v.width_m, s.fields)
     model.set_expression("lterm", w.Q * (track + s.steer_rate_weight * u**2) + potential + s.slack_weight * (casadi.sum1(sl) + casadi.sumsqr(sl)))
     model.set_expression("mterm", w.Q * track + potential)
-    rows = [indices[1] - sl[0], -indices[1] - sl[0], sideslip - sl[1], -sideslip - sl[1], indices[2] - sl[2], -indices[2] - sl[2]]
-    bounds = [s.max_lateral_acceleration_mps2] * 2 + [s.max_sideslip_rad] * 2 + [s.max_yaw_rate_radps] * 2
-    rows += [x[1] + v.width_m / 2 - sl[3], -(x[1] - v.width_m / 2 + sl[3])]
-    bounds += [planner.left_edge_y_m, -planner.right_edge_y_m]
-    rows += [-(mask[2 + i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[6 + i]) for i, o in enumerate(sc.obstacles)]
-    rows += [-(mask[0] * (planner.side * x[5] - s.onset_steer_rad) + sl[4]), -(mask[1] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[5])]
+    limits = (s.max_lateral_acceleration_mps2, s.max_sideslip_rad, s.max_yaw_rate_radps)
+    rows, bounds = [], []
+    for value, bound in zip((indices[1], sideslip, indices[2]), limits):
+        rows += [value - sl[0] * bound / limits[0], -value - sl[0] * bound / limits[0]]
+        bounds += [bound, bound]
+    rows += [x[1] + v.width_m / 2 - sl[1], -(x[1] - v.width_m / 2 + sl[1])]
+    bounds += [planner.left_edge_y_m - s.fields.edge_margin_m, -(planner.right_edge_y_m + s.fields.edge_margin_m)]
+    rows += [-(mask[2 + i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2]) for i, o in enumerate(sc.obstacles)]
+    rows += [-(mask[0] * (planner.side * x[5] - s.onset_steer_rad) + sl[2]), -(mask[1] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2])]
     bounds += [0.0] * (n_obstacles + 2)
     for i, row in enumerate(rows):  # as the model's expressions: setup() replaces the symbols
         model.set_expression(f"c{i}", row)
     model.setup()
     mpc = do_mpc.controller.MPC(model)
     mpc.settings.n_horizon, mpc.settings.t_step, mpc.settings.store_full_solution = n, planner.dt_s, False
-    mpc.settings.nlpsol_opts = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "ipopt.max_iter": s.max_iterations}
+    mpc.settings.nlpsol_opts = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "ipopt.max_iter": s.max_iterations, "ipopt.tol": s.tolerance}
     mpc.set_objective(lterm=model.aux["lterm"], mterm=model.aux["mterm"])
     for i, bound in enumerate(bounds):
         mpc.set_nl_cons(f"c{i}", model.aux[f"c{i}"], ub=bound)

@@ -15,10 +15,12 @@ single-track model at the car's speed) it minimises
 Constraints: the model's dynamics (multiple shooting), the steering angle and rate as bounds, and
 as soft constraints (slack, heavily penalised; hard ones made solves infeasible in a prototype):
 lateral acceleration, sideslip, yaw rate, the road edges (less the road field's edge margin, so
-that a plan pushed towards an edge by an obstacle's field still keeps its corners on the road), a keep-out beside each obstacle (the
-field alone can be tunnelled through between prediction points), and the last point to steer: at
-the first predicted point at or past the larger last point to steer
-(:func:`planner.steering_point.required_onset_m`), the steering must point to the passing side.
+that a plan pushed towards an edge by an obstacle's field still keeps its corners on the road),
+a keep-out beside each obstacle (the field alone can be tunnelled through between prediction
+points), and the last point to steer: at the first predicted point at or past the larger last
+point to steer (:func:`planner.steering_point.required_onset_m`), the steering must point to the
+passing side. The slacks come in three groups per stage (:data:`SLACK_GROUPS`): the
+vehicle-state limits, the road edges, and the avoidance constraints.
 
 Passing sides are decided before the solve, one per obstacle: for an obstacle in the ego's
 lane, the side with more room between the obstacle and the road edge; for one beside the lane,
@@ -58,6 +60,12 @@ from planner import codegen, fields, prediction
 from planner.scenario import Scenario
 from planner.steering_point import PhysicalLimits, lateral_offset_needed_m, required_onset_m
 from planner.vehicle import VehicleParams
+
+#: The soft constraints' groups; each stage has one slack per group, the group's largest violation
+#: (an exact L-infinity penalty). fatrop counts slacks as controls, and its work grows with their
+#: number: with one slack per constraint (8 a stage with two obstacles) its compiled median solve
+#: was 3.0 ms at 30 and 60 km/h, with these three 2.4-2.5 ms, for the same paths to the millimetre.
+SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance")
 
 
 #: The NLP solvers the planner can use (CasADi ``nlpsol`` plugins).
@@ -111,20 +119,22 @@ class PlannerSettings:
         a quarter (6.1 to 4.9 ms at 30 km/h, 4.7 to 3.7 ms at 60 km/h, interpreted).
     solver : str
         "fatrop" or "ipopt". Measured on this 2-core machine (``bench/planner.py``, a
-        receding-horizon run of 130 solves at 30 km/h, 131 at 60 km/h, with a neighbour's job
-        running): fatrop interpreted 6.2 ms median / 13 ms p95 at 30 km/h, 8 median and 14 most
-        iterations, against IPOPT interpreted 14 / 19 ms; compiled, fatrop 3.8 / 5.6 ms and
-        IPOPT 11 / 16 ms (IPOPT's own linear algebra dominates it). Both give the same plan.
-        ``sqpmethod`` was tried and left out: with qrqp it failed on most solves (up to 67 s
-        each), with OSQP it took 80 ms, DAQP refuses the indefinite exact Hessian.
+        receding-horizon run of 130 solves at 30 km/h and 110 at 60 km/h), median / p95 per
+        solve: fatrop 3.9 / 6.6 ms and 2.9 / 5.0 ms interpreted, 2.4 / 4.1 ms and 2.4 / 3.7 ms
+        compiled, in 6 iterations (16 at most); IPOPT 12.1 / 16.5 ms and 9.3 / 13.9 ms
+        interpreted, 8.6 / 13.7 ms and 9.0 / 15.2 ms compiled (its own linear algebra dominates
+        it), in 8-9 iterations. Both give the same plan (to 2.5e-7 m). ``sqpmethod`` was tried
+        and left out: with qrqp it failed on most solves (up to 67 s each), with OSQP it took
+        80 ms, and with DAQP it failed every solve (the exact Hessian is indefinite).
     compile : bool
         Generate C for the NLP's functions, compile it and load it from the cache
-        (:mod:`planner.codegen`). It costs 5-6 s of gcc once per distinct problem (the obstacles,
-        road and weights are constants in the source, so every scenario has its own library)
-        and saves 1.5-2.5 ms per solve, so it pays after some 3000 solves, about 20 closed-loop
-        runs of one scenario. Off by default, so that a test run or a one-off evaluation does not
-        wait for the compiler; the benchmark and repeated evaluations turn it on. The cold first
-        solve (6-9 ms) is below 50 ms either way; the compile is not part of it.
+        (:mod:`planner.codegen`). It costs about 4 s of gcc once per distinct problem (the
+        obstacles, road and weights are constants in the source, so every scenario and every
+        weight has its own library) and saves 0.5-1.5 ms per solve, so it pays after some 3000
+        solves, about 20 closed-loop runs of one scenario. Off by default, so that a test run or
+        a one-off evaluation does not wait for the compiler; the benchmark and repeated
+        evaluations turn it on. The cold first solve (4-9 ms) is below 50 ms either way; the
+        compile is not part of it.
     compiler : str
         The C compiler (a name on PATH or a path); empty: ``$DRIVEFEEL_CC``, else gcc, cc or
         clang. A missing or failing one falls back to the interpreted solver.
@@ -243,7 +253,7 @@ class PathPlanner:
         s, v, w = self.settings, self.vehicle, self.scenario.weights
         n = s.horizon_steps
         n_obstacles = len(self.scenario.obstacles)
-        n_slack = 6 + n_obstacles  # ay, sideslip, yaw rate, road, onset, approach, keep-out per obstacle
+        n_slack = len(SLACK_GROUPS)
         step = prediction.discrete(v, self.dt_s, self.speed_mps)
         out = prediction.outputs(v)
         use_confidence = confidence is not None and w.R > 0
@@ -259,17 +269,19 @@ class PathPlanner:
         j_confidence = w.R * confidence.function(indices)[2] if use_confidence else 0
         penalty = s.slack_weight * (casadi.sum1(sk) + casadi.sumsqr(sk))
         g, lbg, ubg = [], [], []
-        for value, bound, sl in ((indices[1], s.max_lateral_acceleration_mps2, sk[0]), (sideslip, s.max_sideslip_rad, sk[1]), (indices[2], s.max_yaw_rate_radps, sk[2])):
+        # the vehicle-state slack is in m/s^2 of lateral acceleration, scaled to each limit
+        for value, bound in ((indices[1], s.max_lateral_acceleration_mps2), (sideslip, s.max_sideslip_rad), (indices[2], s.max_yaw_rate_radps)):
+            sl = sk[0] * bound / s.max_lateral_acceleration_mps2
             g += [value - sl, value + sl]
             lbg += [-casadi.inf, -bound]
             ubg += [bound, casadi.inf]
-        g += [py + v.width_m / 2 - sk[3], py - v.width_m / 2 + sk[3]]
+        g += [py + v.width_m / 2 - sk[1], py - v.width_m / 2 + sk[1]]
         lbg += [-casadi.inf, self.right_edge_y_m + s.fields.edge_margin_m]
         ubg += [self.left_edge_y_m - s.fields.edge_margin_m, casadi.inf]
         for i, o in enumerate(self.scenario.obstacles):
-            g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[6 + i])
-        g.append(onset_k * (self.side * xk[5] - s.onset_steer_rad) + sk[4])
-        g.append(approach_k * (self.side * psi + s.approach_heading_tolerance_rad) + sk[5])
+            g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
+        g.append(onset_k * (self.side * xk[5] - s.onset_steer_rad) + sk[2])
+        g.append(approach_k * (self.side * psi + s.approach_heading_tolerance_rad) + sk[2])
         lbg += [0.0] * (n_obstacles + 2)
         ubg += [casadi.inf] * (n_obstacles + 2)
         cost = w.Q * j_track + w.S * j_obstacle + w.L * j_road + j_confidence + penalty

@@ -224,7 +224,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             planned = planner.plan(state)
             reason = "" if planned.success else f"solver: {planned.status}"
             reason = reason or safety.unsafe(planned.states)
-            horizons.append(_horizon_frame(n_plans, m["t_s"], planner.dt_s, planned, accepted=not reason))
+            horizons.append(_horizon_rows(n_plans, m["t_s"], planner.dt_s, planned, accepted=not reason))
             n_plans += 1
             if not reason:
                 reference, mode = plan_reference(planned.states, speed), PLAN
@@ -263,21 +263,21 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             plant.advance(out.steer_cmd_rad, dt, acceleration_mps2=-deceleration if mode == LANE_KEEPING_BRAKE else None)
     log = pd.DataFrame(rows)
     log["lateral_jerk_mps3"] = derivative(log["t_s"].to_numpy(), log["ay_mps2"].to_numpy(), DerivativeFilter()) if len(log) > 3 else 0.0
-    horizon_frame = pd.concat(horizons, ignore_index=True) if horizons else pd.DataFrame()
+    horizon_frame = _horizon_frame(horizons)
     fallback_frame = pd.DataFrame(fallbacks, columns=["t_s", "fallback", "status", "reason"])
     summary = summarise(scenario, vehicle, log, fallback_frame, planner, settings, status)
     return LoopResult(log, horizon_frame, fallback_frame, summary)
 
 
-def _horizon_frame(index: int, t_s: float, dt_s: float, plan: Plan, accepted: bool) -> pd.DataFrame:
-    frame = pd.DataFrame(plan.states, columns=list(HORIZON_STATES))
-    frame.insert(0, "plan", index)
-    frame.insert(1, "t_s", t_s)
-    frame.insert(2, "k", np.arange(len(frame)))
-    frame.insert(3, "t_pred_s", t_s + dt_s * np.arange(len(frame)))
-    frame["steer_rate_radps"] = np.append(plan.inputs, np.nan)
-    frame["accepted"] = accepted
-    return frame
+def _horizon_rows(index: int, t_s: float, dt_s: float, plan: Plan, accepted: bool) -> np.ndarray:
+    """One plan's rows of the horizons table (numbers; the frame is built once, at the end)."""
+    k = np.arange(len(plan.states))
+    return np.column_stack([np.full(k.size, index), np.full(k.size, t_s), k, t_s + dt_s * k, plan.states, np.append(plan.inputs, np.nan), np.full(k.size, accepted)])
+
+
+def _horizon_frame(rows: list[np.ndarray]) -> pd.DataFrame:
+    frame = pd.DataFrame(np.vstack(rows) if rows else np.empty((0, 11)), columns=["plan", "t_s", "k", "t_pred_s", *HORIZON_STATES, "steer_rate_radps", "accepted"])
+    return frame.astype({"plan": int, "k": int, "accepted": bool})
 
 
 def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fallbacks: pd.DataFrame, planner: PathPlanner, settings: LoopSettings, status: str) -> dict:
