@@ -112,13 +112,18 @@ class LoopResult:
     summary: dict
 
 
-def polyline_reference(x_m: np.ndarray, y_m: np.ndarray) -> ReferencePath:
-    """A tracker reference along a polyline: tangent from the chords, curvature its derivative."""
-    x, y = np.asarray(x_m, float), np.asarray(y_m, float)
-    chord = np.unwrap(np.arctan2(np.diff(y), np.diff(x)))
-    tangent = np.concatenate([chord[:1], (chord[1:] + chord[:-1]) / 2, chord[-1:]])
+def _reference(x: np.ndarray, y: np.ndarray, tangent: np.ndarray) -> ReferencePath:
+    """A tracker reference through the points with the given tangent; the curvature is its
+    derivative along the path."""
     s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
     return ReferencePath(x, y, tangent, np.gradient(tangent, s))
+
+
+def polyline_reference(x_m: np.ndarray, y_m: np.ndarray) -> ReferencePath:
+    """A tracker reference along a polyline, its tangent from the chords."""
+    x, y = np.asarray(x_m, float), np.asarray(y_m, float)
+    chord = np.unwrap(np.arctan2(np.diff(y), np.diff(x)))
+    return _reference(x, y, np.concatenate([chord[:1], (chord[1:] + chord[:-1]) / 2, chord[-1:]]))
 
 
 def plan_reference(states: np.ndarray, speed_mps: float) -> ReferencePath:
@@ -127,12 +132,8 @@ def plan_reference(states: np.ndarray, speed_mps: float) -> ReferencePath:
     The path's tangent is the direction of the centre of gravity's velocity, the yaw angle plus
     the sideslip angle, not the yaw angle: at 10 km/h the kinematic sideslip of a lane change
     reaches 0.2 rad, and a tracker told the yaw angle was the tangent steered the wrong way.
-    The curvature is that tangent's derivative along the path.
     """
-    x, y = states[:, 0], states[:, 1]
-    tangent = np.unwrap(states[:, 2] + np.arctan2(states[:, 3], speed_mps))
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
-    return ReferencePath(x, y, tangent, np.gradient(tangent, s))
+    return _reference(states[:, 0], states[:, 1], np.unwrap(states[:, 2] + np.arctan2(states[:, 3], speed_mps)))
 
 
 class _Safety:
