@@ -40,7 +40,7 @@ import casadi  # noqa: E402
 import numpy as np  # noqa: E402
 
 from planner import codegen, fields, prediction  # noqa: E402
-from planner.mpc_planner import SLACK_GROUPS, PathPlanner, PlannerSettings  # noqa: E402
+from planner.mpc_planner import ROAD_HEADING_SMOOTHING_RAD, SLACK_GROUPS, PathPlanner, PlannerSettings  # noqa: E402
 from planner.mpc_tracker import PathTracker, ReferencePath  # noqa: E402
 from planner.scenario import load_bundled  # noqa: E402
 from planner.vehicle import vehicle  # noqa: E402
@@ -110,7 +110,7 @@ class OptiIpopt:
         opti.subject_to(X[0] == p[:6])
         cost = s.slack_weight * (casadi.sum1(casadi.sum2(S)) + casadi.sumsqr(S))
         for k in range(n + 1):
-            x, u, sl = X[k], U[min(k, n - 1)], S[:, k]
+            x, u, sl = X[k], (U[k] if k < n else 0), S[:, k]
             if k < n:
                 opti.subject_to(X[k + 1] == step(x, u))
             indices, sideslip = out(x, u, planner.speed_mps)
@@ -121,8 +121,9 @@ class OptiIpopt:
                 slack = sl[0] * bound / s.max_lateral_acceleration_mps2
                 opti.subject_to(value - slack <= bound)
                 opti.subject_to(value + slack >= -bound)
-            opti.subject_to(x[1] + v.width_m / 2 - sl[1] <= planner.left_edge_y_m - s.fields.edge_margin_m)
-            opti.subject_to(x[1] - v.width_m / 2 + sl[1] >= planner.right_edge_y_m + s.fields.edge_margin_m)
+            reach = v.width_m / 2 + v.length_m / 2 * casadi.sqrt(x[2] ** 2 + ROAD_HEADING_SMOOTHING_RAD**2)
+            opti.subject_to(x[1] + reach - sl[1] <= planner.left_edge_y_m - s.fields.edge_margin_m)
+            opti.subject_to(x[1] - reach + sl[1] >= planner.right_edge_y_m + s.fields.edge_margin_m)
             for i, o in enumerate(sc.obstacles):
                 opti.subject_to(beside[i, k] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2] >= 0)
             opti.subject_to(p[6 + k] * (planner.side * x[5] - s.onset_steer_rad) + sl[2] >= 0)
@@ -152,8 +153,9 @@ class OptiIpopt:
 def do_mpc_planner(planner: PathPlanner):
     """The planner's OCP restated with do-mpc (discrete model, IPOPT), for comparison only.
 
-    do-mpc poses a stage cost of (x_k, u_k) for k < N and a terminal cost of x_N alone, so the
-    last point's steering-rate and confidence terms and its path constraints are left out; the
+    do-mpc poses a stage cost of (x_k, u_k) for k < N and a terminal cost of x_N alone (the
+    planner too takes the last point's steering rate as zero), so the last point's path
+    constraints are left out; the
     slacks are extra inputs, bounded below by 0 and penalised in the stage cost as in the
     planner; the masks are time-varying parameters. Returns ``None`` when do-mpc is missing.
     """
@@ -180,7 +182,8 @@ def do_mpc_planner(planner: PathPlanner):
     for value, bound in zip((indices[1], sideslip, indices[2]), limits):
         rows += [value - sl[0] * bound / limits[0], -value - sl[0] * bound / limits[0]]
         bounds += [bound, bound]
-    rows += [x[1] + v.width_m / 2 - sl[1], -(x[1] - v.width_m / 2 + sl[1])]
+    reach = v.width_m / 2 + v.length_m / 2 * casadi.sqrt(x[2] ** 2 + ROAD_HEADING_SMOOTHING_RAD**2)
+    rows += [x[1] + reach - sl[1], -(x[1] - reach + sl[1])]
     bounds += [planner.left_edge_y_m - s.fields.edge_margin_m, -(planner.right_edge_y_m + s.fields.edge_margin_m)]
     rows += [-(mask[2 + i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2]) for i, o in enumerate(sc.obstacles)]
     rows += [-(mask[0] * (planner.side * x[5] - s.onset_steer_rad) + sl[2]), -(mask[1] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2])]

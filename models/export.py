@@ -17,6 +17,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from models import cost
 from pipeline.indices import INDEX_COLUMNS
 from pipeline.store import atomic_write
@@ -72,6 +74,11 @@ class ConfidenceModel:
     def evaluate(self, X):
         """Scores, probabilities (n x classes) and costs (n) at the rows of ``X`` (raw indices, SI)."""
         return cost.evaluate(self.function, X)
+
+    def predict(self, X):
+        """The class at each row of ``X``: the smallest score, as the classifiers decide."""
+        scores, _, _ = self.evaluate(X)
+        return np.asarray(self.classes)[np.argmin(scores, axis=1)]
 
 
 def _fail(field: str, message: str):

@@ -79,7 +79,7 @@ def _metrics(scores) -> dict[str, float]:
     return out
 
 
-def _quiet_mlflow():
+def quiet_mlflow():
     """MLflow, imported, without its chatter (progress bars, schema notices) burying the comparison table."""
     import logging
     import os
@@ -100,7 +100,7 @@ def _requirements() -> list[str]:
 
 def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_uri: str | None = None) -> TrainResult:
     """Cross-validate, log to MLflow, fit every classifier on all runs, register the champion."""
-    mlflow = _quiet_mlflow()
+    mlflow = quiet_mlflow()
     from mlflow.models import infer_signature
 
     table, data_hash = read_dataset(data_path)
@@ -158,7 +158,7 @@ def export_model(model_uri: str, out: Path, tracking_uri: str | None = None) -> 
 
     The export is the JSON logged with the model; it is checked by the loader before it is written.
     """
-    mlflow = _quiet_mlflow()
+    mlflow = quiet_mlflow()
     if tracking_uri:
         mlflow.set_tracking_uri(tracking_uri)
     with tempfile.TemporaryDirectory() as scratch:

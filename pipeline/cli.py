@@ -233,6 +233,47 @@ def simulate(scenario: str, model_path: Path | None, out_dir: Path, plant_model:
     click.echo(f"wrote {', '.join(str(p) for p in paths.values())}")
 
 
+@main.command()
+@click.option("--suite", type=click.Choice(["paper"]), default="paper", show_default=True, help="The evaluations to run.")
+@click.option("--model", "model_ref", default="models:/drivefeel-confidence@champion", show_default=True, help="Planner B's champion: a registered model URI, an export FILE.json, or 'none' (planner A alone).")
+@click.option("--out", "out_dir", default="data/processed/evaluations", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Folder for the suite's folder <out>/<suite>/.")
+@click.option("--plant", "plant_model", type=click.Choice(["mb", "st"]), default="mb", show_default=True, help="Plant: CommonRoad multi-body, or single-track (fast).")
+@click.option("--tracking-uri", default=None, help="MLflow tracking URI (default $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db).")
+def evaluate(suite: str, model_ref: str, out_dir: Path, plant_model: str, tracking_uri: str | None) -> None:
+    """Run the paper's planner evaluations: A/B with the confidence model, the S sweep, the
+    double obstacle, the four speeds and the 30 km/h dynamics.
+
+    Writes logs, summary.json, report.md and figures to <out>/<suite>/ and records an MLflow run
+    per result in experiment drivefeel-planner.
+    """
+    import dataclasses
+
+    from mlflow.exceptions import MlflowException
+
+    from models.export import ExportError
+    from planner.evaluate import SuiteSettings, load_confidence_model, log_to_mlflow, run_paper_suite, write_suite
+    from planner.plant import PlantSettings
+    from planner.simulate import LoopSettings
+    from planner.vehicle import vehicle
+
+    uri = _tracking_uri(tracking_uri)
+    folder = out_dir / suite
+    try:
+        model, model_provenance = load_confidence_model(model_ref, folder, uri)
+    except (ExportError, MlflowException, OSError) as error:
+        click.echo(f"error: {model_ref}: {error}", err=True)
+        sys.exit(2)
+    car = vehicle()
+    settings = SuiteSettings(loop=dataclasses.replace(LoopSettings(), plant=PlantSettings(model=plant_model)))
+    result = run_paper_suite(car, model, settings, progress=lambda name: click.echo(f"running {name} ...", err=True))
+    provenance = {"suite": suite, "vehicle": car.name, "model": model_provenance}
+    paths = write_suite(result, folder, provenance)
+    run_id = log_to_mlflow(result, paths, provenance, uri)
+    for name, table in result.tables.items():
+        click.echo(f"\n{name}\n{table.to_string(index=False)}")
+    click.echo(f"\nreport: {paths['report']}\nMLflow: experiment drivefeel-planner, run {run_id} ({uri})")
+
+
 @main.command("config")
 @click.pass_context
 def config_command(ctx: click.Context) -> None:

@@ -131,6 +131,7 @@ def test_a_confidence_model_enters_the_planner_and_the_loop_still_avoids():
     scenario = load_bundled("single_obstacle_30kmh")
     result = run_closed_loop(scenario, CAR, model, FAST)
     without = run_closed_loop(scenario, CAR, settings=FAST)
+    assert result.summary["status"] == "completed" and result.summary["fallbacks"] == 0, result.fallbacks
     assert not result.summary["collision"] and not result.summary["left_road"]
     assert not np.allclose(result.log["y_m"], without.log["y_m"], atol=1e-3)  # the term changes the path
 

@@ -1,0 +1,341 @@
+"""Planner evaluations: the paper's suite, run as closed loops and told as tables and figures.
+
+The suite (:func:`run_paper_suite`, pure: scenarios and a model in, results out) holds the
+paper's five results:
+
+``ab``
+    The same scenario with planner A (R = 0, no confidence term) and planner B (the champion's
+    cost in the planner's objective). The champion then classifies every point of each executed
+    path from its per-sample indices (:func:`path_labels`), which gives the good / normal / poor
+    counts of the paper's Table 3, beside each planner's clearance, peak |a_y|, peak |lateral
+    jerk|, steering onset and time back in the lane.
+``s_sweep``
+    The obstacle-field weight S swept at 30 km/h (the paper's Figure 10): steering onset and
+    clearance per S.
+``double_obstacle``
+    The two cross-distributed obstacles at S = 20 and 30 km/h (Figure 11).
+``speeds``
+    One obstacle at 10, 30, 60 and 80 km/h, steering onset against both last points to steer.
+``dynamics``
+    Planner B's 30 km/h run: sideslip, lateral acceleration, front-wheel angle and yaw rate
+    with their limits (Figure 9).
+
+Every run but A's uses the champion when one is given (planner B is the method); without one,
+every run is planner A and the A/B table is left out. Runs that the suite would repeat (planner
+B at 30 km/h with the scenario's own S is the A/B's B, the sweep's S = 50 and the speeds' 30 km/h)
+run once.
+
+:func:`write_suite` writes ``<out>/<name>/``: ``logs/<run>.parquet`` per closed loop,
+``summary.json`` and ``report.md`` with the figures (:mod:`planner.figures`); :func:`log_to_mlflow`
+records the suite as a parent run with one nested run per result in experiment
+``drivefeel-planner``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pipeline.indices import INDEX_COLUMNS, DerivativeFilter, derivative
+from planner.figures import label_counts
+from planner.scenario import Scenario, load_bundled
+from planner.simulate import LoopResult, LoopSettings, run_closed_loop
+from planner.vehicle import VehicleParams
+
+#: The MLflow experiment of the planner evaluations.
+EXPERIMENT = "drivefeel-planner"
+#: The summary entries each result table carries, per closed loop.
+RUN_METRICS = ("collision", "min_clearance_m", "max_abs_ay_mps2", "max_abs_lateral_jerk_mps3", "steering_onset_m", "psychological_last_point_m", "physical_last_point_m", "back_in_lane_s", "fallbacks")
+
+
+@dataclass(frozen=True)
+class SuiteSettings:
+    """Which scenarios the paper's suite runs, and how.
+
+    Attributes
+    ----------
+    ab_scenario : str
+        The A/B comparison's scenario (bundled name), and the sweep's and the dynamics'.
+    sweep_S : tuple of float
+        The obstacle-field weights of the sweep: the paper's 30 to 80.
+    double_scenario : str
+        The two cross-distributed obstacles (S = 20 in the scenario file).
+    speed_scenarios : tuple of str
+        One obstacle at each of the paper's four test speeds.
+    loop : LoopSettings
+        The closed loop (multi-body plant by default).
+    """
+
+    ab_scenario: str = "single_obstacle_30kmh"
+    sweep_S: tuple[float, ...] = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
+    double_scenario: str = "double_obstacle_30kmh"
+    speed_scenarios: tuple[str, ...] = ("single_obstacle_10kmh", "single_obstacle_30kmh", "single_obstacle_60kmh", "single_obstacle_80kmh")
+    loop: LoopSettings = field(default_factory=LoopSettings)
+
+
+@dataclass
+class SuiteResult:
+    """The suite's closed loops (by run name), their scenarios, and the five results as tables."""
+
+    runs: dict[str, LoopResult]
+    scenarios: dict[str, Scenario]
+    labels: dict[str, np.ndarray]
+    tables: dict[str, pd.DataFrame]
+    settings: SuiteSettings
+    model_classes: tuple[str, ...] | None
+
+
+def path_indices(log: pd.DataFrame) -> pd.DataFrame:
+    """The five indices at every point of an executed path, per sample as at ingestion.
+
+    The lateral jerk is the log's own (the ingestion differentiator); the yaw acceleration comes
+    from the same differentiator applied to the yaw rate.
+    """
+    t = log["t_s"].to_numpy()
+    frame = log[["vx_mps", "ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3"]].copy()
+    frame["yaw_acc_radps2"] = derivative(t, log["yaw_rate_radps"].to_numpy(), DerivativeFilter())
+    return frame[list(INDEX_COLUMNS)]
+
+
+def path_labels(log: pd.DataFrame, model) -> np.ndarray:
+    """The champion's class at every point of an executed path."""
+    return model.predict(path_indices(log).to_numpy())
+
+
+def _with_S(scenario: Scenario, S: float) -> Scenario:
+    return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, S=S), name=f"{scenario.name}_S{S:g}")
+
+
+def _metrics(summary: dict) -> dict:
+    return {key: summary[key] for key in RUN_METRICS}
+
+
+def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings = SuiteSettings(), progress=None) -> SuiteResult:
+    """Run the paper's suite (see the module); ``progress(name)`` is told each run as it starts."""
+    scenarios: dict[str, Scenario] = {}
+    base = load_bundled(settings.ab_scenario)
+    b_name = "B" if model is not None else "A"
+    if model is not None:
+        scenarios["A"] = base
+    scenarios[b_name] = base
+    for S in settings.sweep_S:
+        if S != base.weights.S:
+            scenarios[f"S{S:g}"] = _with_S(base, S)
+    scenarios["double_obstacle"] = load_bundled(settings.double_scenario)
+    for name in settings.speed_scenarios:
+        if name != settings.ab_scenario:
+            scenarios[name] = load_bundled(name)
+    runs = {}
+    for name, scenario in scenarios.items():
+        if progress:
+            progress(name)
+        runs[name] = run_closed_loop(scenario, vehicle, None if name == "A" else model, settings.loop)
+    labels = {name: path_labels(runs[name].log, model) for name in ("A", "B")} if model is not None else {}
+
+    def run_of_S(S: float) -> str:
+        return b_name if S == base.weights.S else f"S{S:g}"
+
+    def run_of_speed(name: str) -> str:
+        return b_name if name == settings.ab_scenario else name
+
+    tables = {}
+    if model is not None:
+        rows = []
+        for name, title in (("A", "A (R = 0)"), ("B", f"B (R = {base.weights.R:g}, {model.classifier or 'champion'})")):
+            rows.append({"planner": title, **label_counts(labels[name]), "points": len(labels[name]), **_metrics(runs[name].summary)})
+        tables["ab"] = pd.DataFrame(rows)
+    tables["s_sweep"] = pd.DataFrame([{"S": S, "run": run_of_S(S), **_metrics(runs[run_of_S(S)].summary)} for S in settings.sweep_S])
+    tables["double_obstacle"] = pd.DataFrame([{"run": "double_obstacle", "S": scenarios["double_obstacle"].weights.S, **_metrics(runs["double_obstacle"].summary)}])
+    speed_rows = []
+    for name in settings.speed_scenarios:
+        s = runs[run_of_speed(name)].summary
+        larger = max(v for v in (s["psychological_last_point_m"], s["physical_last_point_m"]) if v is not None)
+        speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["steering_onset_m"] is not None and s["steering_onset_m"] >= larger})
+    tables["speeds"] = pd.DataFrame(speed_rows)
+    dynamics = runs[b_name].log
+    planner = settings.loop.planner
+    limits = {"max_sideslip_rad": planner.max_sideslip_rad, "max_lateral_acceleration_mps2": planner.max_lateral_acceleration_mps2, "max_yaw_rate_radps": planner.max_yaw_rate_radps, "max_steer_rad": vehicle.max_steer_rad}
+    peaks = {"max_sideslip_rad": dynamics["sideslip_rad"].abs().max(), "max_lateral_acceleration_mps2": dynamics["ay_mps2"].abs().max(), "max_yaw_rate_radps": dynamics["yaw_rate_radps"].abs().max(), "max_steer_rad": dynamics["steer_rad"].abs().max()}
+    tables["dynamics"] = pd.DataFrame([{"quantity": key, "peak": float(peaks[key]), "limit": limits[key], "within": bool(peaks[key] <= limits[key])} for key in limits])
+    return SuiteResult(runs, scenarios, labels, tables, settings, tuple(model.classes) if model is not None else None)
+
+
+def _json_ready(value):
+    if isinstance(value, dict):
+        return {str(k): _json_ready(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_ready(v) for v in value]
+    if isinstance(value, (np.bool_, bool)):
+        return bool(value)
+    if isinstance(value, (np.integer,)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return None if not np.isfinite(value) else float(value)
+    return value
+
+
+def summary_document(result: SuiteResult, provenance: dict) -> dict:
+    """The suite's ``summary.json``: its tables, each run's summary, the settings and provenance."""
+    return _json_ready(
+        {
+            "suite": "paper",
+            "tables": {name: table.to_dict(orient="records") for name, table in result.tables.items()},
+            "runs": {name: {k: v for k, v in run.summary.items() if k != "settings"} for name, run in result.runs.items()},
+            "scenarios": {name: {"scenario": s.name, "weights": dataclasses.asdict(s.weights)} for name, s in result.scenarios.items()},
+            "settings": dataclasses.asdict(result.settings),
+            "provenance": provenance,
+        }
+    )
+
+
+def _markdown(table: pd.DataFrame, digits: int = 2) -> str:
+    """A table as Markdown (numbers rounded, None as "-")."""
+
+    def cell(value) -> str:
+        if value is None or (isinstance(value, float) and not np.isfinite(value)):
+            return "-"
+        if isinstance(value, (bool, np.bool_)):
+            return "yes" if value else "no"
+        if isinstance(value, (float, np.floating)):
+            return f"{value:.{digits}f}"
+        return str(value)
+
+    header = "| " + " | ".join(table.columns) + " |"
+    rule = "|" + "|".join(" --- " for _ in table.columns) + "|"
+    rows = ["| " + " | ".join(cell(v) for v in row) + " |" for row in table.itertuples(index=False)]
+    return "\n".join([header, rule, *rows])
+
+
+def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenance: dict) -> str:
+    """The readable report: the five results' tables, and links to their figures."""
+    lines = ["# drivefeel planner evaluation: the paper suite", ""]
+    model = provenance.get("model")
+    lines.append(f"Model: {model['source']} ({model.get('classifier', '')}, export sha256 {model.get('sha256', '')[:12]})." if model else "No confidence model: every run is planner A (R = 0).")
+    lines.append(f"Plant: {result.settings.loop.plant.model}; vehicle: {provenance.get('vehicle', '')}. The sessions behind a demo champion are simulated.")
+    lines.append("")
+    if "ab" in result.tables:
+        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), "", f"![A and B paths]({figure_paths['ab']})", ""]
+    lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", _markdown(result.tables["s_sweep"]), "", f"![paths per S]({figure_paths['s_sweep']})", ""]
+    lines += ["## Two cross-distributed obstacles, S = 20, 30 km/h (Figure 11)", "", _markdown(result.tables["double_obstacle"]), "", f"![double obstacle]({figure_paths['double_obstacle']})", ""]
+    lines += ["## Four speeds against both last points to steer", "", _markdown(result.tables["speeds"]), ""]
+    lines += ["## Dynamics of the 30 km/h run (Figure 9)", "", _markdown(result.tables["dynamics"], 3), "", f"![dynamics]({figure_paths['dynamics']})", ""]
+    return "\n".join(lines)
+
+
+def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> dict[str, Path]:
+    """Write the suite's folder (logs, figures, ``summary.json``, ``report.md``); returns the paths."""
+    from pipeline.store import atomic_write, write_json, write_parquet
+    from planner import figures
+
+    out_dir = Path(out_dir)
+    paths: dict[str, Path] = {}
+    for name, run in result.runs.items():
+        paths[f"log:{name}"] = out_dir / "logs" / f"{name}.parquet"
+        write_parquet(paths[f"log:{name}"], run.log)
+    b_name = "B" if "B" in result.runs else "A"
+    figure_dir = out_dir / "figures"
+    names = {}
+    if "ab" in result.tables:
+        names["ab"] = figures.confidence_paths({"A (R = 0)": result.runs["A"].log, "B (with the confidence model)": result.runs["B"].log}, {"A (R = 0)": result.labels["A"], "B (with the confidence model)": result.labels["B"]}, result.scenarios["A"], figure_dir / "ab_paths.png")
+    sweep_runs = {f"S = {row.S:g}": result.runs[row.run].log for row in result.tables["s_sweep"].itertuples()}
+    names["s_sweep"] = figures.paths(sweep_runs, result.scenarios[b_name], figure_dir / "s_sweep_paths.png", "Paths for each obstacle-field weight S, 30 km/h")
+    names["double_obstacle"] = figures.paths({"S = 20": result.runs["double_obstacle"].log}, result.scenarios["double_obstacle"], figure_dir / "double_obstacle_path.png", "Two cross-distributed obstacles, 30 km/h")
+    limits = {row.quantity: row.limit for row in result.tables["dynamics"].itertuples()}
+    names["dynamics"] = figures.dynamics(result.runs[b_name].log, limits, figure_dir / "dynamics_30kmh.png")
+    paths |= {f"figure:{k}": Path(v) for k, v in names.items()}
+    relative = {k: str(Path(v).relative_to(out_dir)) for k, v in names.items()}
+    paths["summary"] = out_dir / "summary.json"
+    write_json(paths["summary"], summary_document(result, provenance))
+    paths["report"] = out_dir / "report.md"
+    text = report_markdown(result, relative, provenance)
+    atomic_write(paths["report"], lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    return paths
+
+
+def load_confidence_model(reference: str, out_dir: Path | str, tracking_uri: str):
+    """The champion for planner B and its provenance, from an export file or a registered model.
+
+    ``reference`` is a ``FILE.json`` export, a ``models:/NAME@ALIAS`` or ``models:/NAME/VERSION``
+    URI (exported to ``out_dir/champion.json`` first, so the suite's folder keeps what it used),
+    or ``"none"`` (planner A alone). Raises :class:`models.export.ExportError` or MLflow's
+    exception with the reason.
+    """
+    from models import export
+    from pipeline.store import sha256
+
+    if reference == "none":
+        return None, None
+    if reference.startswith("models:/"):
+        from models.training import export_model, quiet_mlflow
+
+        path = Path(out_dir) / "champion.json"
+        model = export_model(reference, path, tracking_uri)
+        name, _, rest = reference.removeprefix("models:/").partition("@")
+        client = quiet_mlflow().MlflowClient(tracking_uri)
+        version = client.get_model_version_by_alias(name, rest).version if rest else reference.rsplit("/", 1)[-1]
+    else:
+        path, version = Path(reference), ""
+        model = export.load(path)
+    provenance = {"source": reference, "version": str(version), "classifier": model.classifier, "sha256": sha256(path.read_bytes()), "data_sha256": model.provenance.get("data_sha256", "")}
+    return model, provenance
+
+
+def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int]]:
+    """A result table as MLflow metrics ``(key, value, step)``: per planner for the A/B table,
+    with S or the speed (km/h) as the step for the sweep and the speeds."""
+    metrics = []
+    for i, row in enumerate(table.to_dict(orient="records")):
+        if kind == "ab":
+            prefix, step = ("A" if i == 0 else "B") + ".", 0
+        elif kind == "dynamics":
+            prefix, step = f"{row.pop('quantity')}.", 0
+        else:
+            prefix, step = "", int(round(row.get("S", row.get("speed_kmh", 0))))
+        for key, value in row.items():
+            if isinstance(value, (bool, np.bool_, int, float, np.integer, np.floating)) and np.isfinite(float(value)):
+                metrics.append((prefix + key, float(value), step))
+    return metrics
+
+
+def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict, tracking_uri: str) -> str:
+    """Record the suite in experiment :data:`EXPERIMENT`: a parent run, one nested run per result
+    (scenario, weights and model as params; counts and figures as metrics; logs as artifacts).
+    Returns the parent run's id."""
+    from models.training import quiet_mlflow
+
+    mlflow = quiet_mlflow()
+    mlflow.set_tracking_uri(tracking_uri)
+    mlflow.set_experiment(EXPERIMENT)
+    model = provenance.get("model") or {}
+    common = {"plant": result.settings.loop.plant.model, "vehicle": provenance.get("vehicle", ""), "model_source": model.get("source", "none"), "model_version": model.get("version", ""), "model_sha256": model.get("sha256", ""), "data_sha256": model.get("data_sha256", "")}
+    b_name = "B" if "B" in result.runs else "A"
+    members = {
+        "ab": ["A", "B"] if "ab" in result.tables else [],
+        "s_sweep": list(dict.fromkeys(result.tables["s_sweep"]["run"])),
+        "double_obstacle": ["double_obstacle"],
+        "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
+        "dynamics": [b_name],
+    }
+    with mlflow.start_run(run_name="paper suite") as parent:
+        mlflow.log_params(common)
+        mlflow.log_artifact(str(paths["summary"]))
+        mlflow.log_artifact(str(paths["report"]))
+        for kind, table in result.tables.items():
+            with mlflow.start_run(run_name=kind, nested=True):
+                runs = members[kind]
+                mlflow.log_params({**common, "evaluation": kind, "runs": ",".join(runs)})
+                mlflow.log_params({f"{name}.scenario": result.scenarios[name].name for name in runs})
+                mlflow.log_params({f"{name}.weights": json.dumps(dataclasses.asdict(result.scenarios[name].weights)) for name in runs})
+                for key, value, step in _table_metrics(kind, table):
+                    mlflow.log_metric(key, value, step=step)
+                for name in runs:
+                    mlflow.log_artifact(str(paths[f"log:{name}"]), artifact_path="logs")
+                figure = paths.get(f"figure:{kind}")
+                if figure is not None:
+                    mlflow.log_artifact(str(figure), artifact_path="figures")
+        return parent.info.run_id

@@ -1,0 +1,114 @@
+"""The planner evaluations: the paper's suite on a small fixture champion, its report and MLflow runs.
+
+The suite runs here on the single-track plant with fewer S values and speeds than the paper's,
+to keep the test short; `drivefeel evaluate` runs the whole suite.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from models import export
+from models.classifiers import CLASSIFIERS
+from planner.evaluate import EXPERIMENT, SuiteSettings, log_to_mlflow, path_indices, path_labels, run_paper_suite, summary_document, write_suite
+from planner.plant import PlantSettings
+from planner.simulate import LoopSettings
+from planner.vehicle import vehicle
+from tests.test_export import labelled_indices
+
+CAR = vehicle()
+SMALL = SuiteSettings(sweep_S=(30.0, 50.0, 80.0), speed_scenarios=("single_obstacle_30kmh", "single_obstacle_60kmh"), loop=LoopSettings(plant=PlantSettings(model="st")))
+
+
+@pytest.fixture(scope="module")
+def champion():
+    X, y = labelled_indices()
+    return export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes", {"data_sha256": "fixture"}))
+
+
+@pytest.fixture(scope="module")
+def suite(champion):
+    return run_paper_suite(CAR, champion, SMALL)
+
+
+def test_the_ab_table_counts_every_point_of_each_path(suite):
+    ab = suite.tables["ab"]
+    for name, row in zip(("A", "B"), ab.itertuples()):
+        assert row.good + row.normal + row.poor == row.points == len(suite.runs[name].log)
+    assert not ab["collision"].any()
+
+
+def test_planner_a_has_no_confidence_term_and_b_has_it(suite):
+    a, b = suite.runs["A"].log, suite.runs["B"].log
+    assert not np.allclose(a["y_m"], b["y_m"], atol=1e-3)
+
+
+def test_the_champion_labels_the_points_from_their_per_sample_indices(suite, champion):
+    log = suite.runs["A"].log
+    X = path_indices(log)
+    assert list(X.columns) == list(export.INDEX_COLUMNS) and np.isfinite(X.to_numpy()).all()
+    expected = np.asarray(champion.classes)[np.argmin(champion.evaluate(X.to_numpy())[0], axis=1)]
+    assert np.array_equal(path_labels(log, champion), expected)
+
+
+def test_the_sweep_runs_each_S_once_and_reuses_planner_b_for_the_scenarios_own(suite):
+    sweep = suite.tables["s_sweep"]
+    assert list(sweep["S"]) == list(SMALL.sweep_S)
+    assert sweep.loc[sweep["S"] == 50.0, "run"].item() == "B"
+    assert {suite.scenarios[r].weights.S for r in sweep["run"]} == set(SMALL.sweep_S)
+
+
+def test_speeds_double_obstacle_and_dynamics_tables(suite):
+    speeds = suite.tables["speeds"]
+    assert list(speeds["speed_kmh"].round()) == [30.0, 60.0]
+    assert suite.scenarios["double_obstacle"].weights.S == 20.0
+    dynamics = suite.tables["dynamics"].set_index("quantity")
+    assert dynamics.loc["max_lateral_acceleration_mps2", "peak"] == pytest.approx(suite.runs["B"].log["ay_mps2"].abs().max())
+
+
+def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(suite, tmp_path):
+    provenance = {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "classifier": "minimum_risk_bayes", "sha256": "0" * 64}}
+    first = write_suite(suite, tmp_path / "one", provenance)
+    second = write_suite(suite, tmp_path / "two", provenance)
+    for key, path in first.items():
+        assert path.read_bytes() == second[key].read_bytes(), key
+    summary = json.loads(first["summary"].read_text())
+    assert summary["tables"]["ab"][0]["points"] == len(suite.runs["A"].log)
+    report = first["report"].read_text()
+    for heading in ("Table 3", "Figure 10", "Figure 11", "Figure 9", "last points to steer"):
+        assert heading in report
+    for key in ("figure:ab", "figure:s_sweep", "figure:double_obstacle", "figure:dynamics"):
+        assert first[key].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and first[key].name in report
+    assert pd.read_parquet(first["log:B"]).shape == suite.runs["B"].log.shape
+    assert not [p for p in (tmp_path / "one").rglob(".*")]
+
+
+def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, tmp_path):
+    import mlflow
+
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    provenance = {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "version": "", "classifier": "minimum_risk_bayes", "sha256": "1" * 64, "data_sha256": "fixture"}}
+    paths = write_suite(suite, tmp_path / "out", provenance)
+    parent = log_to_mlflow(suite, paths, provenance, uri)
+    client = mlflow.MlflowClient(uri)
+    experiment = client.get_experiment_by_name(EXPERIMENT)
+    children = client.search_runs([experiment.experiment_id], f"tags.mlflow.parentRunId = '{parent}'")
+    assert {r.info.run_name for r in children} == set(suite.tables)
+    ab = next(r for r in children if r.info.run_name == "ab")
+    assert ab.data.metrics["A.good"] + ab.data.metrics["A.normal"] + ab.data.metrics["A.poor"] == len(suite.runs["A"].log)
+    assert ab.data.params["model_sha256"] == "1" * 64 and ab.data.params["data_sha256"] == "fixture"
+    assert ab.data.params["B.scenario"] == "single_obstacle_30kmh"
+    sweep = next(r for r in children if r.info.run_name == "s_sweep")
+    onsets = client.get_metric_history(sweep.info.run_id, "steering_onset_m")
+    assert sorted(m.step for m in onsets) == [30, 50, 80]
+    logged = {f.path for f in client.list_artifacts(ab.info.run_id, "logs")}
+    assert logged == {"logs/A.parquet", "logs/B.parquet"}
+
+
+def test_the_summary_document_is_plain_json(suite):
+    text = json.dumps(summary_document(suite, {"model": None}), allow_nan=False)
+    assert "s_sweep" in text
