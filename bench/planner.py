@@ -40,7 +40,7 @@ import casadi  # noqa: E402
 import numpy as np  # noqa: E402
 
 from planner import codegen, fields, prediction  # noqa: E402
-from planner.mpc_planner import ROAD_HEADING_SMOOTHING_RAD, SLACK_GROUPS, PathPlanner, PlannerSettings  # noqa: E402
+from planner.mpc_planner import SLACK_GROUPS, PathPlanner, PlannerSettings  # noqa: E402
 from planner.mpc_tracker import PathTracker, ReferencePath  # noqa: E402
 from planner.scenario import load_bundled  # noqa: E402
 from planner.vehicle import vehicle  # noqa: E402
@@ -121,9 +121,9 @@ class OptiIpopt:
                 slack = sl[0] * bound / s.max_lateral_acceleration_mps2
                 opti.subject_to(value - slack <= bound)
                 opti.subject_to(value + slack >= -bound)
-            reach = v.width_m / 2 + v.length_m / 2 * casadi.sqrt(x[2] ** 2 + ROAD_HEADING_SMOOTHING_RAD**2)
-            opti.subject_to(x[1] + reach - sl[1] <= planner.left_edge_y_m - s.fields.edge_margin_m)
-            opti.subject_to(x[1] - reach + sl[1] >= planner.right_edge_y_m + s.fields.edge_margin_m)
+            for corner in (v.length_m / 2 * x[2], -v.length_m / 2 * x[2]):
+                opti.subject_to(x[1] + v.width_m / 2 + corner - sl[1] <= planner.left_edge_y_m - s.fields.edge_margin_m)
+                opti.subject_to(x[1] - v.width_m / 2 - corner + sl[1] >= planner.right_edge_y_m + s.fields.edge_margin_m)
             for i, o in enumerate(sc.obstacles):
                 opti.subject_to(beside[i, k] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2] >= 0)
             opti.subject_to(p[6 + k] * (planner.side * x[5] - s.onset_steer_rad) + sl[2] >= 0)
@@ -182,9 +182,9 @@ def do_mpc_planner(planner: PathPlanner):
     for value, bound in zip((indices[1], sideslip, indices[2]), limits):
         rows += [value - sl[0] * bound / limits[0], -value - sl[0] * bound / limits[0]]
         bounds += [bound, bound]
-    reach = v.width_m / 2 + v.length_m / 2 * casadi.sqrt(x[2] ** 2 + ROAD_HEADING_SMOOTHING_RAD**2)
-    rows += [x[1] + reach - sl[1], -(x[1] - reach + sl[1])]
-    bounds += [planner.left_edge_y_m - s.fields.edge_margin_m, -(planner.right_edge_y_m + s.fields.edge_margin_m)]
+    for corner in (v.length_m / 2 * x[2], -v.length_m / 2 * x[2]):
+        rows += [x[1] + v.width_m / 2 + corner - sl[1], -(x[1] - v.width_m / 2 - corner + sl[1])]
+        bounds += [planner.left_edge_y_m - s.fields.edge_margin_m, -(planner.right_edge_y_m + s.fields.edge_margin_m)]
     rows += [-(mask[2 + i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2]) for i, o in enumerate(sc.obstacles)]
     rows += [-(mask[0] * (planner.side * x[5] - s.onset_steer_rad) + sl[2]), -(mask[1] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2])]
     bounds += [0.0] * (n_obstacles + 2)

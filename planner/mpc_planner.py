@@ -16,7 +16,8 @@ Constraints: the model's dynamics (multiple shooting), the steering angle and ra
 as soft constraints (slack, heavily penalised; hard ones made solves infeasible in a prototype):
 lateral acceleration, sideslip, yaw rate, the road edges (for the footprint's corners, less the
 road field's edge margin, so that a plan pushed towards an edge by an obstacle's field still
-keeps its corners on the road),
+keeps its corners on the road; on the centre and the width alone, a plan that ended heading back
+across its lane at 0.26 rad, at 60 km/h with a confidence model, put a corner 0.2 m off it),
 a keep-out beside each obstacle (the field alone can be tunnelled through between prediction
 points), and the last point to steer: at the first predicted point at or past the larger last
 point to steer (:func:`planner.steering_point.required_onset_m`), the steering must point to the
@@ -67,10 +68,6 @@ from planner.vehicle import VehicleParams
 #: number: with one slack per constraint (8 a stage with two obstacles) its compiled median solve
 #: was 3.0 ms at 30 and 60 km/h, with these three 2.4-2.5 ms, for the same paths to the millimetre.
 SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance")
-#: Smooths the road constraint's |heading| at 0. The constraint covers the footprint's corners:
-#: on y and the width alone, a plan that ended heading back across its lane at 0.26 rad (60 km/h,
-#: with a confidence model) kept its centre on the road and put a corner 0.2 m off it.
-ROAD_HEADING_SMOOTHING_RAD = 0.01
 
 
 #: The NLP solvers the planner can use (CasADi ``nlpsol`` plugins).
@@ -280,12 +277,12 @@ class PathPlanner:
             g += [value - sl, value + sl]
             lbg += [-casadi.inf, -bound]
             ubg += [bound, casadi.inf]
-        # the footprint's half-width across the road, its corners included: w/2 + L/2 |psi|
-        # (smoothed at psi = 0; above the true w/2 cos psi + L/2 |sin psi| at every heading)
-        reach = v.width_m / 2 + v.length_m / 2 * casadi.sqrt(psi**2 + ROAD_HEADING_SMOOTHING_RAD**2)
-        g += [py + reach - sk[1], py - reach + sk[1]]
-        lbg += [-casadi.inf, self.right_edge_y_m + s.fields.edge_margin_m]
-        ubg += [self.left_edge_y_m - s.fields.edge_margin_m, casadi.inf]
+        # the footprint's half-width across the road, its corners included: w/2 + L/2 |psi|, at
+        # least the true w/2 cos psi + L/2 |sin psi|; |psi| as two linear rows per edge
+        for corner in (v.length_m / 2 * psi, -v.length_m / 2 * psi):
+            g += [py + v.width_m / 2 + corner - sk[1], py - v.width_m / 2 - corner + sk[1]]
+            lbg += [-casadi.inf, self.right_edge_y_m + s.fields.edge_margin_m]
+            ubg += [self.left_edge_y_m - s.fields.edge_margin_m, casadi.inf]
         for i, o in enumerate(self.scenario.obstacles):
             g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
         g.append(onset_k * (self.side * xk[5] - s.onset_steer_rad) + sk[2])
