@@ -18,6 +18,7 @@ demo: $(STAMP)
 	$(VENV)/bin/drivefeel ingest data/raw --out data/processed
 	$(VENV)/bin/drivefeel train --data data/processed/runs.parquet
 	$(VENV)/bin/drivefeel export --out data/processed/confidence-model.json
+	$(VENV)/bin/drivefeel evaluate --model data/processed/confidence-model.json
 
 # Regenerates the committed demo sessions in data/raw (identical files for the same seed).
 demo-data: $(STAMP)
