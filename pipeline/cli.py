@@ -239,14 +239,18 @@ def simulate(scenario: str, model_path: Path | None, out_dir: Path, plant_model:
 @click.option("--out", "out_dir", default="data/processed/evaluations", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Folder for the suite's folder <out>/<suite>/.")
 @click.option("--plant", "plant_model", type=click.Choice(["mb", "st"]), default="mb", show_default=True, help="Plant: CommonRoad multi-body, or single-track (fast).")
 @click.option("--tracking-uri", default=None, help="MLflow tracking URI (default $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db).")
-def evaluate(suite: str, model_ref: str, out_dir: Path, plant_model: str, tracking_uri: str | None) -> None:
+@click.pass_context
+def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plant_model: str, tracking_uri: str | None) -> None:
     """Run the paper's planner evaluations: A/B with the confidence model, the S sweep, the
     double obstacle, the four speeds and the 30 km/h dynamics.
 
     Writes logs, summary.json, report.md and figures to <out>/<suite>/ and records an MLflow run
-    per result in experiment drivefeel-planner.
+    per result in experiment drivefeel-planner. Weights: --set planner.style=prudent|default|brisk
+    and --set planner.S=60 (or Q, L, R), before the command.
     """
     import dataclasses
+
+    planner_config = _settings(ctx).planner
 
     from mlflow.exceptions import MlflowException
 
@@ -264,7 +268,7 @@ def evaluate(suite: str, model_ref: str, out_dir: Path, plant_model: str, tracki
         click.echo(f"error: {model_ref}: {error}", err=True)
         sys.exit(2)
     car = vehicle()
-    settings = SuiteSettings(loop=dataclasses.replace(LoopSettings(), plant=PlantSettings(model=plant_model)))
+    settings = SuiteSettings(loop=dataclasses.replace(LoopSettings(), plant=PlantSettings(model=plant_model)), planner=planner_config)
     result = run_paper_suite(car, model, settings, progress=lambda name: click.echo(f"running {name} ...", err=True))
     provenance = {"suite": suite, "vehicle": car.name, "model": model_provenance}
     paths = write_suite(result, folder, provenance)

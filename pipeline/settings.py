@@ -17,6 +17,7 @@ from models.settings import ModelSettings
 from pipeline.dataset import DatasetSettings
 from pipeline.indices import DerivativeFilter
 from pipeline.simulate.settings import SimulationSettings
+from planner.presets import PlannerConfig
 from schemas.runlog import RunLogRules
 
 
@@ -47,6 +48,7 @@ class Settings:
     dataset: DatasetSettings = field(default_factory=DatasetSettings)
     models: ModelSettings = field(default_factory=ModelSettings)
     simulate: SimulationSettings = field(default_factory=SimulationSettings)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
 
 
 class SettingsError(ValueError):
@@ -54,11 +56,11 @@ class SettingsError(ValueError):
 
 
 def _coerce(text: str, current: Any, key: str) -> Any:
-    """Parse an override's text as the type of the value it replaces."""
+    """Parse an override's text as the type of the value it replaces (as TOML when it replaces ``None``)."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:
-        if isinstance(current, str):
+        if isinstance(current, str) or current is None:
             return text
         raise SettingsError(f"--set {key}={text}: not a valid value for {type(current).__name__}") from None
 
@@ -87,7 +89,7 @@ def _merged(obj: Any, values: dict, prefix: str) -> Any:
             changes[key] = _merged(current, value, f"{name}.")
         else:
             value = _like(value, current)
-            if type(value) is not type(current):
+            if current is not None and type(value) is not type(current):
                 raise SettingsError(f"setting {name!r} must be {type(current).__name__}, got {value!r}")
             changes[key] = value
     try:
@@ -113,9 +115,9 @@ def load_settings(config: Path | None = None, overrides: tuple[str, ...] = ()) -
         obj = settings
         for part in parts[:-1]:
             obj = getattr(obj, part, None)
-        current = getattr(obj, parts[-1], None) if obj is not None else None
-        if current is None:
+        if not dataclasses.is_dataclass(obj) or parts[-1] not in {f.name for f in dataclasses.fields(obj)}:
             raise SettingsError(f"--set {override}: unknown setting {key!r}")
+        current = getattr(obj, parts[-1])
         nested: dict = {parts[-1]: _coerce(text.strip(), current, key)}
         for part in reversed(parts[:-1]):
             nested = {part: nested}

@@ -43,6 +43,7 @@ import pandas as pd
 
 from pipeline.indices import INDEX_COLUMNS, DerivativeFilter, derivative
 from planner.figures import label_counts
+from planner.presets import PlannerConfig
 from planner.scenario import Scenario, load_bundled
 from planner.simulate import LoopResult, LoopSettings, run_closed_loop
 from planner.vehicle import VehicleParams
@@ -69,6 +70,9 @@ class SuiteSettings:
         One obstacle at each of the paper's four test speeds.
     loop : LoopSettings
         The closed loop (multi-body plant by default).
+    planner : PlannerConfig
+        The driving style and weights every run uses (:mod:`planner.presets`); the sweep sets S
+        on top.
     """
 
     ab_scenario: str = "single_obstacle_30kmh"
@@ -76,6 +80,7 @@ class SuiteSettings:
     double_scenario: str = "double_obstacle_30kmh"
     speed_scenarios: tuple[str, ...] = ("single_obstacle_10kmh", "single_obstacle_30kmh", "single_obstacle_60kmh", "single_obstacle_80kmh")
     loop: LoopSettings = field(default_factory=LoopSettings)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
 
 
 @dataclass
@@ -107,6 +112,12 @@ def path_labels(log: pd.DataFrame, model) -> np.ndarray:
     return model.predict(path_indices(log).to_numpy())
 
 
+def styled(scenario: Scenario, config: PlannerConfig) -> Scenario:
+    """The scenario with the weights of ``config`` (its style's, then those given one by one)."""
+    overrides = config.overrides()
+    return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, **overrides)) if overrides else scenario
+
+
 def _with_S(scenario: Scenario, S: float) -> Scenario:
     return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, S=S), name=f"{scenario.name}_S{S:g}")
 
@@ -118,7 +129,10 @@ def _metrics(summary: dict) -> dict:
 def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings = SuiteSettings(), progress=None) -> SuiteResult:
     """Run the paper's suite (see the module); ``progress(name)`` is told each run as it starts."""
     scenarios: dict[str, Scenario] = {}
-    base = load_bundled(settings.ab_scenario)
+    def load(name: str) -> Scenario:
+        return styled(load_bundled(name), settings.planner)
+
+    base = load(settings.ab_scenario)
     b_name = "B" if model is not None else "A"
     if model is not None:
         scenarios["A"] = base
@@ -126,10 +140,10 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
     for S in settings.sweep_S:
         if S != base.weights.S:
             scenarios[f"S{S:g}"] = _with_S(base, S)
-    scenarios["double_obstacle"] = load_bundled(settings.double_scenario)
+    scenarios["double_obstacle"] = load(settings.double_scenario)
     for name in settings.speed_scenarios:
         if name != settings.ab_scenario:
-            scenarios[name] = load_bundled(name)
+            scenarios[name] = load(name)
     runs = {}
     for name, scenario in scenarios.items():
         if progress:
@@ -217,6 +231,8 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
     model = provenance.get("model")
     lines.append(f"Model: {model['source']} ({model.get('classifier', '')}, export sha256 {model.get('sha256', '')[:12]})." if model else "No confidence model: every run is planner A (R = 0).")
     lines.append(f"Plant: {result.settings.loop.plant.model}; vehicle: {provenance.get('vehicle', '')}. The sessions behind a demo champion are simulated.")
+    overrides = result.settings.planner.overrides()
+    lines.append(f"Driving style: {result.settings.planner.style}" + (f" (weights {', '.join(f'{k} = {v:g}' for k, v in overrides.items())} in every run; the sweep sets S)." if overrides else " (each scenario's own weights)."))
     lines.append("")
     if "ab" in result.tables:
         lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), "", f"![A and B paths]({figure_paths['ab']})", ""]
@@ -312,7 +328,7 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
     mlflow.set_tracking_uri(tracking_uri)
     mlflow.set_experiment(EXPERIMENT)
     model = provenance.get("model") or {}
-    common = {"plant": result.settings.loop.plant.model, "vehicle": provenance.get("vehicle", ""), "model_source": model.get("source", "none"), "model_version": model.get("version", ""), "model_sha256": model.get("sha256", ""), "data_sha256": model.get("data_sha256", "")}
+    common = {"style": result.settings.planner.style, "plant": result.settings.loop.plant.model, "vehicle": provenance.get("vehicle", ""), "model_source": model.get("source", "none"), "model_version": model.get("version", ""), "model_sha256": model.get("sha256", ""), "data_sha256": model.get("data_sha256", "")}
     b_name = "B" if "B" in result.runs else "A"
     members = {
         "ab": ["A", "B"] if "ab" in result.tables else [],

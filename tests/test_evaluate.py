@@ -14,10 +14,20 @@ import pytest
 
 from models import export
 from models.classifiers import CLASSIFIERS
-from planner.evaluate import EXPERIMENT, SuiteSettings, log_to_mlflow, path_indices, path_labels, run_paper_suite, summary_document, write_suite
+from models.training import ModelSettings, export_model, train
+from pipeline.ingest import ingest
+from click.testing import CliRunner
+
+from pipeline.cli import main
+from pipeline.settings import SettingsError, load_settings
+from planner.evaluate import EXPERIMENT, SuiteSettings, log_to_mlflow, path_indices, path_labels, run_paper_suite, styled, summary_document, write_suite
+from planner.presets import DRIVING_STYLES, PlannerConfig
+from planner.scenario import load_bundled
 from planner.plant import PlantSettings
-from planner.simulate import LoopSettings
+from planner.figures import label_counts
+from planner.simulate import LoopSettings, run_closed_loop
 from planner.vehicle import vehicle
+from tests.conftest import REPO
 from tests.test_export import labelled_indices
 
 CAR = vehicle()
@@ -112,3 +122,62 @@ def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, 
 def test_the_summary_document_is_plain_json(suite):
     text = json.dumps(summary_document(suite, {"model": None}), allow_nan=False)
     assert "s_sweep" in text
+
+
+def test_driving_styles_set_S_and_R_and_single_weights_override_them():
+    double = load_bundled("double_obstacle_30kmh")
+    assert styled(double, PlannerConfig()) is double  # default: the scenario's own S = 20
+    prudent = styled(double, PlannerConfig(style="prudent")).weights
+    assert (prudent.S, prudent.R) == (DRIVING_STYLES["prudent"].S, DRIVING_STYLES["prudent"].R)
+    mixed = styled(double, PlannerConfig(style="brisk", S=45.0)).weights
+    assert (mixed.S, mixed.R, mixed.Q) == (45.0, DRIVING_STYLES["brisk"].R, double.weights.Q)
+    assert DRIVING_STYLES["prudent"].S > DRIVING_STYLES["brisk"].S  # the paper: a larger S suits prudent drivers
+
+
+def test_planner_weights_come_from_set_and_bad_ones_are_refused():
+    config = load_settings(None, ("planner.style=prudent", "planner.S=60")).planner
+    assert config.overrides() == {"S": 60.0, "R": DRIVING_STYLES["prudent"].R}
+    for bad in ("planner.style=wild", "planner.R=-1", "planner.T=1"):
+        with pytest.raises(SettingsError):
+            load_settings(None, (bad,))
+    result = CliRunner().invoke(main, ["--set", "planner.style=wild", "evaluate", "--model", "none"])
+    assert result.exit_code == 2 and "wild" in result.output and "Traceback" not in result.output
+
+
+#: Timing columns differ from run to run; everything else in a log must not.
+TIMINGS = ["plan_solve_s", "tracker_solve_s"]
+
+
+def test_the_suite_reproduces_from_the_same_inputs(champion):
+    tiny = SuiteSettings(sweep_S=(50.0,), speed_scenarios=("single_obstacle_30kmh",), loop=SMALL.loop)
+    one, two = run_paper_suite(CAR, champion, tiny), run_paper_suite(CAR, champion, tiny)
+    assert one.runs.keys() == two.runs.keys() == {"A", "B", "double_obstacle"}
+    for name in one.runs:
+        pd.testing.assert_frame_equal(one.runs[name].log.drop(columns=TIMINGS), two.runs[name].log.drop(columns=TIMINGS))
+    for name in one.tables:
+        pd.testing.assert_frame_equal(one.tables[name], two.tables[name])
+
+
+@pytest.fixture(scope="module")
+def demo_champion(tmp_path_factory):
+    """The champion `make demo` exports: the committed sessions, ingested and trained as the demo does."""
+    import mlflow
+
+    store = tmp_path_factory.mktemp("store")
+    ingest(REPO / "data" / "raw", store)
+    root = tmp_path_factory.mktemp("mlflow")
+    uri = f"sqlite:///{root / 'mlflow.db'}"
+    mlflow.set_tracking_uri(uri)
+    mlflow.create_experiment(ModelSettings().experiment, artifact_location=(root / "mlruns").as_uri())
+    train(store / "runs.parquet", ModelSettings(), uri)
+    return export_model("models:/drivefeel-confidence@champion", root / "champion.json", uri)
+
+
+def test_with_the_demo_champion_planner_b_has_no_fewer_good_and_no_more_poor_points(demo_champion):
+    """The paper's claim, on the bundled 30 km/h scenario and the default (multi-body) plant. Here
+    the demo champion labels every point of both paths good (see the note), so it holds with
+    equality."""
+    scenario = load_bundled("single_obstacle_30kmh")
+    a = label_counts(path_labels(run_closed_loop(scenario, CAR).log, demo_champion))
+    b = label_counts(path_labels(run_closed_loop(scenario, CAR, demo_champion).log, demo_champion))
+    assert b["good"] >= a["good"] and b["poor"] <= a["poor"], (a, b)
