@@ -170,3 +170,31 @@ def export_model(model_uri: str, out: Path, tracking_uri: str | None = None) -> 
     model = export.load(doc)
     export.write(out, doc)
     return model
+
+
+def load_confidence_model(reference: str, out_dir: Path | str, tracking_uri: str | None = None):
+    """A confidence model for the planner and its provenance, from an export file or a registered model.
+
+    ``reference`` is a ``FILE.json`` export, a ``models:/NAME@ALIAS`` or ``models:/NAME/VERSION``
+    URI (exported to ``out_dir/champion.json`` first, so the output folder keeps what it used),
+    or ``"none"`` (no model). Raises :class:`models.export.ExportError` (MLflow's errors too) or
+    ``OSError`` with the reason.
+    """
+    from pipeline.store import sha256
+
+    if reference == "none":
+        return None, None
+    if reference.startswith("models:/"):
+        mlflow = quiet_mlflow()
+        path = Path(out_dir) / "champion.json"
+        try:
+            model = export_model(reference, path, tracking_uri)
+            name, _, rest = reference.removeprefix("models:/").partition("@")
+            version = mlflow.MlflowClient(tracking_uri).get_model_version_by_alias(name, rest).version if rest else reference.rsplit("/", 1)[-1]
+        except mlflow.exceptions.MlflowException as error:
+            raise export.ExportError(str(error)) from None
+    else:
+        path, version = Path(reference), ""
+        model = export.load(path)
+    provenance = {"source": reference, "version": str(version), "classifier": model.classifier, "sha256": sha256(path.read_bytes()), "data_sha256": model.provenance.get("data_sha256", "")}
+    return model, provenance

@@ -189,10 +189,11 @@ def export_command(model_uri: str, out_path: Path, tracking_uri: str | None) -> 
 
 @main.command()
 @click.argument("scenario")
-@click.option("--model", "model_path", type=click.Path(dir_okay=False, path_type=Path), help="The champion's export (JSON) for the planner's confidence term; without it R = 0.")
+@click.option("--model", "model_ref", default="none", show_default=True, help="The planner's confidence model: an export FILE.json or a registered model URI; 'none' leaves the term out (R = 0).")
 @click.option("--out", "out_dir", default="data/processed/simulations", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Folder for the run's folder <out>/<scenario>/.")
 @click.option("--plant", "plant_model", type=click.Choice(["mb", "st"]), default="mb", show_default=True, help="Plant: CommonRoad multi-body, or single-track (fast).")
-def simulate(scenario: str, model_path: Path | None, out_dir: Path, plant_model: str) -> None:
+@click.option("--tracking-uri", default=None, help="MLflow tracking URI for a registered model (default $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db).")
+def simulate(scenario: str, model_ref: str, out_dir: Path, plant_model: str, tracking_uri: str | None) -> None:
     """Run one closed loop (planner, tracker, plant) on SCENARIO and summarise it.
 
     SCENARIO is a bundled scenario's name (e.g. single_obstacle_30kmh), a scenario TOML file or a
@@ -207,27 +208,21 @@ def simulate(scenario: str, model_path: Path | None, out_dir: Path, plant_model:
     except ScenarioError as error:
         click.echo(f"error: {error}", err=True)
         sys.exit(2)
-    confidence, provenance = None, {"scenario": scenario, "plant": plant_model, "model": None}
-    if model_path is not None:
-        from models.export import ExportError, load
-
-        try:
-            confidence = load(model_path)
-        except (ExportError, OSError, ValueError) as error:
-            click.echo(f"error: {model_path}: {error}", err=True)
-            sys.exit(2)
-        from pipeline.store import sha256
-
-        provenance["model"] = {"path": str(model_path), "classifier": confidence.classifier, "sha256": sha256(model_path.read_bytes())}
-    import dataclasses
-
+    from models.export import ExportError
+    from models.training import load_confidence_model
     from planner.plant import PlantSettings
     from planner.simulate import LoopSettings, run_closed_loop, write_run
     from planner.vehicle import vehicle
 
+    try:
+        confidence, model_provenance = load_confidence_model(model_ref, out_dir / loaded.name, _tracking_uri(tracking_uri))
+    except (ExportError, OSError) as error:
+        click.echo(f"error: {model_ref}: {error}", err=True)
+        sys.exit(2)
+    provenance = {"scenario": scenario, "plant": plant_model, "model": model_provenance}
     car = vehicle()
     provenance["vehicle"] = car.name
-    result = run_closed_loop(loaded, car, confidence, dataclasses.replace(LoopSettings(), plant=PlantSettings(model=plant_model)))
+    result = run_closed_loop(loaded, car, confidence, LoopSettings(plant=PlantSettings(model=plant_model)))
     paths = write_run(result, out_dir / loaded.name, provenance)
     click.echo(format_summary(result.summary))
     click.echo(f"wrote {', '.join(str(p) for p in paths.values())}")
@@ -248,14 +243,11 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plan
     per result in experiment drivefeel-planner. Weights: --set planner.style=prudent|default|brisk
     and --set planner.S=60 (or Q, L, R), before the command.
     """
-    import dataclasses
-
     planner_config = _settings(ctx).planner
 
-    from mlflow.exceptions import MlflowException
-
     from models.export import ExportError
-    from planner.evaluate import SuiteSettings, load_confidence_model, log_to_mlflow, run_paper_suite, write_suite
+    from models.training import load_confidence_model
+    from planner.evaluate import SuiteSettings, log_to_mlflow, run_paper_suite, write_suite
     from planner.plant import PlantSettings
     from planner.simulate import LoopSettings
     from planner.vehicle import vehicle
@@ -264,11 +256,11 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plan
     folder = out_dir / suite
     try:
         model, model_provenance = load_confidence_model(model_ref, folder, uri)
-    except (ExportError, MlflowException, OSError) as error:
+    except (ExportError, OSError) as error:
         click.echo(f"error: {model_ref}: {error}", err=True)
         sys.exit(2)
     car = vehicle()
-    settings = SuiteSettings(loop=dataclasses.replace(LoopSettings(), plant=PlantSettings(model=plant_model)), planner=planner_config)
+    settings = SuiteSettings(loop=LoopSettings(plant=PlantSettings(model=plant_model)), planner=planner_config)
     result = run_paper_suite(car, model, settings, progress=lambda name: click.echo(f"running {name} ...", err=True))
     provenance = {"suite": suite, "vehicle": car.name, "model": model_provenance}
     paths = write_suite(result, folder, provenance)

@@ -273,34 +273,6 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
     return paths
 
 
-def load_confidence_model(reference: str, out_dir: Path | str, tracking_uri: str):
-    """The champion for planner B and its provenance, from an export file or a registered model.
-
-    ``reference`` is a ``FILE.json`` export, a ``models:/NAME@ALIAS`` or ``models:/NAME/VERSION``
-    URI (exported to ``out_dir/champion.json`` first, so the suite's folder keeps what it used),
-    or ``"none"`` (planner A alone). Raises :class:`models.export.ExportError` or MLflow's
-    exception with the reason.
-    """
-    from models import export
-    from pipeline.store import sha256
-
-    if reference == "none":
-        return None, None
-    if reference.startswith("models:/"):
-        from models.training import export_model, quiet_mlflow
-
-        path = Path(out_dir) / "champion.json"
-        model = export_model(reference, path, tracking_uri)
-        name, _, rest = reference.removeprefix("models:/").partition("@")
-        client = quiet_mlflow().MlflowClient(tracking_uri)
-        version = client.get_model_version_by_alias(name, rest).version if rest else reference.rsplit("/", 1)[-1]
-    else:
-        path, version = Path(reference), ""
-        model = export.load(path)
-    provenance = {"source": reference, "version": str(version), "classifier": model.classifier, "sha256": sha256(path.read_bytes()), "data_sha256": model.provenance.get("data_sha256", "")}
-    return model, provenance
-
-
 def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int]]:
     """A result table as MLflow metrics ``(key, value, step)``: per planner for the A/B table,
     with S or the speed (km/h) as the step for the sweep and the speeds."""

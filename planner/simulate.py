@@ -247,7 +247,6 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             {
                 **m,
                 "steer_cmd_rad": out.steer_cmd_rad,
-                "target_speed_mps": speed if mode != LANE_KEEPING_BRAKE else np.nan,
                 "brake_mps2": deceleration if mode == LANE_KEEPING_BRAKE else 0.0,
                 "mode": mode,
                 "plan_status": planned.status if planned else None,
