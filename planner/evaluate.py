@@ -11,7 +11,10 @@ paper's five results:
     jerk|, steering onset and time back in the lane.
 ``s_sweep``
     The obstacle-field weight S swept at 30 km/h (the paper's Figure 10): steering onset and
-    clearance per S.
+    clearance per S, with the planner's own horizon and with a longer one. The planner's default
+    3 s reach only 25 m at 30 km/h, and there every S starts steering within about a metre of
+    where the obstacle comes into the horizon, so the horizon, not S, sets the onset; the longer
+    horizon shows what S does when the horizon does not decide.
 ``double_obstacle``
     The two cross-distributed obstacles at S = 20 and 30 km/h (Figure 11).
 ``speeds``
@@ -51,7 +54,7 @@ from planner.vehicle import VehicleParams
 #: The MLflow experiment of the planner evaluations.
 EXPERIMENT = "drivefeel-planner"
 #: The summary entries each result table carries, per closed loop.
-RUN_METRICS = ("collision", "min_clearance_m", "max_abs_ay_mps2", "max_abs_lateral_jerk_mps3", "steering_onset_m", "psychological_last_point_m", "physical_last_point_m", "back_in_lane_s", "fallbacks")
+RUN_METRICS = ("collision", "min_clearance_m", "max_abs_ay_mps2", "max_abs_lateral_jerk_mps3", "steering_onset_m", "psychological_last_point_m", "physical_last_point_m", "horizon_m", "back_in_lane_s", "fallbacks")
 
 
 @dataclass(frozen=True)
@@ -64,6 +67,9 @@ class SuiteSettings:
         The A/B comparison's scenario (bundled name), and the sweep's and the dynamics'.
     sweep_S : tuple of float
         The obstacle-field weights of the sweep: the paper's 30 to 80.
+    sweep_horizon_steps : tuple of int
+        The planner horizons (steps) the sweep runs each S with: the planner's default 30
+        (25 m at 30 km/h) and 50 (42 m, beyond where the largest S starts steering).
     double_scenario : str
         The two cross-distributed obstacles (S = 20 in the scenario file).
     speed_scenarios : tuple of str
@@ -77,6 +83,7 @@ class SuiteSettings:
 
     ab_scenario: str = "single_obstacle_30kmh"
     sweep_S: tuple[float, ...] = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
+    sweep_horizon_steps: tuple[int, ...] = (30, 50)
     double_scenario: str = "double_obstacle_30kmh"
     speed_scenarios: tuple[str, ...] = ("single_obstacle_10kmh", "single_obstacle_30kmh", "single_obstacle_60kmh", "single_obstacle_80kmh")
     loop: LoopSettings = field(default_factory=LoopSettings)
@@ -85,10 +92,11 @@ class SuiteSettings:
 
 @dataclass
 class SuiteResult:
-    """The suite's closed loops (by run name), their scenarios, and the five results as tables."""
+    """The suite's closed loops (by run name), their scenarios and loop settings, and the five results as tables."""
 
     runs: dict[str, LoopResult]
     scenarios: dict[str, Scenario]
+    loops: dict[str, LoopSettings]
     labels: dict[str, np.ndarray]
     tables: dict[str, pd.DataFrame]
     settings: SuiteSettings
@@ -129,6 +137,8 @@ def _metrics(summary: dict) -> dict:
 def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings = SuiteSettings(), progress=None) -> SuiteResult:
     """Run the paper's suite (see the module); ``progress(name)`` is told each run as it starts."""
     scenarios: dict[str, Scenario] = {}
+    loops: dict[str, LoopSettings] = {}
+
     def load(name: str) -> Scenario:
         return styled(load_bundled(name), settings.planner)
 
@@ -137,9 +147,20 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
     if model is not None:
         scenarios["A"] = base
     scenarios[b_name] = base
-    for S in settings.sweep_S:
-        if S != base.weights.S:
-            scenarios[f"S{S:g}"] = _with_S(base, S)
+    own_steps = settings.loop.planner.horizon_steps
+
+    def run_of_S(S: float, steps: int) -> str:
+        if steps == own_steps:
+            return b_name if S == base.weights.S else f"S{S:g}"
+        return f"S{S:g}_N{steps}"
+
+    for steps in settings.sweep_horizon_steps:
+        for S in settings.sweep_S:
+            name = run_of_S(S, steps)
+            if name != b_name:
+                scenarios[name] = _with_S(base, S)
+                if steps != own_steps:
+                    loops[name] = dataclasses.replace(settings.loop, planner=dataclasses.replace(settings.loop.planner, horizon_steps=steps))
     scenarios["double_obstacle"] = load(settings.double_scenario)
     for name in settings.speed_scenarios:
         if name != settings.ab_scenario:
@@ -148,11 +169,9 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
     for name, scenario in scenarios.items():
         if progress:
             progress(name)
-        runs[name] = run_closed_loop(scenario, vehicle, None if name == "A" else model, settings.loop)
+        loops.setdefault(name, settings.loop)
+        runs[name] = run_closed_loop(scenario, vehicle, None if name == "A" else model, loops[name])
     labels = {name: path_labels(runs[name].log, model) for name in ("A", "B")} if model is not None else {}
-
-    def run_of_S(S: float) -> str:
-        return b_name if S == base.weights.S else f"S{S:g}"
 
     def run_of_speed(name: str) -> str:
         return b_name if name == settings.ab_scenario else name
@@ -163,7 +182,7 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
         for name, title in (("A", "A (R = 0)"), ("B", f"B (R = {base.weights.R:g}, {model.classifier or 'champion'})")):
             rows.append({"planner": title, **label_counts(labels[name]), "points": len(labels[name]), **_metrics(runs[name].summary)})
         tables["ab"] = pd.DataFrame(rows)
-    tables["s_sweep"] = pd.DataFrame([{"S": S, "run": run_of_S(S), **_metrics(runs[run_of_S(S)].summary)} for S in settings.sweep_S])
+    tables["s_sweep"] = pd.DataFrame([{"S": S, "horizon_steps": steps, "run": run_of_S(S, steps), **_metrics(runs[run_of_S(S, steps)].summary)} for steps in settings.sweep_horizon_steps for S in settings.sweep_S])
     tables["double_obstacle"] = pd.DataFrame([{"run": "double_obstacle", "S": scenarios["double_obstacle"].weights.S, **_metrics(runs["double_obstacle"].summary)}])
     speed_rows = []
     for name in settings.speed_scenarios:
@@ -176,7 +195,7 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
     limits = {"max_sideslip_rad": planner.max_sideslip_rad, "max_lateral_acceleration_mps2": planner.max_lateral_acceleration_mps2, "max_yaw_rate_radps": planner.max_yaw_rate_radps, "max_steer_rad": vehicle.max_steer_rad}
     peaks = {"max_sideslip_rad": dynamics["sideslip_rad"].abs().max(), "max_lateral_acceleration_mps2": dynamics["ay_mps2"].abs().max(), "max_yaw_rate_radps": dynamics["yaw_rate_radps"].abs().max(), "max_steer_rad": dynamics["steer_rad"].abs().max()}
     tables["dynamics"] = pd.DataFrame([{"quantity": key, "peak": float(peaks[key]), "limit": limits[key], "within": bool(peaks[key] <= limits[key])} for key in limits])
-    return SuiteResult(runs, scenarios, labels, tables, settings, tuple(model.classes) if model is not None else None)
+    return SuiteResult(runs, scenarios, loops, labels, tables, settings, tuple(model.classes) if model is not None else None)
 
 
 def _json_ready(value):
@@ -200,7 +219,7 @@ def summary_document(result: SuiteResult, provenance: dict) -> dict:
             "suite": "paper",
             "tables": {name: table.to_dict(orient="records") for name, table in result.tables.items()},
             "runs": {name: {k: v for k, v in run.summary.items() if k != "settings"} for name, run in result.runs.items()},
-            "scenarios": {name: {"scenario": s.name, "weights": dataclasses.asdict(s.weights)} for name, s in result.scenarios.items()},
+            "scenarios": {name: {"scenario": s.name, "weights": dataclasses.asdict(s.weights), "horizon_steps": result.loops[name].planner.horizon_steps} for name, s in result.scenarios.items()},
             "settings": dataclasses.asdict(result.settings),
             "provenance": provenance,
         }
@@ -236,7 +255,8 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
     lines.append("")
     if "ab" in result.tables:
         lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), "", f"![A and B paths]({figure_paths['ab']})", ""]
-    lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", _markdown(result.tables["s_sweep"]), "", f"![paths per S]({figure_paths['s_sweep']})", ""]
+    lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", "Each S with the planner's own horizon and with a longer one. Compare the onset with `horizon_m`, how far ahead the planner looks: an onset just inside it was set by the horizon, not by S.", "", _markdown(result.tables["s_sweep"]), ""]
+    lines += [f"![paths per S, horizon {key.removeprefix('s_sweep:N')} steps]({path})" for key, path in figure_paths.items() if key.startswith("s_sweep:")] + [""]
     lines += ["## Two cross-distributed obstacles, S = 20, 30 km/h (Figure 11)", "", _markdown(result.tables["double_obstacle"]), "", f"![double obstacle]({figure_paths['double_obstacle']})", ""]
     lines += ["## Four speeds against both last points to steer", "", _markdown(result.tables["speeds"]), ""]
     lines += ["## Dynamics of the 30 km/h run (Figure 9)", "", _markdown(result.tables["dynamics"], 3), "", f"![dynamics]({figure_paths['dynamics']})", ""]
@@ -258,8 +278,10 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
     names = {}
     if "ab" in result.tables:
         names["ab"] = figures.confidence_paths({"A (R = 0)": result.runs["A"].log, "B (with the confidence model)": result.runs["B"].log}, {"A (R = 0)": result.labels["A"], "B (with the confidence model)": result.labels["B"]}, result.scenarios["A"], figure_dir / "ab_paths.png")
-    sweep_runs = {f"S = {row.S:g}": result.runs[row.run].log for row in result.tables["s_sweep"].itertuples()}
-    names["s_sweep"] = figures.paths(sweep_runs, result.scenarios[b_name], figure_dir / "s_sweep_paths.png", "Paths for each obstacle-field weight S, 30 km/h")
+    sweep = result.tables["s_sweep"]
+    for steps, rows in sweep.groupby("horizon_steps", sort=False):
+        sweep_runs = {f"S = {row.S:g}": result.runs[row.run].log for row in rows.itertuples()}
+        names[f"s_sweep:N{steps}"] = figures.paths(sweep_runs, result.scenarios[b_name], figure_dir / f"s_sweep_paths_N{steps}.png", f"Paths for each obstacle-field weight S, 30 km/h, horizon {steps} steps ({rows['horizon_m'].iloc[0]:.0f} m)")
     names["double_obstacle"] = figures.paths({"S = 20": result.runs["double_obstacle"].log}, result.scenarios["double_obstacle"], figure_dir / "double_obstacle_path.png", "Two cross-distributed obstacles, 30 km/h")
     limits = {row.quantity: row.limit for row in result.tables["dynamics"].itertuples()}
     names["dynamics"] = figures.dynamics(result.runs[b_name].log, limits, figure_dir / "dynamics_30kmh.png")
@@ -275,13 +297,15 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
 
 def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int]]:
     """A result table as MLflow metrics ``(key, value, step)``: per planner for the A/B table,
-    with S or the speed (km/h) as the step for the sweep and the speeds."""
+    per horizon with S as the step for the sweep, with the speed (km/h) as the step for the speeds."""
     metrics = []
     for i, row in enumerate(table.to_dict(orient="records")):
         if kind == "ab":
             prefix, step = ("A" if i == 0 else "B") + ".", 0
         elif kind == "dynamics":
             prefix, step = f"{row.pop('quantity')}.", 0
+        elif kind == "s_sweep":
+            prefix, step = f"N{row['horizon_steps']}.", int(round(row["S"]))
         else:
             prefix, step = "", int(round(row.get("S", row.get("speed_kmh", 0))))
         for key, value in row.items():
@@ -319,11 +343,12 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
                 mlflow.log_params({**common, "evaluation": kind, "runs": ",".join(runs)})
                 mlflow.log_params({f"{name}.scenario": result.scenarios[name].name for name in runs})
                 mlflow.log_params({f"{name}.weights": json.dumps(dataclasses.asdict(result.scenarios[name].weights)) for name in runs})
+                mlflow.log_params({f"{name}.horizon_steps": result.loops[name].planner.horizon_steps for name in runs})
                 for key, value, step in _table_metrics(kind, table):
                     mlflow.log_metric(key, value, step=step)
                 for name in runs:
                     mlflow.log_artifact(str(paths[f"log:{name}"]), artifact_path="logs")
-                figure = paths.get(f"figure:{kind}")
-                if figure is not None:
-                    mlflow.log_artifact(str(figure), artifact_path="figures")
+                for key, figure in paths.items():
+                    if key.split(":")[:2] == ["figure", kind]:
+                        mlflow.log_artifact(str(figure), artifact_path="figures")
         return parent.info.run_id

@@ -27,9 +27,9 @@ class DrivingStyle:
 #: earlier and pass wider) and sweeps S from 30 to 80; the styles take the ends of that sweep and
 #: weigh the occupant's confidence more (prudent) or less (brisk) than the default R = 10.
 DRIVING_STYLES = {
-    "prudent": DrivingStyle(S=80.0, R=20.0, description="steers earlier and passes wider (S = 80, the top of the paper's sweep); confidence weighs twice the default (R = 20)"),
+    "prudent": DrivingStyle(S=80.0, R=20.0, description="passes wider and steers earlier, as far as the planner's horizon lets it (S = 80, the top of the paper's sweep); confidence weighs twice the default (R = 20)"),
     "default": DrivingStyle(S=None, R=None, description="each scenario's own weights (S = 50 and R = 10 unless the scenario says otherwise)"),
-    "brisk": DrivingStyle(S=30.0, R=5.0, description="steers later and passes closer (S = 30, the bottom of the paper's sweep); confidence weighs half the default (R = 5)"),
+    "brisk": DrivingStyle(S=30.0, R=5.0, description="passes closer and steers later, as far as the planner's horizon lets it (S = 30, the bottom of the paper's sweep); confidence weighs half the default (R = 5)"),
 }
 
 

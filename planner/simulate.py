@@ -287,7 +287,8 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     ``onset_steer_rad`` towards the passing side, measured back from the near face of the first
     obstacle in the ego's lane; beside it the two last points to steer for that obstacle.
     "Back in lane" is the first time after which the whole footprint stays inside the original
-    lane (0 if it never left, ``None`` if it never came back).
+    lane (0 if it never left, ``None`` if it never came back). ``horizon_m`` is how far ahead the
+    planner looks (its horizon at the scenario's speed).
     """
     safety = _Safety(scenario, vehicle)
     shapes = safety.shapes(log["x_m"], log["y_m"], log["psi_rad"])
@@ -333,6 +334,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         **onset,
         "back_in_lane_s": back_s,
         "final_lateral_offset_m": float(lane.lateral_offset_m(log["x_m"].iloc[-1], log["y_m"].iloc[-1])),
+        "horizon_m": float(settings.planner.horizon_steps * planner.dt_s * speed),
         "planner_solves": int(len(solves)),
         "planner_solve_median_ms": float(np.median(solves)) if len(solves) else None,
         "planner_solve_p95_ms": float(np.percentile(solves, 95)) if len(solves) else None,
@@ -395,7 +397,8 @@ def format_summary(summary: dict) -> str:
         f"  max |ay|           {number(summary['max_abs_ay_mps2'], ' m/s^2')}",
         f"  max |lateral jerk| {number(summary['max_abs_lateral_jerk_mps3'], ' m/s^3')}",
         f"  steering onset     {number(summary['steering_onset_m'], ' m')} before the obstacle"
-        f" (last point to steer: psychological {number(summary['psychological_last_point_m'], ' m')}, physical {number(summary['physical_last_point_m'], ' m')})",
+        f" (last point to steer: psychological {number(summary['psychological_last_point_m'], ' m')}, physical {number(summary['physical_last_point_m'], ' m')};"
+        f" the planner sees {number(summary['horizon_m'], ' m')} ahead)",
     ]
     back = summary["back_in_lane_s"]
     lines.append(f"  back in lane       {'never left it' if back == 0.0 else ('not by the end' if back is None else f'at {back:.2f} s')} (final offset {summary['final_lateral_offset_m']:+.2f} m)")

@@ -65,11 +65,24 @@ def test_the_champion_labels_the_points_from_their_per_sample_indices(suite, cha
     assert np.array_equal(path_labels(log, champion), expected)
 
 
-def test_the_sweep_runs_each_S_once_and_reuses_planner_b_for_the_scenarios_own(suite):
+def test_the_sweep_runs_each_S_and_horizon_once_and_reuses_planner_b_for_the_scenarios_own(suite):
     sweep = suite.tables["s_sweep"]
-    assert list(sweep["S"]) == list(SMALL.sweep_S)
-    assert sweep.loc[sweep["S"] == 50.0, "run"].item() == "B"
-    assert {suite.scenarios[r].weights.S for r in sweep["run"]} == set(SMALL.sweep_S)
+    assert list(zip(sweep["horizon_steps"], sweep["S"])) == [(n, S) for n in (30, 50) for S in SMALL.sweep_S]
+    assert sweep.loc[(sweep["S"] == 50.0) & (sweep["horizon_steps"] == 30), "run"].item() == "B"
+    assert sweep["run"].is_unique
+    for row in sweep.itertuples():
+        assert suite.scenarios[row.run].weights.S == row.S and suite.loops[row.run].planner.horizon_steps == row.horizon_steps
+    assert sweep.loc[sweep["horizon_steps"] == 50, "horizon_m"].to_numpy() == pytest.approx(50 / 30 * sweep.loc[sweep["horizon_steps"] == 30, "horizon_m"].to_numpy())
+
+
+def test_onset_is_non_decreasing_in_S_where_the_horizon_does_not_decide_it(suite):
+    """The paper's Figure 10: a larger S steers earlier. With the planner's own horizon (25 m at
+    30 km/h) every S steers once the obstacle comes into the horizon, just inside it."""
+    sweep = suite.tables["s_sweep"]
+    assert (sweep["steering_onset_m"] <= sweep["horizon_m"]).all()
+    long = sweep[sweep["horizon_steps"] == 50]
+    assert long["steering_onset_m"].is_monotonic_increasing, long[["S", "steering_onset_m"]]
+    assert long["min_clearance_m"].is_monotonic_increasing, long[["S", "min_clearance_m"]]
 
 
 def test_speeds_double_obstacle_and_dynamics_tables(suite):
@@ -91,7 +104,7 @@ def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(sui
     report = first["report"].read_text()
     for heading in ("Table 3", "Figure 10", "Figure 11", "Figure 9", "last points to steer"):
         assert heading in report
-    for key in ("figure:ab", "figure:s_sweep", "figure:double_obstacle", "figure:dynamics"):
+    for key in ("figure:ab", "figure:s_sweep:N30", "figure:s_sweep:N50", "figure:double_obstacle", "figure:dynamics"):
         assert first[key].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and first[key].name in report
     assert pd.read_parquet(first["log:B"]).shape == suite.runs["B"].log.shape
     assert not [p for p in (tmp_path / "one").rglob(".*")]
@@ -113,8 +126,11 @@ def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, 
     assert ab.data.params["model_sha256"] == "1" * 64 and ab.data.params["data_sha256"] == "fixture"
     assert ab.data.params["B.scenario"] == "single_obstacle_30kmh"
     sweep = next(r for r in children if r.info.run_name == "s_sweep")
-    onsets = client.get_metric_history(sweep.info.run_id, "steering_onset_m")
-    assert sorted(m.step for m in onsets) == [30, 50, 80]
+    for steps in SMALL.sweep_horizon_steps:
+        onsets = client.get_metric_history(sweep.info.run_id, f"N{steps}.steering_onset_m")
+        assert sorted(m.step for m in onsets) == [30, 50, 80]
+    assert sweep.data.params["S80_N50.horizon_steps"] == "50"
+    assert {f.path for f in client.list_artifacts(sweep.info.run_id, "figures")} == {"figures/s_sweep_paths_N30.png", "figures/s_sweep_paths_N50.png"}
     logged = {f.path for f in client.list_artifacts(ab.info.run_id, "logs")}
     assert logged == {"logs/A.parquet", "logs/B.parquet"}
 
@@ -149,7 +165,7 @@ TIMINGS = ["plan_solve_s", "tracker_solve_s"]
 
 
 def test_the_suite_reproduces_from_the_same_inputs(champion):
-    tiny = SuiteSettings(sweep_S=(50.0,), speed_scenarios=("single_obstacle_30kmh",), loop=SMALL.loop)
+    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), speed_scenarios=("single_obstacle_30kmh",), loop=SMALL.loop)
     one, two = run_paper_suite(CAR, champion, tiny), run_paper_suite(CAR, champion, tiny)
     assert one.runs.keys() == two.runs.keys() == {"A", "B", "double_obstacle"}
     for name in one.runs:
