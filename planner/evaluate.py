@@ -28,8 +28,9 @@ every run is planner A and the A/B table is left out. Runs that the suite would 
 B at 30 km/h with the scenario's own S is the A/B's B, the sweep's S = 50 and the speeds' 30 km/h)
 run once.
 
-:func:`write_suite` writes ``<out>/<name>/``: ``logs/<run>.parquet`` per closed loop,
-``summary.json`` and ``report.md`` with the figures (:mod:`planner.figures`); :func:`log_to_mlflow`
+:func:`write_suite` writes ``<out>/<name>/``: ``logs/<run>.parquet`` per closed loop (A's and
+B's with the champion's ``label`` of every point), ``horizons/<run>.parquet`` (every plan),
+``summary.json`` (each run's bundled scenario and weights among it) and ``report.md`` with the figures (:mod:`planner.figures`); :func:`log_to_mlflow`
 records the suite as a parent run with one nested run per result in experiment
 ``drivefeel-planner``.
 """
@@ -127,7 +128,8 @@ def styled(scenario: Scenario, config: PlannerConfig) -> Scenario:
 
 
 def _with_S(scenario: Scenario, S: float) -> Scenario:
-    return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, S=S), name=f"{scenario.name}_S{S:g}")
+    """The scenario with obstacle-field weight S; it keeps its (bundled) name, the run's name says S."""
+    return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, S=S))
 
 
 def _metrics(summary: dict) -> dict:
@@ -272,7 +274,9 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
     paths: dict[str, Path] = {}
     for name, run in result.runs.items():
         paths[f"log:{name}"] = out_dir / "logs" / f"{name}.parquet"
-        write_parquet(paths[f"log:{name}"], run.log)
+        write_parquet(paths[f"log:{name}"], run.log.assign(label=result.labels[name]) if name in result.labels else run.log)
+        paths[f"horizons:{name}"] = out_dir / "horizons" / f"{name}.parquet"
+        write_parquet(paths[f"horizons:{name}"], run.horizons)
     b_name = "B" if "B" in result.runs else "A"
     figure_dir = out_dir / "figures"
     names = {}

@@ -106,7 +106,8 @@ def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(sui
         assert heading in report
     for key in ("figure:ab", "figure:s_sweep:N30", "figure:s_sweep:N50", "figure:double_obstacle", "figure:dynamics"):
         assert first[key].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and first[key].name in report
-    assert pd.read_parquet(first["log:B"]).shape == suite.runs["B"].log.shape
+    pd.testing.assert_frame_equal(pd.read_parquet(first["log:B"]), suite.runs["B"].log.assign(label=suite.labels["B"]))
+    pd.testing.assert_frame_equal(pd.read_parquet(first["horizons:S80"]), suite.runs["S80"].horizons)
     assert not [p for p in (tmp_path / "one").rglob(".*")]
 
 
