@@ -19,6 +19,14 @@ demo: $(STAMP)
 	$(VENV)/bin/drivefeel train --data data/processed/runs.parquet
 	$(VENV)/bin/drivefeel export --out data/processed/confidence-model.json
 	$(VENV)/bin/drivefeel evaluate --model data/processed/confidence-model.json
+	$(VENV)/bin/drivefeel view session sim2026-obstacle --save data/processed/recordings/session-sim2026-obstacle.rrd
+	$(VENV)/bin/drivefeel view model --save data/processed/recordings/classifier.rrd
+	@echo
+	@echo "report:     data/processed/evaluations/paper/report.md"
+	@echo "recordings: open each in the Rerun viewer with"
+	@echo "  $(VENV)/bin/rerun data/processed/recordings/session-sim2026-obstacle.rrd"
+	@echo "  $(VENV)/bin/rerun data/processed/recordings/classifier.rrd"
+	@echo "  $(VENV)/bin/rerun data/processed/evaluations/paper/recording.rrd"
 
 # Regenerates the committed demo sessions in data/raw (identical files for the same seed).
 demo-data: $(STAMP)

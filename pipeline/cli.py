@@ -234,13 +234,14 @@ def simulate(scenario: str, model_ref: str, out_dir: Path, plant_model: str, tra
 @click.option("--out", "out_dir", default="data/processed/evaluations", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Folder for the suite's folder <out>/<suite>/.")
 @click.option("--plant", "plant_model", type=click.Choice(["mb", "st"]), default="mb", show_default=True, help="Plant: CommonRoad multi-body, or single-track (fast).")
 @click.option("--tracking-uri", default=None, help="MLflow tracking URI (default $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db).")
+@click.option("--recording/--no-recording", default=True, show_default=True, help="Write the Rerun recording <out>/<suite>/recording.rrd beside the report.")
 @click.pass_context
-def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plant_model: str, tracking_uri: str | None) -> None:
+def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plant_model: str, tracking_uri: str | None, recording: bool) -> None:
     """Run the paper's planner evaluations: A/B with the confidence model, the S sweep, the
     double obstacle, the four speeds and the 30 km/h dynamics.
 
-    Writes logs, summary.json, report.md and figures to <out>/<suite>/ and records an MLflow run
-    per result in experiment drivefeel-planner. Weights: --set planner.style=prudent|default|brisk
+    Writes logs, horizons, summary.json, report.md, figures and recording.rrd (Rerun) to
+    <out>/<suite>/ and records an MLflow run per result in experiment drivefeel-planner. Weights: --set planner.style=prudent|default|brisk
     and --set planner.S=60 (or Q, L, R), before the command.
     """
     planner_config = _settings(ctx).planner
@@ -264,10 +265,97 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plan
     result = run_paper_suite(car, model, settings, progress=lambda name: click.echo(f"running {name} ...", err=True))
     provenance = {"suite": suite, "vehicle": car.name, "model": model_provenance}
     paths = write_suite(result, folder, provenance)
+    if recording:
+        from review.evaluation import record_evaluation
+
+        paths["recording"] = record_evaluation(folder)
     run_id = log_to_mlflow(result, paths, provenance, uri)
     for name, table in result.tables.items():
         click.echo(f"\n{name}\n{table.to_string(index=False)}")
     click.echo(f"\nreport: {paths['report']}\nMLflow: experiment drivefeel-planner, run {run_id} ({uri})")
+    if recording:
+        click.echo(f"recording: {paths['recording']} (open it with: rerun {paths['recording']})")
+
+
+@main.group()
+def view() -> None:
+    """Review in Rerun: a session, the classifier, or an evaluation.
+
+    Each command writes a recording (.rrd) and opens it in the Rerun viewer where there is a
+    display; with --save, or headless, it only writes the file and says where.
+    """
+
+
+RECORDINGS = Path("data/processed/recordings")
+
+
+def _show(make, out: Path | None, default: Path) -> None:
+    """Write a recording with ``make(path)`` and open it, or say where it is."""
+    from review.recording import ReviewError, has_display, open_viewer
+
+    path = out or default
+    try:
+        make(path)
+    except ReviewError as error:
+        click.echo(f"error: {error.message}", err=True)
+        sys.exit(2)
+    if out is None and has_display():
+        open_viewer(path)
+        click.echo(f"opened {path} in the Rerun viewer")
+    else:
+        click.echo(("wrote" if out else "no display here: wrote") + f" {path}; open it with: rerun {path}")
+
+
+@view.command("session")
+@click.argument("session_id")
+@click.option("--run", "run_id", default=None, help="Only this run of the session.")
+@click.option("--store", "store_dir", default="data/processed", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="The processed store (after drivefeel ingest).")
+@click.option("--save", "save_path", default=None, type=click.Path(dir_okay=False, path_type=Path), help="Write the recording here and do not open a viewer.")
+def view_session(session_id: str, run_id: str | None, store_dir: Path, save_path: Path | None) -> None:
+    """A session's runs: signals and the five indices over time, paths, answers, scores, labels."""
+    from review.session import record_session
+
+    default = RECORDINGS / (f"session-{session_id}" + (f"-{run_id}" if run_id else "") + ".rrd")
+    _show(lambda path: record_session(store_dir, session_id, path, run_id=run_id), save_path, default)
+
+
+@view.command("model")
+@click.option("--model", "model_ref", default="data/processed/confidence-model.json", show_default=True, help="An export FILE.json or a registered model URI (models:/NAME@ALIAS).")
+@click.option("--data", "data_path", default="data/processed/runs.parquet", show_default=True, type=click.Path(dir_okay=False, path_type=Path), help="The labelled runs it was trained on.")
+@click.option("--x", "x_index", default="ay_mps2", show_default=True, help="The index along the plane's x axis.")
+@click.option("--y", "y_index", default="lateral_jerk_mps3", show_default=True, help="The index along the plane's y axis.")
+@click.option("--tracking-uri", default=None, help="MLflow tracking URI for a registered model (default $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db).")
+@click.option("--save", "save_path", default=None, type=click.Path(dir_okay=False, path_type=Path), help="Write the recording here and do not open a viewer.")
+def view_model(model_ref: str, data_path: Path, x_index: str, y_index: str, tracking_uri: str | None, save_path: Path | None) -> None:
+    """The classifier: training runs over two indices by label, class centres, decision regions
+    and the confidence cost."""
+    from review.classifier import record_classifier
+
+    model_path = Path(model_ref)
+    if model_ref.startswith("models:/"):
+        from models.export import ExportError
+        from models.training import load_confidence_model
+
+        try:
+            load_confidence_model(model_ref, RECORDINGS, _tracking_uri(tracking_uri))
+        except (ExportError, OSError) as error:
+            click.echo(f"error: {model_ref}: {error}", err=True)
+            sys.exit(2)
+        model_path = RECORDINGS / "champion.json"
+    _show(lambda path: record_classifier(model_path, data_path, path, x=x_index, y=y_index), save_path, RECORDINGS / "classifier.rrd")
+
+
+@view.command("evaluation")
+@click.argument("name", default="paper")
+@click.option("--evaluations", "evaluations_dir", default="data/processed/evaluations", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Where drivefeel evaluate wrote its folders.")
+@click.option("--save", "save_path", default=None, type=click.Path(dir_okay=False, path_type=Path), help="Write the recording here and do not open a viewer.")
+def view_evaluation(name: str, evaluations_dir: Path, save_path: Path | None) -> None:
+    """An evaluation (default paper): scenes and fields, every plan's horizon, A's and B's paths
+    coloured good / normal / poor, and the dynamics with their limits."""
+    from review.evaluation import record_evaluation
+
+    folder = evaluations_dir / name
+    _show(lambda path: record_evaluation(folder, path), save_path, folder / "recording.rrd")
 
 
 @main.command("config")

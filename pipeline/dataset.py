@@ -16,7 +16,7 @@ import pandas as pd
 
 from pipeline import scores
 from pipeline.indices import INDEX_COLUMNS, Aggregates, DerivativeFilter, run_indices
-from pipeline.store import sha256, write_json, write_parquet
+from pipeline.store import samples_path, sha256, write_json, write_parquet
 from schemas.questionnaire import ITEMS
 
 RUNS_TABLE = "runs.parquet"
@@ -70,7 +70,7 @@ def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.
         return None
     with_runs = [sid for sid, entry in sorted(manifest["sessions"].items()) if entry["runs_ingested"]]
     columns = ["session_id", "run_id", *INDEX_COLUMNS]
-    indices = [run_indices(pd.read_parquet(out / "samples" / f"{sid}.parquet", columns=columns), settings.aggregates) for sid in with_runs]
+    indices = [run_indices(pd.read_parquet(samples_path(out, sid), columns=columns), settings.aggregates) for sid in with_runs]
     table = runs_table(sessions, questionnaire, pd.concat(indices, ignore_index=True) if indices else pd.DataFrame(columns=columns), settings, hash_)
     write_parquet(out / RUNS_TABLE, table)
     manifest["dataset"] = {"key": key, "config_hash": hash_, "config": {"dataset": asdict(settings), "derivatives": asdict(derivatives)}}

@@ -33,7 +33,7 @@ from pipeline.readers import RawRun, read_csv, read_mdf, read_parquet
 from pipeline.runlog import canonical_runs
 from pipeline.session import LoadedSession, SessionSpec, load_session
 from pipeline.settings import IngestSettings
-from pipeline.store import hash_tree, locked, read_manifest, remove_stale_temporaries, sha256, write_json, write_parquet
+from pipeline.store import hash_tree, locked, read_manifest, remove_stale_temporaries, samples_path, sha256, write_json, write_parquet
 from schemas.questionnaire import COLUMNS
 from schemas.session import GEOMETRY_KEYS
 
@@ -285,17 +285,17 @@ class _Tables:
 
 
 def _outputs(root: Path, session_id: str) -> tuple[Path, Path]:
-    return root / "samples" / f"{session_id}.parquet", root / "quarantine" / session_id
+    return samples_path(root, session_id), root / "quarantine" / session_id
 
 
 def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str) -> None:
     """Write one session's outputs, then record it in the manifest."""
     session_id = batch.outcome.session_id
-    samples_path, quarantine = _outputs(root, session_id)
+    samples_file, quarantine = _outputs(root, session_id)
     if batch.samples is not None:
-        write_parquet(samples_path, batch.samples)
+        write_parquet(samples_file, batch.samples)
     else:
-        samples_path.unlink(missing_ok=True)
+        samples_file.unlink(missing_ok=True)
     tables.replace(SESSIONS_TABLE, session_id, batch.runs)
     tables.replace(QUESTIONNAIRE_TABLE, session_id, batch.questionnaire)
     if batch.report is not None:
@@ -317,8 +317,8 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
 
 
 def _remove(root: Path, tables: _Tables, session_id: str, manifest: dict) -> None:
-    samples_path, quarantine = _outputs(root, session_id)
-    samples_path.unlink(missing_ok=True)
+    samples_file, quarantine = _outputs(root, session_id)
+    samples_file.unlink(missing_ok=True)
     if quarantine.exists():
         shutil.rmtree(quarantine)
     tables.replace(SESSIONS_TABLE, session_id, pd.DataFrame())
@@ -365,8 +365,8 @@ def ingest(
             tree = hash_tree(folder)
             inputs = {name: digest for name, (digest, _) in tree.items()}
             known = previous.get(folder.name)
-            samples_path, quarantine = _outputs(out, folder.name)
-            expected = [samples_path] if known and known["runs_ingested"] else []
+            samples_file, quarantine = _outputs(out, folder.name)
+            expected = [samples_file] if known and known["runs_ingested"] else []
             expected += [quarantine / "report.json"] if known and known["failures"] else []
             if known and known["rules_hash"] == rules_hash and known["inputs"] == inputs and all(p.exists() for p in expected):
                 done = SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"])

@@ -22,6 +22,11 @@ def sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
+def samples_path(root: Path, session_id: str) -> Path:
+    """Where the store keeps a session's per-sample rows."""
+    return Path(root) / "samples" / f"{session_id}.parquet"
+
+
 def atomic_write(path: Path, write: Callable[[Path], None]) -> None:
     """Call ``write`` on a temporary path beside ``path``, flush it to disk, then rename it over ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)

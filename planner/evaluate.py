@@ -8,7 +8,7 @@ paper's five results:
     cost in the planner's objective). The champion then classifies every point of each executed
     path from its per-sample indices (:func:`path_labels`), which gives the good / normal / poor
     counts of the paper's Table 3, beside each planner's clearance, peak |a_y|, peak |lateral
-    jerk|, steering onset and time back in the lane.
+    jerk|, steering onset and time back in the lane; on the 30 km/h scenario and at 60 km/h.
 ``s_sweep``
     The obstacle-field weight S swept at 30 km/h (the paper's Figure 10): steering onset and
     clearance per S, with the planner's own horizon and with a longer one. The planner's default
@@ -65,7 +65,12 @@ class SuiteSettings:
     Attributes
     ----------
     ab_scenario : str
-        The A/B comparison's scenario (bundled name), and the sweep's and the dynamics'.
+        The A/B comparison's scenario (bundled name; runs ``A`` and ``B``), and the sweep's and
+        the dynamics'.
+    ab_extra_scenarios : tuple of str
+        Further scenarios A and B are compared on (runs ``A_<name>`` and the speeds' run of
+        ``<name>``, else ``B_<name>``): at 60 km/h the paths reach the a_y and jerk of the
+        field tests' normal and poor runs, which the 30 km/h paths do not.
     sweep_S : tuple of float
         The obstacle-field weights of the sweep: the paper's 30 to 80.
     sweep_horizon_steps : tuple of int
@@ -83,6 +88,7 @@ class SuiteSettings:
     """
 
     ab_scenario: str = "single_obstacle_30kmh"
+    ab_extra_scenarios: tuple[str, ...] = ("single_obstacle_60kmh",)
     sweep_S: tuple[float, ...] = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
     sweep_horizon_steps: tuple[int, ...] = (30, 50)
     double_scenario: str = "double_obstacle_30kmh"
@@ -146,8 +152,10 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
 
     base = load(settings.ab_scenario)
     b_name = "B" if model is not None else "A"
+    pairs: list[tuple[str, str, str]] = []  # (scenario, planner A's run, planner B's run)
     if model is not None:
         scenarios["A"] = base
+        pairs.append((settings.ab_scenario, "A", "B"))
     scenarios[b_name] = base
     own_steps = settings.loop.planner.horizon_steps
 
@@ -164,25 +172,33 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
                 if steps != own_steps:
                     loops[name] = dataclasses.replace(settings.loop, planner=dataclasses.replace(settings.loop.planner, horizon_steps=steps))
     scenarios["double_obstacle"] = load(settings.double_scenario)
+    def run_of_speed(name: str) -> str:
+        return b_name if name == settings.ab_scenario else name
+
     for name in settings.speed_scenarios:
         if name != settings.ab_scenario:
             scenarios[name] = load(name)
+    if model is not None:
+        for name in settings.ab_extra_scenarios:
+            b_run = run_of_speed(name) if name in settings.speed_scenarios else f"B_{name}"
+            scenarios[f"A_{name}"] = scenarios.get(b_run) or load(name)
+            scenarios.setdefault(b_run, scenarios[f"A_{name}"])
+            pairs.append((name, f"A_{name}", b_run))
+    planner_a = {a for _, a, _ in pairs}
     runs = {}
     for name, scenario in scenarios.items():
         if progress:
             progress(name)
         loops.setdefault(name, settings.loop)
-        runs[name] = run_closed_loop(scenario, vehicle, None if name == "A" else model, loops[name])
-    labels = {name: path_labels(runs[name].log, model) for name in ("A", "B")} if model is not None else {}
-
-    def run_of_speed(name: str) -> str:
-        return b_name if name == settings.ab_scenario else name
+        runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
+    labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
 
     tables = {}
     if model is not None:
         rows = []
-        for name, title in (("A", "A (R = 0)"), ("B", f"B (R = {base.weights.R:g}, {model.classifier or 'champion'})")):
-            rows.append({"planner": title, **label_counts(labels[name]), "points": len(labels[name]), **_metrics(runs[name].summary)})
+        for scenario_name, a, b in pairs:
+            for run, title in ((a, "A (R = 0)"), (b, f"B (R = {scenarios[b].weights.R:g}, {model.classifier or 'champion'})")):
+                rows.append({"scenario": scenario_name, "planner": title, "run": run, **label_counts(labels[run]), "points": len(labels[run]), **_metrics(runs[run].summary)})
         tables["ab"] = pd.DataFrame(rows)
     tables["s_sweep"] = pd.DataFrame([{"S": S, "horizon_steps": steps, "run": run_of_S(S, steps), **_metrics(runs[run_of_S(S, steps)].summary)} for steps in settings.sweep_horizon_steps for S in settings.sweep_S])
     tables["double_obstacle"] = pd.DataFrame([{"run": "double_obstacle", "S": scenarios["double_obstacle"].weights.S, **_metrics(runs["double_obstacle"].summary)}])
@@ -256,7 +272,8 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
     lines.append(f"Driving style: {result.settings.planner.style}" + (f" (weights {', '.join(f'{k} = {v:g}' for k, v in overrides.items())} in every run; the sweep sets S)." if overrides else " (each scenario's own weights)."))
     lines.append("")
     if "ab" in result.tables:
-        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), "", f"![A and B paths]({figure_paths['ab']})", ""]
+        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), ""]
+        lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
     lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", "Each S with the planner's own horizon and with a longer one. Compare the onset with `horizon_m`, how far ahead the planner looks: an onset just inside it was set by the horizon, not by S.", "", _markdown(result.tables["s_sweep"]), ""]
     lines += [f"![paths per S, horizon {key.removeprefix('s_sweep:N')} steps]({path})" for key, path in figure_paths.items() if key.startswith("s_sweep:")] + [""]
     lines += ["## Two cross-distributed obstacles, S = 20, 30 km/h (Figure 11)", "", _markdown(result.tables["double_obstacle"]), "", f"![double obstacle]({figure_paths['double_obstacle']})", ""]
@@ -281,7 +298,11 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
     figure_dir = out_dir / "figures"
     names = {}
     if "ab" in result.tables:
-        names["ab"] = figures.confidence_paths({"A (R = 0)": result.runs["A"].log, "B (with the confidence model)": result.runs["B"].log}, {"A (R = 0)": result.labels["A"], "B (with the confidence model)": result.labels["B"]}, result.scenarios["A"], figure_dir / "ab_paths.png")
+        for i, (scenario, rows) in enumerate(result.tables["ab"].groupby("scenario", sort=False)):
+            a, b = rows["run"]
+            panels = {"A (R = 0)": a, "B (with the confidence model)": b}
+            key, file = ("ab", "ab_paths.png") if i == 0 else (f"ab:{scenario}", f"ab_paths_{scenario}.png")
+            names[key] = figures.confidence_paths({t: result.runs[r].log for t, r in panels.items()}, {t: result.labels[r] for t, r in panels.items()}, result.scenarios[a], figure_dir / file)
     sweep = result.tables["s_sweep"]
     for steps, rows in sweep.groupby("horizon_steps", sort=False):
         sweep_runs = {f"S = {row.S:g}": result.runs[row.run].log for row in rows.itertuples()}
@@ -300,12 +321,12 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
 
 
 def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int]]:
-    """A result table as MLflow metrics ``(key, value, step)``: per planner for the A/B table,
+    """A result table as MLflow metrics ``(key, value, step)``: per run for the A/B table,
     per horizon with S as the step for the sweep, with the speed (km/h) as the step for the speeds."""
     metrics = []
-    for i, row in enumerate(table.to_dict(orient="records")):
+    for row in table.to_dict(orient="records"):
         if kind == "ab":
-            prefix, step = ("A" if i == 0 else "B") + ".", 0
+            prefix, step = f"{row['run']}.", 0
         elif kind == "dynamics":
             prefix, step = f"{row.pop('quantity')}.", 0
         elif kind == "s_sweep":
@@ -319,8 +340,9 @@ def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int
 
 
 def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict, tracking_uri: str) -> str:
-    """Record the suite in experiment :data:`EXPERIMENT`: a parent run, one nested run per result
-    (scenario, weights and model as params; counts and figures as metrics; logs as artifacts).
+    """Record the suite in experiment :data:`EXPERIMENT`: a parent run (summary, report and the
+    Rerun recording when ``paths`` has one) and one nested run per result (scenario, weights and
+    model as params; counts and figures as metrics; logs as artifacts).
     Returns the parent run's id."""
     from models.training import quiet_mlflow
 
@@ -331,7 +353,7 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
     common = {"style": result.settings.planner.style, "plant": result.settings.loop.plant.model, "vehicle": provenance.get("vehicle", ""), "model_source": model.get("source", "none"), "model_version": model.get("version", ""), "model_sha256": model.get("sha256", ""), "data_sha256": model.get("data_sha256", "")}
     b_name = "B" if "B" in result.runs else "A"
     members = {
-        "ab": ["A", "B"] if "ab" in result.tables else [],
+        "ab": list(result.tables["ab"]["run"]) if "ab" in result.tables else [],
         "s_sweep": list(dict.fromkeys(result.tables["s_sweep"]["run"])),
         "double_obstacle": ["double_obstacle"],
         "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
@@ -341,6 +363,8 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
         mlflow.log_params(common)
         mlflow.log_artifact(str(paths["summary"]))
         mlflow.log_artifact(str(paths["report"]))
+        if "recording" in paths:
+            mlflow.log_artifact(str(paths["recording"]))
         for kind, table in result.tables.items():
             with mlflow.start_run(run_name=kind, nested=True):
                 runs = members[kind]

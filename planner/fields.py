@@ -111,6 +111,17 @@ def road_field(right_edge_y_m: float, left_edge_y_m: float, ego_width_m: float, 
     return casadi.Function("road_field", [x, y], [road_potential(y, right_edge_y_m, left_edge_y_m, ego_width_m, settings) + 0 * x], ["x_m", "y_m"], ["potential"])
 
 
+def scene_field(obstacles: list[Box], right_edge_y_m: float, left_edge_y_m: float, ego_length_m: float, ego_width_m: float, S: float, L: float, settings: FieldSettings = FieldSettings()):
+    """``casadi.Function`` (x, y) -> ``S * obstacle fields + L * road field``: the part of the
+    planner's cost that the scene alone sets (the planner's stage cost and the review's heat map)."""
+    import casadi
+
+    x, y = casadi.SX.sym("x"), casadi.SX.sym("y")
+    obstacle = obstacle_field(obstacles, ego_length_m, ego_width_m, settings)(x, y)
+    road = road_field(right_edge_y_m, left_edge_y_m, ego_width_m, settings)(x, y)
+    return casadi.Function("scene_field", [x, y], [S * obstacle + L * road], ["x_m", "y_m"], ["potential"])
+
+
 def on_grid(field, x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
     """``field`` evaluated on the grid x_m by y_m: an array of shape (len(y_m), len(x_m)), for heat maps."""
     xx, yy = np.meshgrid(np.asarray(x_m, float), np.asarray(y_m, float))

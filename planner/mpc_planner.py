@@ -266,8 +266,7 @@ class PathPlanner:
         indices, sideslip = out(xk, uk, self.speed_mps)
         px, py, psi = xk[0], xk[1], xk[2]
         j_track = (py - self.lane_y_m) ** 2 + s.heading_weight * psi**2 + s.steer_rate_weight * uk**2
-        j_obstacle = sum((fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for o in self.scenario.obstacles), casadi.SX(0))
-        j_road = fields.road_potential(py, self.right_edge_y_m, self.left_edge_y_m, v.width_m, s.fields)
+        j_scene = fields.scene_field(list(self.scenario.obstacles), self.right_edge_y_m, self.left_edge_y_m, v.length_m, v.width_m, w.S, w.L, s.fields)(px, py)  # S J_obstacle + L J_road
         j_confidence = w.R * confidence.function(indices)[2] if use_confidence else 0
         penalty = s.slack_weight * (casadi.sum1(sk) + casadi.sumsqr(sk))
         g, lbg, ubg = [], [], []
@@ -289,7 +288,7 @@ class PathPlanner:
         g.append(approach_k * (self.side * psi + s.approach_heading_tolerance_rad) + sk[2])
         lbg += [0.0] * (n_obstacles + 2)
         ubg += [casadi.inf] * (n_obstacles + 2)
-        cost = w.Q * j_track + w.S * j_obstacle + w.L * j_road + j_confidence + penalty
+        cost = w.Q * j_track + j_scene + j_confidence + penalty
         stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k], [cost, casadi.vertcat(*g)])
 
         # the horizon: stage k < N holds (x_k, u_k, slack_k), stage N holds (x_N, slack_N)

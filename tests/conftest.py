@@ -35,3 +35,19 @@ class Store:
 @pytest.fixture
 def store(tmp_path: Path) -> Store:
     return Store(tmp_path)
+
+
+@pytest.fixture(scope="module")
+def temporal(recording):
+    """The temporal rows of the module's ``recording`` fixture (a review test's .rrd), by entity."""
+    from tests import rrd
+
+    return rrd.tables(recording)
+
+
+@pytest.fixture(scope="module")
+def static(recording):
+    """The static rows of the module's ``recording``, by entity."""
+    from tests import rrd
+
+    return rrd.tables(recording, static=True)

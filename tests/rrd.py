@@ -43,6 +43,12 @@ def tables(path: Path, static: bool = False) -> dict[str, pa.Table]:
     return out
 
 
+def packed(rgb) -> list[int]:
+    """RGB rows as Rerun stores colours: one uint32 0xRRGGBBAA each, opaque."""
+    rgb = np.asarray(rgb, np.uint32).reshape(-1, 3)
+    return ((rgb[:, 0] << 24) | (rgb[:, 1] << 16) | (rgb[:, 2] << 8) | 0xFF).tolist()
+
+
 def column(found: dict[str, pa.Table], entity: str, component: str) -> list:
     """One component's values at ``entity`` of :func:`tables`, row by row, as Python objects."""
     return found[entity].column(component).to_pylist()

@@ -47,14 +47,16 @@ def suite(champion):
 
 def test_the_ab_table_counts_every_point_of_each_path(suite):
     ab = suite.tables["ab"]
-    for name, row in zip(("A", "B"), ab.itertuples()):
-        assert row.good + row.normal + row.poor == row.points == len(suite.runs[name].log)
+    assert list(zip(ab["scenario"], ab["run"])) == [("single_obstacle_30kmh", "A"), ("single_obstacle_30kmh", "B"), ("single_obstacle_60kmh", "A_single_obstacle_60kmh"), ("single_obstacle_60kmh", "single_obstacle_60kmh")]
+    for row in ab.itertuples():
+        assert row.good + row.normal + row.poor == row.points == len(suite.runs[row.run].log) == len(suite.labels[row.run])
     assert not ab["collision"].any()
 
 
 def test_planner_a_has_no_confidence_term_and_b_has_it(suite):
-    a, b = suite.runs["A"].log, suite.runs["B"].log
-    assert not np.allclose(a["y_m"], b["y_m"], atol=1e-3)
+    for a, b in (("A", "B"), ("A_single_obstacle_60kmh", "single_obstacle_60kmh")):
+        assert suite.runs[a].summary["settings"] == suite.runs[b].summary["settings"]
+        assert not np.allclose(suite.runs[a].log["y_m"], suite.runs[b].log["y_m"], atol=1e-3)
 
 
 def test_the_champion_labels_the_points_from_their_per_sample_indices(suite, champion):
@@ -104,7 +106,7 @@ def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(sui
     report = first["report"].read_text()
     for heading in ("Table 3", "Figure 10", "Figure 11", "Figure 9", "last points to steer"):
         assert heading in report
-    for key in ("figure:ab", "figure:s_sweep:N30", "figure:s_sweep:N50", "figure:double_obstacle", "figure:dynamics"):
+    for key in ("figure:ab", "figure:ab:single_obstacle_60kmh", "figure:s_sweep:N30", "figure:s_sweep:N50", "figure:double_obstacle", "figure:dynamics"):
         assert first[key].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and first[key].name in report
     pd.testing.assert_frame_equal(pd.read_parquet(first["log:B"]), suite.runs["B"].log.assign(label=suite.labels["B"]))
     pd.testing.assert_frame_equal(pd.read_parquet(first["horizons:S80"]), suite.runs["S80"].horizons)
@@ -133,7 +135,8 @@ def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, 
     assert sweep.data.params["S80_N50.horizon_steps"] == "50"
     assert {f.path for f in client.list_artifacts(sweep.info.run_id, "figures")} == {"figures/s_sweep_paths_N30.png", "figures/s_sweep_paths_N50.png"}
     logged = {f.path for f in client.list_artifacts(ab.info.run_id, "logs")}
-    assert logged == {"logs/A.parquet", "logs/B.parquet"}
+    assert logged == {"logs/A.parquet", "logs/B.parquet", "logs/A_single_obstacle_60kmh.parquet", "logs/single_obstacle_60kmh.parquet"}
+    assert ab.data.metrics["A_single_obstacle_60kmh.points"] == len(suite.runs["A_single_obstacle_60kmh"].log)
 
 
 def test_the_summary_document_is_plain_json(suite):
@@ -166,7 +169,7 @@ TIMINGS = ["plan_solve_s", "tracker_solve_s"]
 
 
 def test_the_suite_reproduces_from_the_same_inputs(champion):
-    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), speed_scenarios=("single_obstacle_30kmh",), loop=SMALL.loop)
+    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), loop=SMALL.loop)
     one, two = run_paper_suite(CAR, champion, tiny), run_paper_suite(CAR, champion, tiny)
     assert one.runs.keys() == two.runs.keys() == {"A", "B", "double_obstacle"}
     for name in one.runs:

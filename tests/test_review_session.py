@@ -1,0 +1,191 @@
+"""Session recordings: every run's signals, path, answers and documents, read back equal to the store."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.indices import INDEX_COLUMNS
+from pipeline.ingest import ingest
+from review.recording import LABEL_RGB, ReviewError
+from review.session import record_session, samples_path, session_blueprint, signal_columns
+from tests import rrd
+from tests.conftest import REPO
+
+SESSION = "sim2026-obstacle"  # 40 runs
+OTHER = "sim2026-turning"  # 20 runs
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    """The committed demo sessions, ingested."""
+    out = tmp_path_factory.mktemp("store")
+    ingest(REPO / "data" / "raw", out)
+    return out
+
+
+@pytest.fixture(scope="module")
+def source(store):
+    """The store's tables for SESSION, read directly: what the recording must show."""
+    sessions = pd.read_parquet(store / "sessions.parquet")
+    runs = pd.read_parquet(store / "runs.parquet")
+    answers = pd.read_parquet(store / "questionnaire.parquet")
+    samples = pd.read_parquet(store / "samples" / f"{SESSION}.parquet")
+    return {
+        "sessions": sessions[sessions["session_id"] == SESSION],
+        "runs": runs[runs["session_id"] == SESSION].set_index("run_id"),
+        "answers": answers[answers["session_id"] == SESSION].set_index("run_id"),
+        "samples": {str(r): s for r, s in samples.groupby("run_id", observed=True)},
+    }
+
+
+@pytest.fixture(scope="module")
+def recording(store, tmp_path_factory):
+    return record_session(store, SESSION, tmp_path_factory.mktemp("rec") / "session.rrd")
+
+
+def views_of(container):
+    """Every view below a blueprint container."""
+    for part in container.contents:
+        if hasattr(part, "class_identifier"):
+            yield part
+        else:
+            yield from views_of(part)
+
+
+SIGNALS = ("vx_mps", "ay_mps2", "yaw_rate_radps", "x_m", "y_m", "psi_rad", "ax_mps2", "steer_rad", "lateral_jerk_mps3", "yaw_acc_radps2")
+
+
+def test_every_run_has_the_layouts_entities_with_their_archetypes(recording, source):
+    found = rrd.archetypes(recording)
+    run_ids = list(source["sessions"]["run_id"])
+    assert len(run_ids) == 40
+    expected = {"/session": {"TextDocument"}, "/runs": {"ViewCoordinates"}}
+    for r in run_ids:
+        expected |= {f"/runs/{r}/info": {"TextDocument"}, f"/runs/{r}/questionnaire": {"BarChart"}, f"/runs/{r}/path": {"LineStrips3D"}, f"/runs/{r}/position": {"Points3D"}}
+        expected |= {f"/runs/{r}/signals/{c}": {"Scalars", "SeriesLines"} for c in SIGNALS}
+    assert {e: a for e, a in found.items() if e != "/__properties"} == expected
+    assert set(INDEX_COLUMNS) <= set(SIGNALS)
+
+
+def test_each_signal_is_the_runs_samples_on_the_time_timeline(temporal, static, source):
+    for r, samples in source["samples"].items():
+        n = int(source["sessions"].set_index("run_id").at[r, "n_samples"])
+        for column in SIGNALS:
+            t_s, values = rrd.scalars(temporal, f"/runs/{r}/signals/{column}")
+            assert len(values) == len(samples) == n
+            assert np.allclose(t_s, samples["t_s"], rtol=0, atol=2e-9)  # nanoseconds on the timeline
+            assert np.array_equal(values, samples[column].to_numpy())
+            assert rrd.column(static, f"/runs/{r}/signals/{column}", "SeriesLines:names") == [[f"{r} {column}"]]
+
+
+def test_the_path_and_the_position_are_the_runs_x_and_y(temporal, static, source):
+    for r, samples in source["samples"].items():
+        xyz = np.column_stack([samples["x_m"], samples["y_m"], np.zeros(len(samples))])
+        [[strip]] = rrd.column(static, f"/runs/{r}/path", "LineStrips3D:strips")
+        assert np.allclose(strip, xyz, rtol=0, atol=1e-4)  # stored as float32
+        positions = rrd.column(temporal, f"/runs/{r}/position", "Points3D:positions")
+        assert [len(p) for p in positions] == [1] * len(samples)
+        assert np.allclose(np.array(positions)[:, 0], xyz, rtol=0, atol=1e-4)
+        assert np.allclose(temporal[f"/runs/{r}/position"].column("time").cast("int64").to_numpy() / 1e9, samples["t_s"], rtol=0, atol=2e-9)  # nanoseconds on the timeline
+        label = str(source["runs"].at[r, "label"])
+        assert rrd.column(static, f"/runs/{r}/path", "LineStrips3D:colors") == [rrd.packed(LABEL_RGB[label])]
+    assert rrd.column(static, "/runs", "ViewCoordinates:xyz") == [[[5, 4, 1]]]  # F, L, U: ISO 8855
+
+
+def test_answers_score_label_and_indices_are_the_runs(static, source):
+    for r, run in source["runs"].iterrows():
+        [[chart]] = rrd.column(static, f"/runs/{r}/questionnaire", "BarChart:values")
+        assert chart["buffer"] == [float(v) for v in source["answers"].loc[r, ["q1", "q2", "q3", "q4", "q5"]]]
+        [[info]] = rrd.column(static, f"/runs/{r}/info", "TextDocument:text")
+        assert f"**Label: {run['label']}** · AHP score {run['score']:.4g}" in info
+        assert f"| driver | {run['driver_id']} |" in info and f"| test | {run['test']} |" in info
+        for index in INDEX_COLUMNS:
+            assert f"| {index} | {run[index]:.4g} |" in info
+        assert source["sessions"].set_index("run_id").at[r, "source_sha256"] in info
+
+
+def test_the_session_document_says_simulated_first(static, source):
+    assert source["sessions"]["simulated"].all()
+    [[text]] = rrd.column(static, "/session", "TextDocument:text")
+    assert text.startswith(f"# SIMULATED session {SESSION}\n") and "**SIMULATED**" in text
+    assert "## Runs (40)" in text and all(f"| {r} | " in text for r in source["runs"].index)
+
+
+def test_the_blueprint_shows_only_logged_entities_and_each_index_for_every_run(recording, source):
+    run_ids = list(source["sessions"]["run_id"])
+    blueprint = session_blueprint({r: signal_columns(source["samples"][r]) for r in run_ids}, [np.zeros((1, 3))])
+    views = list(views_of(blueprint.root_container))
+    logged = set(rrd.archetypes(recording))
+    for view in views:
+        assert str(view.origin) in logged
+        listed = [view.contents] if isinstance(view.contents, str) else view.contents
+        assert all(str(c) in logged for c in listed if not str(c).startswith("$origin"))
+    by_name = {v.name: v for v in views if v.class_identifier == "TimeSeries" and str(v.origin) == "/runs"}
+    assert set(by_name) == set(INDEX_COLUMNS)
+    for index, view in by_name.items():
+        assert list(view.contents) == [f"/runs/{r}/signals/{index}" for r in run_ids]
+    assert sum(v.class_identifier == "3D" for v in views) == 1
+
+
+def test_the_same_input_gives_the_same_recording(store, tmp_path):
+    first = record_session(store, OTHER, tmp_path / "a.rrd")
+    second = record_session(store, OTHER, tmp_path / "b.rrd")
+    assert rrd.content(first) == rrd.content(second)
+    assert rrd.verify(first).returncode == 0
+
+
+def test_a_recording_passes_rerun_verify(recording):
+    result = rrd.verify(recording)
+    assert result.returncode == 0, result.stderr
+
+
+def test_run_records_only_that_run(store, tmp_path, source):
+    path = record_session(store, SESSION, tmp_path / "one.rrd", run_id="r007")
+    runs = {e.split("/")[2] for e in rrd.archetypes(path) if e.startswith("/runs/")}
+    assert runs == {"r007"}
+    _, values = rrd.scalars(rrd.tables(path), "/runs/r007/signals/ay_mps2")
+    assert np.array_equal(values, source["samples"]["r007"]["ay_mps2"].to_numpy())
+    [[text]] = rrd.column(rrd.tables(path, static=True), "/session", "TextDocument:text")
+    assert "## Runs (1 of 40)" in text
+
+
+@pytest.mark.parametrize(
+    "session_id, run_id, message",
+    [
+        ("nope", None, rf"sessions\.parquet: session_id 'nope' not found \(rule: known_session\); sessions: {SESSION}, {OTHER}$"),
+        (SESSION, "r999", r"sessions\.parquet: run_id 'r999' not found in session 'sim2026-obstacle' \(rule: known_run\); runs: r001, r002"),
+    ],
+)
+def test_an_unknown_session_or_run_is_named_and_nothing_is_written(store, tmp_path, session_id, run_id, message):
+    out = tmp_path / "bad.rrd"
+    with pytest.raises(ReviewError, match=message):
+        record_session(store, session_id, out, run_id=run_id)
+    assert not out.exists() and not list(tmp_path.iterdir())
+
+
+def test_a_missing_store_file_is_named(tmp_path):
+    with pytest.raises(ReviewError, match=r"sessions\.parquet: not found \(rule: store_file\)"):
+        record_session(tmp_path / "empty", SESSION, tmp_path / "x.rrd")
+    assert not (tmp_path / "x.rrd").exists()
+
+
+def test_runs_without_positions_have_no_path_or_position(store, tmp_path):
+    """A session logged without x_m / y_m, and a run whose positions are all missing (NaN)."""
+    copy = tmp_path / "store"
+    shutil.copytree(store, copy)
+    samples = pd.read_parquet(samples_path(copy, SESSION))
+    samples.loc[samples["run_id"] == "r002", ["x_m", "y_m"]] = np.nan
+    samples.to_parquet(samples_path(copy, SESSION), index=False)
+    found = rrd.archetypes(record_session(copy, SESSION, tmp_path / "nan.rrd"))
+    assert "/runs/r002/path" not in found and "/runs/r002/position" not in found and "/runs/r002/signals/x_m" not in found
+    assert "/runs/r001/path" in found and "/runs/r001/signals/x_m" in found
+
+    other = pd.read_parquet(samples_path(copy, OTHER)).drop(columns=["x_m", "y_m"])
+    other.to_parquet(samples_path(copy, OTHER), index=False)
+    found = rrd.archetypes(record_session(copy, OTHER, tmp_path / "none.rrd"))
+    assert not [e for e in found if e.endswith(("/path", "/position", "/x_m", "/y_m"))]
+    assert "/runs/r001/signals/ay_mps2" in found
