@@ -4,12 +4,12 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: demo demo-data test bench venv
+.PHONY: demo demo-data test bench venv services services-stop
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev]'
+	$(PY) -m pip install --quiet -e '.[dev,team]'
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -32,13 +32,27 @@ demo: $(STAMP)
 demo-data: $(STAMP)
 	$(VENV)/bin/drivefeel simulate-sessions --out data/raw --drivers 10 --seed 2026 --replace --workers 2
 
+# A throwaway MLflow tracking server on PostgreSQL, on 127.0.0.1, under .services/ (docs/scaling.md).
+services: $(STAMP)
+	VENV=$(VENV) scripts/services.sh start
+
+services-stop:
+	VENV=$(VENV) scripts/services.sh stop
+
+# tests/test_team_server.py (marker `server`) needs the services: started here unless they already
+# run (then left running), stopped afterwards whatever pytest's result, Ctrl-C included.
+PYTEST_ARGS ?=
 test: $(STAMP)
-	$(PY) -m pytest
+	@owned=0; VENV=$(VENV) scripts/services.sh status >/dev/null 2>&1 || owned=1; \
+	trap 'if [ $$owned = 1 ]; then VENV=$(VENV) scripts/services.sh stop; fi' EXIT; trap 'exit 130' INT TERM HUP; \
+	if [ $$owned = 1 ]; then VENV=$(VENV) scripts/services.sh start >/dev/null || exit 1; fi; \
+	$(PY) -m pytest $(PYTEST_ARGS)
 
 bench: $(STAMP)
-	$(PY) -m pip install --quiet -e '.[dev,bench]'
+	$(PY) -m pip install --quiet -e '.[dev,team,bench]'
 	$(PY) bench/ingest.py
 	$(PY) bench/plant.py
 	$(PY) bench/simulate.py
 	$(PY) bench/train.py
 	$(PY) bench/planner.py
+	$(PY) bench/sweep.py

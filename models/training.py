@@ -4,6 +4,10 @@ One MLflow parent run per training, one nested run per classifier (its settings,
 intervals, confusion matrix, the data's content hash, its export and its model). The champion's
 model is registered as ``drivefeel-confidence`` and given the alias ``champion``. Models are
 logged as code (:mod:`models.mlflow_model`) with the export JSON as their artifact: no pickle.
+
+Trainings may run at once against one tracking server (docs/scaling.md): the experiment is
+created once (:func:`ensure_experiment`) and the alias ends on the newest of their versions
+(:func:`crown`).
 """
 
 from __future__ import annotations
@@ -25,6 +29,8 @@ from pipeline.indices import INDEX_COLUMNS
 DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 EXPORT_FILE = "confidence-model.json"
 MODEL_CODE = Path(__file__).with_name("mlflow_model.py")
+#: Tag of the model versions a training registers: the alias it registered them for.
+ALIAS_TAG = "drivefeel.alias"
 
 
 class TrainingError(ValueError):
@@ -98,6 +104,52 @@ def _requirements() -> list[str]:
     return [f"{name}=={version(name)}" for name in ("drivefeel", "mlflow", "casadi", "numpy", "pandas")]
 
 
+def ensure_experiment(name: str, tracking_uri: str | None = None) -> str:
+    """The id of MLflow experiment ``name`` (at ``tracking_uri``, else the current one), created when missing.
+
+    Safe when another training creates it at the same moment (two ``drivefeel train`` against one
+    tracking server): the loser of the race takes the winner's experiment. ``mlflow.set_experiment``
+    has the same fallback but then returns without making the experiment the active one (MLflow
+    3.x), so the runs would land in experiment 0.
+    """
+    mlflow = quiet_mlflow()
+    from mlflow.exceptions import MlflowException
+
+    client = mlflow.MlflowClient(tracking_uri)
+    found = client.get_experiment_by_name(name)
+    if found is None:
+        try:
+            return client.create_experiment(name)
+        except MlflowException as error:
+            if error.error_code != "RESOURCE_ALREADY_EXISTS":
+                raise
+            found = client.get_experiment_by_name(name)
+            if found is None:  # created and deleted for good in between: nothing sensible to join
+                raise
+    return found.experiment_id
+
+
+def crown(client, name: str, alias: str) -> str | None:
+    """Point ``alias`` at the newest READY version of ``name`` that a training registered for it.
+
+    Trainings tag the versions they register (:data:`ALIAS_TAG`), then crown. One at a time, that
+    is the version just registered. When trainings overlap against one tracking server, each
+    sets the alias and reads again until what it set is still the newest, so the alias ends on
+    the newest of their versions whatever order their writes reach the server in (a plain
+    "set my version" would leave it on whichever wrote last). Returns the version the alias was
+    set to.
+    """
+    query = f"name = '{name}' AND tags.`{ALIAS_TAG}` = '{alias}'"
+    target = None
+    for _ in range(20):  # each round moves to a newer version: it ends once the trainings stop
+        newest = max((int(v.version) for v in client.search_model_versions(query) if v.status == "READY"), default=None)
+        if newest is None or newest == target:
+            break
+        client.set_registered_model_alias(name, alias, str(newest))
+        target = newest
+    return None if target is None else str(target)
+
+
 def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_uri: str | None = None) -> TrainResult:
     """Cross-validate, log to MLflow, fit every classifier on all runs, register the champion."""
     mlflow = quiet_mlflow()
@@ -113,11 +165,10 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
 
     if tracking_uri:
         mlflow.set_tracking_uri(tracking_uri)
-    if mlflow.get_experiment_by_name(settings.experiment) is None:
-        mlflow.create_experiment(settings.experiment)
-    mlflow.set_experiment(settings.experiment)
+    experiment_id = ensure_experiment(settings.experiment)
+    mlflow.set_experiment(experiment_id=experiment_id)
     config = json.loads(json.dumps(dataclasses.asdict(settings)))
-    with mlflow.start_run(run_name="train") as parent, tempfile.TemporaryDirectory() as scratch:
+    with mlflow.start_run(run_name="train", experiment_id=experiment_id) as parent, tempfile.TemporaryDirectory() as scratch:
         mlflow.log_params({"data_path": str(data_path), "data_sha256": data_hash, "runs": len(table), "drivers": table["driver_id"].nunique(), "cv_scheme": settings.cv.scheme, "cv_folds": fold_sets.n_splits, "cv_repeats": len(fold_sets)})
         mlflow.log_dict(config, "config.json")
         mlflow.log_text(evaluation.format_table(comparison), "comparison.txt")
@@ -147,8 +198,8 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
                     pip_requirements=requirements,  # stated, not inferred: inference costs ~2 s per model
                 )
                 model_uris[classifier] = info.model_uri
-        version = mlflow.register_model(model_uris[name], settings.registered_model)
-        mlflow.MlflowClient().set_registered_model_alias(settings.registered_model, settings.alias, version.version)
+        version = mlflow.register_model(model_uris[name], settings.registered_model, tags={ALIAS_TAG: settings.alias})
+        crown(mlflow.MlflowClient(), settings.registered_model, settings.alias)
         mlflow.set_tag("champion_version", version.version)
     return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name])
 

@@ -35,11 +35,14 @@ def _settings(ctx: click.Context):
 @main.command()
 @click.argument("raw_dir", default="data/raw", type=click.Path(file_okay=False, path_type=Path))
 @click.option("--out", "out_dir", default="data/processed", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="The processed store.")
+@click.option("--workers", type=click.IntRange(min=1), default=None, help="Validate the sessions on a local Dask cluster of this many processes.")
+@click.option("--scheduler", default=None, metavar="ADDRESS", help="Validate the sessions on a running Dask cluster (tcp://HOST:8786); its workers must see RAW_DIR at the same path (give it absolute).")
 @click.pass_context
-def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path) -> None:
+def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None, scheduler: str | None) -> None:
     """Validate the sessions in RAW_DIR (default data/raw) and bring the store up to date.
 
-    Exits 0 when everything is in the store, 1 when anything is quarantined.
+    Exits 0 when everything is in the store, 1 when anything is quarantined. The store is
+    written here, under its lock, whichever machines validate.
     """
     if not raw_dir.is_dir():
         raise click.UsageError(f"raw directory {raw_dir} does not exist")
@@ -47,15 +50,28 @@ def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path) -> None:
     from pipeline.ingest import ingest as run_ingest
     from pipeline.store import LockTimeout
 
-    try:
-        result = run_ingest(
+    def run(client=None):
+        return run_ingest(
             raw_dir,
             out_dir,
             settings.ingest,
             progress=sys.stderr.isatty(),
             on_wait=lambda: click.echo(f"waiting for another ingest to release {out_dir} ...", err=True),
             dataset_settings=settings.dataset,
+            client=client,
         )
+
+    from pipeline.cluster import ClusterError, dask_client
+
+    try:
+        if workers or scheduler:
+            with dask_client(scheduler, workers) as client:
+                result = run(client)
+        else:
+            result = run()
+    except ClusterError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
     except LockTimeout as error:
         click.echo(f"error: {error}", err=True)
         sys.exit(3)
@@ -275,6 +291,45 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, out_dir: Path, plan
     click.echo(f"\nreport: {paths['report']}\nMLflow: experiment drivefeel-planner, run {run_id} ({uri})")
     if recording:
         click.echo(f"recording: {paths['recording']} (open it with: rerun {paths['recording']})")
+
+
+@main.command()
+@click.argument("sweep_file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--scheduler", default=None, metavar="ADDRESS", help="A running Dask scheduler, e.g. tcp://HOST:8786 (default: a local cluster of --workers processes).")
+@click.option("--workers", default=None, type=click.IntRange(min=1), help="Processes of the local cluster, one thread each (default: one per CPU).")
+@click.option("--out", "out_dir", default="data/processed/sweeps", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Folder for the sweep's folder <out>/<name>/.")
+@click.option("--tracking-uri", default=None, help="MLflow tracking URI (default $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db).")
+def sweep(sweep_file: Path, scheduler: str | None, workers: int | None, out_dir: Path, tracking_uri: str | None) -> None:
+    """Run the grid of closed loops in SWEEP_FILE (scenarios x speeds x styles x weights x
+    models) on Dask, skipping the points a previous run finished.
+
+    Writes <out>/<name>/points/<key>.json as each point finishes, results.parquet (every point,
+    in grid order) and sweep.json, and records an MLflow parent run with a child per point in
+    experiment drivefeel-sweeps. A failing point is recorded with its error and the rest go on.
+    Exits 0 when every point is ok, 1 when any failed (a re-run retries them), 2 when the sweep
+    cannot run. The file's format: planner/sweep.py and docs/scaling.md.
+    """
+    import os
+
+    from planner.sweep import SweepError, load_sweep, redacted, run_sweep
+
+    if scheduler and workers:
+        raise click.UsageError("--workers sizes the local cluster; with --scheduler the scheduler's workers run the points")
+    uri = _tracking_uri(tracking_uri)
+    try:
+        spec = load_sweep(sweep_file)
+        result = run_sweep(spec, out_dir, client=scheduler, workers=workers or os.cpu_count() or 1, tracking_uri=uri, progress=sys.stderr.isatty(), on_wait=lambda message: click.echo(message, err=True))
+    except SweepError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
+    table, failed = result.table, result.failed
+    click.echo(f"sweep {spec.name}: {len(table)} points, {result.ran} run now ({len(failed)} failed), {result.skipped} done before")
+    for row in failed.head(MAX_PRINTED_FAILURES).itertuples():
+        click.echo(f"    failed {row.index} {row.label}: {row.error}")
+    if len(failed) > MAX_PRINTED_FAILURES:
+        click.echo(f"    ... {len(failed) - MAX_PRINTED_FAILURES} more")
+    click.echo(f"results: {result.paths['results']}\nMLflow: experiment drivefeel-sweeps, run {result.parent_run_id} ({redacted(uri)})")
+    sys.exit(1 if len(failed) else 0)
 
 
 @main.group()

@@ -247,6 +247,31 @@ def _report(outcome: SessionOutcome, session_quarantined: bool, runs: list[str],
     }
 
 
+def _unchanged_inputs(known: dict | None, out: Path, session_id: str, rules_hash: str) -> dict | None:
+    """The inputs a session was last ingested from, when the same rules made it and its outputs
+    are all still in the store: the same inputs again leave it alone."""
+    if not known or known["rules_hash"] != rules_hash:
+        return None
+    samples_file, quarantine = _outputs(out, session_id)
+    expected = [samples_file] if known["runs_ingested"] else []
+    expected += [quarantine / "report.json"] if known["failures"] else []
+    return known["inputs"] if all(p.exists() for p in expected) else None
+
+
+def _up_to_date(session_id: str, known: dict) -> SessionOutcome:
+    return SessionOutcome(session_id, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"])
+
+
+def validate_session(folder: Path, raw_root: Path, settings: IngestSettings, unchanged: dict | None) -> tuple[dict[str, str], _Batch | None]:
+    """One session, hashed and (unless its inputs are ``unchanged``) validated: what a Dask worker
+    does for ``drivefeel ingest --workers/--scheduler``. Reads only the session's files; writes nothing."""
+    tree = hash_tree(folder)
+    inputs = {name: digest for name, (digest, _) in tree.items()}
+    if inputs == unchanged:
+        return inputs, None
+    return inputs, _process_or_quarantine(_Scan(folder, tree, inputs, None, None), raw_root, settings)
+
+
 def _process_or_quarantine(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     """``_process``, with a session that trips a fault of drivefeel's own quarantined and reported
     (with the traceback, for a bug report) so that the other sessions still go in."""
@@ -332,6 +357,86 @@ def session_folders(raw_root: Path) -> list[Path]:
     return sorted(p for p in raw_root.iterdir() if p.is_dir() and not p.name.startswith((".", "_")))
 
 
+@dataclass
+class _Run:
+    """One ingest's shared state: where it reads and writes, under which rules, what it knew before."""
+
+    raw_root: Path
+    out: Path
+    settings: IngestSettings
+    tables: _Tables
+    manifest: dict
+    rules_hash: str
+    previous: dict
+
+    def unchanged(self, folder: Path) -> dict | None:
+        return _unchanged_inputs(self.previous.get(folder.name), self.out, folder.name, self.rules_hash)
+
+    def commit(self, batch: _Batch, inputs: dict[str, str]) -> None:
+        _commit(self.out, self.tables, batch, self.manifest, inputs, self.rules_hash)
+
+
+def _in_threads(run: _Run, folders: list[Path], bar) -> list[SessionOutcome]:
+    """The sessions on this machine. Four stages, one thread each, so that both cores work: the
+    next sessions are read and hashed, and parsed (pyarrow, without the GIL), and the previous one
+    is written while this one is validated. Commits stay in order, one at a time, as a crash must
+    find them."""
+    outcomes = []
+
+    def scan(folder: Path) -> _Scan:
+        tree = hash_tree(folder)
+        inputs = {name: digest for name, (digest, _) in tree.items()}
+        if inputs == run.unchanged(folder):
+            return _Scan(folder, {}, inputs, _up_to_date(folder.name, run.previous[folder.name]), None)
+        return _Scan(folder, tree, inputs, None, parser.submit(_parse_ahead, tree))
+
+    with ThreadPoolExecutor(1) as reader, ThreadPoolExecutor(1) as parser, ThreadPoolExecutor(1) as writer:
+        scans = [reader.submit(scan, folder) for folder in folders[:PREFETCH_SESSIONS]]
+        commit = None
+        for k, folder in enumerate(folders):
+            if k + PREFETCH_SESSIONS < len(folders):
+                scans.append(reader.submit(scan, folders[k + PREFETCH_SESSIONS]))
+            scanned = scans[k].result()
+            scans[k] = None
+            if scanned.up_to_date is not None:
+                outcomes.append(scanned.up_to_date)
+            else:
+                batch = _process_or_quarantine(scanned, run.raw_root, run.settings)
+                if commit is not None:
+                    commit.result()
+                commit = writer.submit(run.commit, batch, scanned.inputs)
+                outcomes.append(batch.outcome)
+            bar.update()
+        if commit is not None:
+            commit.result()
+    return outcomes
+
+
+def _on_dask(run: _Run, folders: list[Path], bar, client) -> list[SessionOutcome]:
+    """The sessions validated on a Dask cluster's workers (:func:`validate_session`), a few ahead
+    per worker, and committed here in folder order, one at a time, as on one machine: the lock,
+    the atomic writes and the manifest stay the client's."""
+    ahead = 2 * max(1, len(client.scheduler_info().get("workers", {})))
+
+    def submit(folder: Path):
+        return client.submit(validate_session, folder, run.raw_root, run.settings, run.unchanged(folder), pure=False)
+
+    futures = [submit(folder) for folder in folders[:ahead]]
+    outcomes = []
+    for k, folder in enumerate(folders):
+        if k + ahead < len(folders):
+            futures.append(submit(folders[k + ahead]))
+        inputs, batch = futures[k].result()
+        futures[k] = None
+        if batch is None:
+            outcomes.append(_up_to_date(folder.name, run.previous[folder.name]))
+        else:
+            run.commit(batch, inputs)
+            outcomes.append(batch.outcome)
+        bar.update()
+    return outcomes
+
+
 def ingest(
     raw_root: Path,
     out: Path,
@@ -339,11 +444,14 @@ def ingest(
     progress: bool = False,
     on_wait: Callable[[], None] | None = None,
     dataset_settings: dataset.DatasetSettings = dataset.DatasetSettings(),
+    client=None,
 ) -> IngestResult:
     """Bring the store at ``out`` up to date with the sessions in ``raw_root``, then its ``runs.parquet``.
 
     Sessions whose inputs and rules are unchanged since the last ingest are left alone; the
-    dataset is rebuilt only when a session or the dataset's configuration changed.
+    dataset is rebuilt only when a session or the dataset's configuration changed. With a Dask
+    ``client`` (:func:`pipeline.cluster.dask_client`) the sessions are validated on its workers,
+    which must see ``raw_root`` at the same path; the result is the same.
     """
     from tqdm import tqdm
 
@@ -359,44 +467,9 @@ def ingest(
         for gone in sorted(set(manifest["sessions"]) - {f.name for f in folders}):
             _remove(out, tables, gone, manifest)
             outcomes.append(SessionOutcome(gone, "removed"))
-        previous = dict(manifest["sessions"])
-
-        def scan(folder: Path) -> _Scan:
-            tree = hash_tree(folder)
-            inputs = {name: digest for name, (digest, _) in tree.items()}
-            known = previous.get(folder.name)
-            samples_file, quarantine = _outputs(out, folder.name)
-            expected = [samples_file] if known and known["runs_ingested"] else []
-            expected += [quarantine / "report.json"] if known and known["failures"] else []
-            if known and known["rules_hash"] == rules_hash and known["inputs"] == inputs and all(p.exists() for p in expected):
-                done = SessionOutcome(folder.name, "up_to_date", len(known["runs_ingested"]), known["runs_quarantined"], known["interpolated_samples"])
-                return _Scan(folder, {}, inputs, done, None)
-            return _Scan(folder, tree, inputs, None, parser.submit(_parse_ahead, tree))
-
-        # Four stages, one thread each, so that both cores work: the next sessions are read and
-        # hashed, and parsed (pyarrow, without the GIL), and the previous one is written while
-        # this one is validated. Commits stay in order, one at a time, as a crash must find them.
-        with ThreadPoolExecutor(1) as reader, ThreadPoolExecutor(1) as parser, ThreadPoolExecutor(1) as writer:
-            scans = [reader.submit(scan, folder) for folder in folders[:PREFETCH_SESSIONS]]
-            commit = None
-            bar = tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False)
-            for k, folder in enumerate(folders):
-                if k + PREFETCH_SESSIONS < len(folders):
-                    scans.append(reader.submit(scan, folders[k + PREFETCH_SESSIONS]))
-                scanned = scans[k].result()
-                scans[k] = None
-                if scanned.up_to_date is not None:
-                    outcomes.append(scanned.up_to_date)
-                else:
-                    batch = _process_or_quarantine(scanned, raw_root, settings)
-                    if commit is not None:
-                        commit.result()
-                    commit = writer.submit(_commit, out, tables, batch, manifest, scanned.inputs, rules_hash)
-                    outcomes.append(batch.outcome)
-                bar.update()
-            if commit is not None:
-                commit.result()
-            bar.close()
+        run = _Run(raw_root, out, settings, tables, manifest, rules_hash, dict(manifest["sessions"]))
+        with tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False) as bar:
+            outcomes += _in_threads(run, folders, bar) if client is None else _on_dask(run, folders, bar, client)
         rebuilt = dataset.update(out, manifest, tables.frames[SESSIONS_TABLE], tables.frames[QUESTIONNAIRE_TABLE], dataset_settings, settings.derivatives)
     quarantined = sorted(s for s, entry in manifest["sessions"].items() if entry["failures"])
     return IngestResult(outcomes, quarantined, rebuilt)

@@ -344,11 +344,11 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
     Rerun recording when ``paths`` has one) and one nested run per result (scenario, weights and
     model as params; counts and figures as metrics; logs as artifacts).
     Returns the parent run's id."""
-    from models.training import quiet_mlflow
+    from models.training import ensure_experiment, quiet_mlflow
 
     mlflow = quiet_mlflow()
     mlflow.set_tracking_uri(tracking_uri)
-    mlflow.set_experiment(EXPERIMENT)
+    mlflow.set_experiment(experiment_id=ensure_experiment(EXPERIMENT, tracking_uri))
     model = provenance.get("model") or {}
     common = {"style": result.settings.planner.style, "plant": result.settings.loop.plant.model, "vehicle": provenance.get("vehicle", ""), "model_source": model.get("source", "none"), "model_version": model.get("version", ""), "model_sha256": model.get("sha256", ""), "data_sha256": model.get("data_sha256", "")}
     b_name = "B" if "B" in result.runs else "A"

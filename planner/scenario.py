@@ -64,13 +64,17 @@ _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
 Points = tuple[tuple[float, float], ...]
 
 
-class ScenarioError(ValueError):
-    """A scenario file that cannot be read or breaks a rule; says which file, key and rule."""
+class RuleError(ValueError):
+    """An input file that cannot be read or breaks a rule; says which file, key and rule."""
 
     def __init__(self, file: Path | str, key: str, rule: str, message: str):
         self.file, self.key, self.rule, self.message = str(file), key, rule, message
         where = f"{self.file}: {key}" if key else self.file
         super().__init__(f"{where}: {message} (rule {rule})")
+
+
+class ScenarioError(RuleError):
+    """A scenario file that cannot be read or breaks a rule."""
 
 
 @dataclass(frozen=True)
@@ -343,14 +347,17 @@ def load_bundled(name: str) -> Scenario:
     return load_scenario(known[name])
 
 
-class _Reader:
-    """Checks of one file's values; each failure names the file, the key and the rule."""
+class FileChecks:
+    """Checks of one TOML file's values; each failure raises :attr:`error` naming the file, the
+    key and the rule. The scenario's reader and the sweep's build on it."""
+
+    error: type[RuleError] = ScenarioError
 
     def __init__(self, path: Path):
         self.path = path
 
     def fail(self, key: str, rule: str, message: str) -> NoReturn:
-        raise ScenarioError(self.path, key, rule, message)
+        raise self.error(self.path, key, rule, message)
 
     def table(self, key: str, value: Any, required: set[str], optional: set[str]) -> dict:
         if not isinstance(value, dict):
@@ -377,6 +384,11 @@ class _Reader:
         if not isinstance(value, str):
             self.fail(key, "text", f"must be text, got {value!r}")
         return value
+
+
+
+class _Reader(FileChecks):
+    """A scenario file's checks."""
 
     def lane(self, key: str, value: Any, road: Road) -> int:
         if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < len(road.lanes):

@@ -1,0 +1,82 @@
+"""Ingestion on Dask (``drivefeel ingest --workers/--scheduler``): the same store as on one
+machine, its guarantees kept, on a real local cluster of worker processes."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from pipeline.cluster import dask_client
+from pipeline.ingest import ingest
+from pipeline.store import LOCK
+from tests import factory
+from tests.conftest import REPO
+
+
+def contents(folder) -> dict[str, str]:
+    """Every file of a store (but the lock and the manifest's timestamps) by content hash."""
+    found = {}
+    for path in sorted(folder.rglob("*")):
+        if not path.is_file() or path.name == LOCK:
+            continue
+        data = path.read_bytes()
+        if path.name == "manifest.json":
+            manifest = json.loads(data)
+            data = json.dumps({k: v for k, v in manifest.items() if "time" not in k}, sort_keys=True).encode()
+        found[path.relative_to(folder).as_posix()] = hashlib.sha256(data).hexdigest()
+    return found
+
+
+@pytest.fixture(scope="module")
+def raw(tmp_path_factory):
+    """Four small sessions, one of them with a bad answer (quarantined in part)."""
+    root = tmp_path_factory.mktemp("raw")
+    for k in range(1, 4):
+        factory.write_session(root, factory.session_document(f"s{k}"))
+    answers = factory.questionnaire(factory.session_document("s4")).astype(object)
+    answers.loc[0, "q1"] = "x"
+    factory.write_session(root, factory.session_document("s4"), answers)
+    return root
+
+
+@pytest.fixture(scope="module")
+def client():
+    with dask_client(workers=2) as client:
+        yield client
+
+
+def test_two_workers_write_the_same_store_as_one_machine(raw, client, tmp_path):
+    serial = ingest(raw, tmp_path / "serial")
+    parallel = ingest(raw, tmp_path / "dask", client=client)
+    assert [o.status for o in parallel.outcomes] == [o.status for o in serial.outcomes] == ["ingested"] * 3 + ["partial"]
+    assert parallel.quarantined_sessions == serial.quarantined_sessions == ["s4"]
+    assert contents(tmp_path / "dask") == contents(tmp_path / "serial")
+    assert len(client.scheduler_info()["workers"]) == 2
+
+
+def test_a_rerun_on_dask_leaves_unchanged_sessions_alone_and_takes_a_changed_one(raw, client, tmp_path):
+    out = tmp_path / "store"
+    ingest(raw, out, client=client)
+    before = {p: p.stat().st_mtime_ns for p in out.rglob("*.parquet")}
+    again = ingest(raw, out, client=client)
+    assert [o.status for o in again.outcomes] == ["up_to_date"] * 4 and again.dataset is None
+    assert {p: p.stat().st_mtime_ns for p in out.rglob("*.parquet")} == before
+    changed = tmp_path / "raw"
+    subprocess.run(["cp", "-r", str(raw), str(changed)], check=True)
+    factory.write_session(changed, factory.session_document("s2", n_runs=2))
+    third = ingest(changed, out, client=client)
+    assert {o.session_id: o.status for o in third.outcomes}["s2"] == "ingested"
+    assert pd.read_parquet(out / "sessions.parquet").query("session_id == 's2'").shape[0] == 2
+
+
+def test_the_command_validates_on_a_local_cluster(tmp_path):
+    """``--workers 2`` from the command line, on the committed demo sessions."""
+    done = subprocess.run([sys.executable, "-m", "pipeline.cli", "ingest", str(REPO / "data" / "raw"), "--out", str(tmp_path / "store"), "--workers", "2"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    serial = ingest(REPO / "data" / "raw", tmp_path / "serial")
+    assert serial.clean and contents(tmp_path / "store") == contents(tmp_path / "serial")
