@@ -1,5 +1,5 @@
 # The README's commands. Each creates .venv with python3 -m venv and installs the project with its
-# dev extra when the venv is missing or older than pyproject.toml.
+# dev and team extras when the venv is missing or older than pyproject.toml.
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
