@@ -105,7 +105,6 @@ AXES = ("scenarios", "speeds_kmh", "styles", *WEIGHTS, "models")
 PLANTS = ("mb", "st")
 #: The summary entries of a closed loop each record carries, beside :data:`planner.evaluate.RUN_METRICS`.
 EXTRA_METRICS = ("left_road", "min_road_margin_m", "final_lateral_offset_m", "planner_solves")
-LABELS = ("good", "normal", "poor")
 #: Columns that differ between two runs of the same point (timings, where and when it ran).
 VOLATILE_COLUMNS = ("planner_solve_median_ms", "planner_solve_p95_ms", "tracker_solve_median_ms", "wall_s", "worker", "finished_at")
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
@@ -538,7 +537,7 @@ def run_point(point: SweepPoint) -> dict:
         record |= {"classifier": model.classifier if model is not None else None, "loop_status": summary["status"], "points": len(result.log)}
         record |= {k: summary[k] for k in (*RUN_METRICS, *EXTRA_METRICS, "planner_solve_median_ms", "planner_solve_p95_ms", "tracker_solve_median_ms")}
         if model is not None:
-            record |= {label: count for label, count in label_counts(path_labels(result.log, model)).items() if label in LABELS}
+            record |= label_counts(path_labels(result.log, model))
         record |= {"wall_s": time.perf_counter() - started, "worker": _worker(), "finished_at": _now()}
     except Exception as error:  # a failing point is a record, not a failed sweep
         record = failed_record(point, error, started, _worker())

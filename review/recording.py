@@ -15,12 +15,22 @@ from pathlib import Path
 
 import numpy as np
 
+from planner.figures import LABEL_COLOURS
+
 #: The application id of every drivefeel recording.
 APPLICATION_ID = "drivefeel"
 #: The one timeline: seconds from the start of a run (a duration).
 TIMELINE = "time"
-#: Label colours (RGB), the same as the report figures' (:data:`planner.figures.LABEL_COLOURS`).
-LABEL_RGB = {"good": (44, 160, 44), "normal": (255, 191, 0), "poor": (214, 39, 40)}
+
+
+def _rgb(colour: str) -> tuple[int, int, int]:
+    from matplotlib.colors import to_rgb
+
+    return tuple(int(round(255 * c)) for c in to_rgb(colour))
+
+
+#: Label colours (RGB bytes): the report figures' :data:`planner.figures.LABEL_COLOURS`.
+LABEL_RGB = {label: _rgb(colour) for label, colour in LABEL_COLOURS.items()}
 
 
 class ReviewError(ValueError):
