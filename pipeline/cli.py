@@ -46,6 +46,8 @@ def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None
     """
     if not raw_dir.is_dir():
         raise click.UsageError(f"raw directory {raw_dir} does not exist")
+    if scheduler and workers:
+        raise click.UsageError("--workers sizes a local cluster; with --scheduler the scheduler's workers validate")
     settings = _settings(ctx)
     from pipeline.ingest import ingest as run_ingest
     from pipeline.store import LockTimeout
