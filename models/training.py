@@ -46,6 +46,7 @@ class TrainResult:
     model_version: str
     fold_note: str
     champion_scores: evaluation.Scores
+    alias_version: str  # where the alias ended: model_version, or a newer one an overlapping training registered
 
 
 def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
@@ -199,9 +200,9 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
                 )
                 model_uris[classifier] = info.model_uri
         version = mlflow.register_model(model_uris[name], settings.registered_model, tags={ALIAS_TAG: settings.alias})
-        crown(mlflow.MlflowClient(), settings.registered_model, settings.alias)
+        alias_version = crown(mlflow.MlflowClient(), settings.registered_model, settings.alias)
         mlflow.set_tag("champion_version", version.version)
-    return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name])
+    return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name], alias_version)
 
 
 def export_model(model_uri: str, out: Path, tracking_uri: str | None = None) -> export.ConfidenceModel:

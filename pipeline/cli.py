@@ -184,6 +184,8 @@ def train(ctx: click.Context, data_path: Path, tracking_uri: str | None) -> None
     click.echo(f"\n{result.champion}: out-of-fold confusion matrix (mean over repeats [95 % interval])")
     click.echo(format_confusion(result.champion_scores))
     click.echo(f"registered {settings.registered_model} version {result.model_version} as @{settings.alias} ({uri}, run {result.parent_run_id})")
+    if result.alias_version != result.model_version:
+        click.echo(f"@{settings.alias} is version {result.alias_version}: a training that overlapped this one registered it later")
 
 
 @main.command("export")
