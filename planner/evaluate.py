@@ -216,23 +216,11 @@ def run_paper_suite(vehicle: VehicleParams, model=None, settings: SuiteSettings 
     return SuiteResult(runs, scenarios, loops, labels, tables, settings, tuple(model.classes) if model is not None else None)
 
 
-def _json_ready(value):
-    if isinstance(value, dict):
-        return {str(k): _json_ready(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_ready(v) for v in value]
-    if isinstance(value, (np.bool_, bool)):
-        return bool(value)
-    if isinstance(value, (np.integer,)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        return None if not np.isfinite(value) else float(value)
-    return value
-
-
 def summary_document(result: SuiteResult, provenance: dict) -> dict:
     """The suite's ``summary.json``: its tables, each run's summary, the settings and provenance."""
-    return _json_ready(
+    from pipeline.store import json_ready
+
+    return json_ready(
         {
             "suite": "paper",
             "tables": {name: table.to_dict(orient="records") for name, table in result.tables.items()},

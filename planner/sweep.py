@@ -77,7 +77,6 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import datetime
-import hashlib
 import itertools
 import json
 import math
@@ -92,6 +91,7 @@ from pathlib import Path
 from collections.abc import Callable
 from typing import Any, NoReturn
 
+from pipeline.store import json_ready, remove_stale_temporaries, sha256
 from planner.scenario import FileChecks, RuleError
 
 #: The MLflow experiment of the sweeps.
@@ -342,10 +342,6 @@ def spec_document(spec: SweepSpec) -> dict:
 # ----------------------------------------------------------------------------- the points
 
 
-def _sha256(data: bytes) -> str:
-    return hashlib.sha256(data).hexdigest()
-
-
 def _canonical(document) -> bytes:
     return json.dumps(document, sort_keys=True, separators=(",", ":"), ensure_ascii=True, allow_nan=False).encode()
 
@@ -355,7 +351,7 @@ def settings_sha256(spec: SweepSpec) -> str:
     settings (plant, planner, tracker, every default), the vehicle and :data:`FORMAT`."""
     from planner.vehicle import vehicle
 
-    return _sha256(_canonical({"format": FORMAT, "loop": dataclasses.asdict(spec.loop_settings()), "vehicle": dataclasses.asdict(vehicle())}))
+    return sha256(_canonical({"format": FORMAT, "loop": dataclasses.asdict(spec.loop_settings()), "vehicle": dataclasses.asdict(vehicle())}))
 
 
 def _is_file_reference(reference: str) -> bool:
@@ -367,7 +363,7 @@ def _is_file_reference(reference: str) -> bool:
 def _file_input(spec: SweepSpec, key: str, path: Path, what: str, reference: str) -> tuple[str, str]:
     """(the absolute path the worker reads, the content hash) of an input file; refused if missing."""
     try:
-        return str(path.resolve()), _sha256(path.read_bytes())
+        return str(path.resolve()), sha256(path.read_bytes())
     except FileNotFoundError:
         raise SweepError(spec.source, key, "file_exists", f"no such {what} file {reference!r}") from None
     except OSError as error:
@@ -384,7 +380,7 @@ def _scenario_input(spec: SweepSpec, i: int, reference: str) -> tuple[str, str]:
     known = {p.stem: p for p in bundled()}
     if reference not in known:
         raise SweepError(spec.source, key, "known_scenario", f"{reference!r} is neither a file nor a bundled scenario; bundled: {', '.join(known)}")
-    return reference, _sha256(known[reference].read_bytes())
+    return reference, sha256(known[reference].read_bytes())
 
 
 def _model_input(spec: SweepSpec, i: int, reference: str, folder: Path, tracking_uri: str | None, exported: dict) -> tuple[str | None, str | None]:
@@ -427,7 +423,7 @@ def expand(spec: SweepSpec, folder: Path | str, tracking_uri: str | None = None)
         source, scenario_hash = scenarios[scenario]
         model_file, model_hash = models[model]
         params = {"scenario": scenario, "speed_kmh": speed, "style": style, "Q": Q, "S": S, "L": L, "R": R, "model": model, "plant": spec.plant, "compile": spec.compile}
-        key = _sha256(_canonical({"params": params, "inputs": {"scenario_sha256": scenario_hash, "model_sha256": model_hash}, "settings_sha256": settings_hash}))
+        key = sha256(_canonical({"params": params, "inputs": {"scenario_sha256": scenario_hash, "model_sha256": model_hash}, "settings_sha256": settings_hash}))
         points.append(SweepPoint(index, key, scenario, speed, style, Q, S, L, R, model, spec.plant, spec.compile, source, scenario_hash, model_file, model_hash, settings_hash))
     return points
 
@@ -454,18 +450,6 @@ def point_scenario(scenario, point: SweepPoint):
 
 class InputMismatch(RuntimeError):
     """A worker read an input whose content differs from the client's (another file by that path)."""
-
-
-def _plain(value):
-    """A JSON-ready scalar: numpy types as Python's, NaN and infinities as None."""
-    if value is None or isinstance(value, str):
-        return value
-    if isinstance(value, bool) or type(value).__name__ == "bool_":
-        return bool(value)
-    if isinstance(value, int) or (hasattr(value, "dtype") and value.dtype.kind in "iu"):
-        return int(value)
-    value = float(value)
-    return value if math.isfinite(value) else None
 
 
 def _base_record(point: SweepPoint) -> dict:
@@ -499,7 +483,7 @@ def _check_input(source: str, expected: str | None, what: str) -> None:
 
     path = Path(source) if Path(source).is_absolute() else SCENARIO_DIR / f"{source}.toml"
     try:
-        actual = _sha256(path.read_bytes())
+        actual = sha256(path.read_bytes())
     except OSError as error:
         raise InputMismatch(f"this worker cannot read the {what} {path}: {error.strerror or error}") from None
     if actual != expected:
@@ -541,7 +525,7 @@ def run_point(point: SweepPoint) -> dict:
         record |= {"wall_s": time.perf_counter() - started, "worker": _worker(), "finished_at": _now()}
     except Exception as error:  # a failing point is a record, not a failed sweep
         record = failed_record(point, error, started, _worker())
-    return {k: _plain(record[k]) for k in COLUMNS}
+    return {k: json_ready(record[k]) for k in COLUMNS}
 
 
 #: The record's (and ``results.parquet``'s) columns in order, with their types.
@@ -673,7 +657,7 @@ def run_sweep(
     from filelock import FileLock, Timeout
     from tqdm import tqdm
 
-    from pipeline.store import TMP_SUFFIX, write_json, write_parquet
+    from pipeline.store import write_json, write_parquet
 
     out_dir = Path(out_dir)
     folder = out_dir / spec.name
@@ -687,8 +671,7 @@ def run_sweep(
     try:
         points = expand(spec, folder, tracking_uri)
         points_dir.mkdir(parents=True, exist_ok=True)
-        for stale in folder.rglob(f".*{TMP_SUFFIX}"):  # left by a writer that was killed
-            stale.unlink(missing_ok=True)
+        remove_stale_temporaries(folder)  # left by a writer that was killed
         records: dict[str, dict] = {}
         for point in points:
             found = _read_record(points_dir / f"{point.key}.json")
@@ -731,7 +714,7 @@ def _submit_and_collect(client, todo: list[SweepPoint], points_dir: Path, record
             try:
                 record = future.result()
             except Exception as error:  # KilledWorker, a worker that cannot import drivefeel, ...
-                record = {k: _plain(v) for k, v in failed_record(point, error).items()}
+                record = {k: json_ready(v) for k, v in failed_record(point, error).items()}
             write_json(points_dir / f"{point.key}.json", record)
             records[point.key] = record
             future.release()

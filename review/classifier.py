@@ -9,7 +9,6 @@ training data's mean. The entity layout is :mod:`review`'s.
 
 from __future__ import annotations
 
-import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.indices import INDEX_COLUMNS
+from pipeline.store import sha256
 from review.recording import LABEL_RGB, ReviewError, colormap_rgb, grid_mesh, top_down, write_recording
 
 if TYPE_CHECKING:
@@ -79,7 +79,7 @@ def read_classifier(model_path: Path, runs_path: Path) -> ClassifierData:
     unknown = sorted((set(model.classes) | set(table["label"].astype(str))) - set(LABEL_RGB))
     if unknown:
         raise ReviewError(f"{model_path}, {runs_path}: label(s) {', '.join(unknown)} have no colour (rule: known_label); labels: {', '.join(LABEL_RGB)}")
-    return ClassifierData(model_path, hashlib.sha256(data).hexdigest(), document, model, runs_path, runs_sha256, table.assign(label=table["label"].astype(str)))
+    return ClassifierData(model_path, sha256(data), document, model, runs_path, runs_sha256, table.assign(label=table["label"].astype(str)))
 
 
 def check_plane(model_path: Path, x: str, y: str, grid: int) -> None:
