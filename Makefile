@@ -1,26 +1,30 @@
 # The README's commands. Each creates .venv with python3 -m venv and installs the project with its
-# dev and team extras when the venv is missing or older than pyproject.toml.
+# dev and team extras, at the versions of constraints.txt (the lock file), when the venv is missing
+# or older than pyproject.toml or constraints.txt. CONSTRAINTS= (empty) installs the newest versions
+# pyproject.toml's ranges allow instead.
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+CONSTRAINTS ?= constraints.txt
+PIP_CONSTRAINTS := $(if $(CONSTRAINTS),-c $(CONSTRAINTS))
 
 .PHONY: demo demo-data test bench venv services services-stop
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml $(CONSTRAINTS)
 	python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev,team]'
+	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team]'
 	touch $(STAMP)
 
 venv: $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/drivefeel ingest data/raw --out data/processed
-	$(VENV)/bin/drivefeel train --data data/processed/runs.parquet
-	$(VENV)/bin/drivefeel export --out data/processed/confidence-model.json
+	$(VENV)/bin/drivefeel ingest data/raw --store data/processed
+	$(VENV)/bin/drivefeel train --store data/processed
+	$(VENV)/bin/drivefeel export --store data/processed
 	$(VENV)/bin/drivefeel evaluate --model data/processed/confidence-model.json
-	$(VENV)/bin/drivefeel view session sim2026-obstacle --save data/processed/recordings/session-sim2026-obstacle.rrd
-	$(VENV)/bin/drivefeel view model --save data/processed/recordings/classifier.rrd
+	$(VENV)/bin/drivefeel view session sim2026-obstacle --store data/processed --save data/processed/recordings/session-sim2026-obstacle.rrd
+	$(VENV)/bin/drivefeel view model --store data/processed --save data/processed/recordings/classifier.rrd
 	@echo
 	@echo "report:     data/processed/evaluations/paper/report.md"
 	@echo "recordings: open each in the Rerun viewer with"
@@ -49,7 +53,7 @@ test: $(STAMP)
 	$(PY) -m pytest $(PYTEST_ARGS)
 
 bench: $(STAMP)
-	$(PY) -m pip install --quiet -e '.[dev,team,bench]'
+	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team,bench]'
 	$(PY) bench/ingest.py
 	$(PY) bench/plant.py
 	$(PY) bench/simulate.py

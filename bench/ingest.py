@@ -32,10 +32,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.timing import timed  # noqa: E402
-
 import pyarrow.csv as pacsv  # noqa: E402
 
+from bench.timing import timed  # noqa: E402
 from pipeline.ingest import IngestResult, ingest  # noqa: E402
 from tests.factory import run_signals, session_document, write_session  # noqa: E402
 

@@ -15,7 +15,7 @@ script times
   problem);
 * the tracker, one whole :meth:`planner.mpc_tracker.PathTracker.step` call (linearising,
   building and solving its QP) along the planner's paths;
-* the closed loop with the single-track plant, :func:`planner.simulate.run_closed_loop`, as a
+* the closed loop with the single-track plant, :func:`drivefeel.experiments.closedloop.run_closed_loop`, as a
   real-time factor (scenario seconds per wall second).
 
 Targets are printed beside the figures as pass/fail text; the exit code is 0 whatever they are.
@@ -33,16 +33,16 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.timing import timed  # noqa: E402
-
 import casadi  # noqa: E402
 import numpy as np  # noqa: E402
 
+from bench.timing import timed  # noqa: E402
 from planner import codegen, fields, prediction  # noqa: E402
-from planner.mpc_planner import SLACK_GROUPS, PathPlanner, PlannerSettings  # noqa: E402
+from planner.mpc_planner import SLACK_GROUPS, PathPlanner  # noqa: E402
 from planner.mpc_tracker import PathTracker, ReferencePath  # noqa: E402
 from planner.scenario import load_bundled  # noqa: E402
-from planner.vehicle import vehicle  # noqa: E402
+from planner.settings import PlannerSettings
+from vehicle.params import vehicle  # noqa: E402
 
 SCENARIOS = ("single_obstacle_30kmh", "single_obstacle_60kmh")
 BACKENDS = {
@@ -96,7 +96,7 @@ class OptiIpopt:
     """
 
     def __init__(self, planner: PathPlanner):
-        s, v, w, sc = planner.settings, planner.vehicle, planner.scenario.weights, planner.scenario
+        s, v, w, sc = planner.settings, vehicle.params, planner.scenario.weights, planner.scenario
         n, n_obstacles = s.horizon_steps, len(sc.obstacles)
         opti = casadi.Opti()
         z, p = opti.variable(planner._n_z), opti.parameter(6 + 2 * (n + 1) + n_obstacles * (n + 1))
@@ -162,7 +162,7 @@ def do_mpc_planner(planner: PathPlanner):
         import do_mpc
     except ImportError:
         return None
-    s, v, w, sc = planner.settings, planner.vehicle, planner.scenario.weights, planner.scenario
+    s, v, w, sc = planner.settings, vehicle.params, planner.scenario.weights, planner.scenario
     n, n_obstacles, n_slack = s.horizon_steps, len(sc.obstacles), len(SLACK_GROUPS)
     model = do_mpc.model.Model("discrete")
     x = model.set_variable("_x", "x", (6, 1))
@@ -249,7 +249,7 @@ def tracker_step_times(plans: list, speed_mps: float) -> np.ndarray:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--skip-closed-loop", action="store_true", help="leave out the closed loop (it needs planner.simulate)")
+    parser.add_argument("--skip-closed-loop", action="store_true", help="leave out the closed loop (it needs drivefeel.experiments.closedloop)")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory(prefix="drivefeel_bench_cache_") as cache:
         os.environ[codegen.CACHE_DIR_ENV] = cache
@@ -301,8 +301,9 @@ def main(argv: list[str] | None = None) -> None:
                 f"max {tracker.max():.3f} ms; target median <= {TARGETS['tracker_ms']:g} ms: {verdict(np.median(tracker) <= TARGETS['tracker_ms'])}"
             )
             if not args.skip_closed_loop:
-                from planner.plant import PlantSettings
-                from planner.simulate import LoopSettings, run_closed_loop
+                from drivefeel.experiments.closedloop import run_closed_loop
+                from drivefeel.experiments.settings import LoopSettings
+                from vehicle.plant import PlantSettings
 
                 loop = LoopSettings(plant=PlantSettings(model="st"), planner=BACKENDS[CHOSEN])
                 run_closed_loop(scenario, CAR, settings=loop)  # warm-up: the library is cached now

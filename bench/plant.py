@@ -1,11 +1,11 @@
 """Plant speed: real-time factor of each model, measured against the bare cost of its dynamics.
 
-Human-driver simulations and planner evaluations run on :mod:`planner.plant`, so its speed bounds
+Human-driver simulations and planner evaluations run on :mod:`vehicle.plant`, so its speed bounds
 how many of them fit in a day. For each model ("mb", "st") and each speed (60 km/h, and 10 km/h
 where the multi-body model's wheel-spin mode makes its step smallest), in each of ``--repeat``
 rounds, this script times
 
-* the plant: :func:`planner.plant.run` of a weave (a lane-change-like sine steer, period 4 s) for
+* the plant: :func:`vehicle.plant.run` of a weave (a lane-change-like sine steer, period 4 s) for
   ``--duration-s`` at 100 Hz, with the actuator, the speed holder and the logged signals;
 * the baseline: the model's right-hand side alone, CommonRoad's ``vehicle_dynamics_mb`` or
   ``vehicle_dynamics_st`` called 4 times per RK4 step for as many steps as the plant took, on a
@@ -34,16 +34,15 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.timing import timed  # noqa: E402
-
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from vehiclemodels.init_mb import init_mb  # noqa: E402
 from vehiclemodels.vehicle_dynamics_mb import vehicle_dynamics_mb  # noqa: E402
 from vehiclemodels.vehicle_dynamics_st import vehicle_dynamics_st  # noqa: E402
 
-from planner.plant import Plant, PlantSettings, SteeringPolicy, run  # noqa: E402
-from planner.vehicle import vehicle  # noqa: E402
+from bench.timing import timed  # noqa: E402
+from vehicle.params import vehicle  # noqa: E402
+from vehicle.plant import Plant, PlantSettings, SteeringPolicy, run  # noqa: E402
 
 PERIOD_S = 0.01
 WEAVE_PERIOD_S = 4.0
@@ -61,7 +60,7 @@ def weave(speed_mps: float) -> SteeringPolicy:
 
 
 def rk4_steps(plant: Plant, duration_s: float) -> int:
-    """How many RK4 steps :func:`planner.plant.run` takes for ``duration_s`` at ``PERIOD_S``."""
+    """How many RK4 steps :func:`vehicle.plant.run` takes for ``duration_s`` at ``PERIOD_S``."""
     per_period = max(1, math.ceil(PERIOD_S / plant.step_s - 1e-9))
     return int(round(duration_s / PERIOD_S)) * per_period
 

@@ -4,11 +4,11 @@
 speed bounds how many simulated drivers fit in an afternoon. In each of ``--repeat`` rounds this
 script times
 
-* the simulator: :func:`pipeline.simulate.sessions.simulate_sessions` for ``--drivers`` drivers
+* the simulator: :func:`fieldsim.sessions.simulate_sessions` for ``--drivers`` drivers
   (default 2) with the default settings (multi-body plant, both tests: 2 sessions of 4 and 8 runs
   for 2 drivers), written to a temporary directory, once for each ``--workers`` count (default 1
   and 2);
-* the baseline: the plant alone, :func:`planner.plant.run` with a zero-steer policy on the same
+* the baseline: the plant alone, :func:`vehicle.plant.run` with a zero-steer policy on the same
   multi-body plant, once per simulated run at that run's speed and for that run's duration (taken
   from the outcomes ``simulate_sessions`` hands to ``on_run``), so the same total simulated
   seconds at the same integration steps (the multi-body step shrinks with speed);
@@ -39,15 +39,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.timing import timed  # noqa: E402
-
 import numpy as np  # noqa: E402
 
-from pipeline.simulate.drivers import PERIOD_S  # noqa: E402
-from pipeline.simulate.sessions import RunOutcome, plan, simulate_run, simulate_sessions  # noqa: E402
-from pipeline.simulate.settings import SimulationSettings  # noqa: E402
-from planner.plant import Plant, run  # noqa: E402
-from planner.vehicle import vehicle  # noqa: E402
+from bench.timing import timed  # noqa: E402
+from fieldsim.drivers import PERIOD_S  # noqa: E402
+from fieldsim.sessions import RunOutcome, plan, simulate_run, simulate_sessions  # noqa: E402
+from fieldsim.settings import SimulationSettings  # noqa: E402
+from vehicle.params import vehicle  # noqa: E402
+from vehicle.plant import Plant, run  # noqa: E402
 
 
 def zero_steer(measurement: dict[str, float]) -> float:

@@ -4,14 +4,14 @@ The grid is 2 scenarios (``single_obstacle_30kmh``, ``double_obstacle_30kmh``) x
 60 km/h) x 4 S (30, 50, 65, 80) x 4 R (0, 5, 10, 20) on the single-track plant, with a fixture
 champion (minimum-risk Bayes fitted on synthetic indices) so that R matters. This script times
 
-* the baseline: :func:`planner.sweep.run_point` for every point in a plain loop in this process,
+* the baseline: :func:`drivefeel.experiments.sweep.point.run_point` for every point in a plain loop in this process,
   after one warm-up point (imports and the first CasADi construction are not counted);
 * for each ``--workers`` count (default 1 and 2): starting the local cluster (``LocalCluster``,
-  processes, one thread each), then :func:`planner.sweep.run_sweep` on it into a fresh folder
+  processes, one thread each), then :func:`drivefeel.experiments.sweep.run.run_sweep` on it into a fresh folder
   without MLflow (the workers' first imports are counted, as a user pays them), then the
   same call again on the finished folder (every point skipped, no cluster needed);
 * Dask's own cost per task: 64 no-op tasks submitted and gathered on the same cluster;
-* the MLflow logging of the 64 points (:func:`planner.sweep.log_sweep`, a parent and 64
+* the MLflow logging of the 64 points (:func:`drivefeel.experiments.sweep.tracking.log_sweep`, a parent and 64
   children) into a temporary sqlite store, once.
 
 It prints the wall times, the ratio sweep / baseline, the speed-up against 1 worker, the
@@ -35,15 +35,19 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.timing import timed  # noqa: E402
-
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from bench.timing import timed  # noqa: E402
+from drivefeel.experiments.sweep.grid import expand  # noqa: E402
+from drivefeel.experiments.sweep.point import run_point  # noqa: E402
+from drivefeel.experiments.sweep.run import run_sweep  # noqa: E402
+from drivefeel.experiments.sweep.spec import load_sweep  # noqa: E402
+from drivefeel.experiments.sweep.table import VOLATILE_COLUMNS, results_table  # noqa: E402
+from drivefeel.experiments.sweep.tracking import EXPERIMENT, log_sweep  # noqa: E402
+from foundation.cluster import dask_client  # noqa: E402
 from models import export  # noqa: E402
 from models.classifiers import CLASSIFIERS  # noqa: E402
-from pipeline.cluster import dask_client  # noqa: E402
-from planner.sweep import EXPERIMENT, VOLATILE_COLUMNS, expand, load_sweep, log_sweep, results_table, run_point, run_sweep  # noqa: E402
 
 GRID = """name = "bench"
 plant = "st"
@@ -126,7 +130,7 @@ def main(argv: list[str] | None = None) -> None:
             )
             assert again.ran == 0
         uri = f"sqlite:///{tmp / 'mlflow.db'}"
-        from models.training import quiet_mlflow
+        from foundation.tracking import quiet_mlflow
 
         quiet_mlflow().MlflowClient(uri).create_experiment(EXPERIMENT, artifact_location=(tmp / "mlruns").as_uri())
         folder = tmp / f"w{args.workers[-1]}" / spec.name

@@ -70,18 +70,20 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from bench.timing import timed  # noqa: E402
-
 import casadi  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from sklearn.discriminant_analysis import LinearDiscriminantAnalysis, QuadraticDiscriminantAnalysis  # noqa: E402
+from sklearn.discriminant_analysis import (  # noqa: E402
+    LinearDiscriminantAnalysis,
+    QuadraticDiscriminantAnalysis,
+)
 from sklearn.neighbors import KNeighborsClassifier, NearestCentroid  # noqa: E402
 from sklearn.preprocessing import StandardScaler  # noqa: E402
 
+from bench.timing import timed  # noqa: E402
 from models import cost, evaluation, training  # noqa: E402
-from pipeline.indices import INDEX_COLUMNS  # noqa: E402
 from pipeline.ingest import ingest  # noqa: E402
+from schemas.signals import INDEX_COLUMNS  # noqa: E402
 
 COLUMNS = list(INDEX_COLUMNS)
 RATIO_TARGET = 2.0

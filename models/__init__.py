@@ -1,1 +1,2 @@
-"""The four confidence classifiers, their one CasADi cost, their training in MLflow, and the planner export."""
+"""The four confidence classifiers, their one CasADi cost, cross-validation, training in MLflow,
+and the planner export. Imports ``schemas``, ``foundation`` and ``vehicle`` only."""

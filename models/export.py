@@ -19,9 +19,9 @@ from typing import Any
 
 import numpy as np
 
+from foundation.files import atomic_write
 from models import cost
-from pipeline.indices import INDEX_COLUMNS
-from pipeline.store import atomic_write
+from schemas.signals import INDEX_COLUMNS
 
 FORMAT = "drivefeel-confidence-model"
 VERSION = 1

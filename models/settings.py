@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-LABELS = ("good", "normal", "poor")
+from schemas.labels import LABELS
+
 SCHEMES = ("group", "stratified", "loo")
 
 

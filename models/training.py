@@ -22,11 +22,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from foundation.files import sha256
+from foundation.tracking import ensure_experiment, quiet_mlflow
 from models import evaluation, export
 from models.settings import ModelSettings
-from pipeline.indices import INDEX_COLUMNS
+from schemas.signals import INDEX_COLUMNS
 
-DEFAULT_TRACKING_URI = "sqlite:///mlflow.db"
 EXPORT_FILE = "confidence-model.json"
 MODEL_CODE = Path(__file__).with_name("mlflow_model.py")
 #: Tag of the model versions a training registers: the alias it registered them for.
@@ -35,7 +36,6 @@ ALIAS_TAG = "drivefeel.alias"
 
 class TrainingError(ValueError):
     """Data that cannot be trained on, named."""
-
 
 @dataclass
 class TrainResult:
@@ -86,48 +86,11 @@ def _metrics(scores) -> dict[str, float]:
     return out
 
 
-def quiet_mlflow():
-    """MLflow, imported, without its chatter (progress bars, schema notices) burying the comparison table."""
-    import logging
-    import os
-
-    os.environ.setdefault("MLFLOW_ENABLE_ARTIFACTS_PROGRESS_BAR", "false")
-    import mlflow
-
-    logging.getLogger("mlflow").setLevel(logging.WARNING)  # after the import, which sets its own level
-    return mlflow
-
-
 def _requirements() -> list[str]:
     """What loading a logged model needs: drivefeel itself (its loader) and the libraries it pins."""
     from importlib.metadata import version
 
     return [f"{name}=={version(name)}" for name in ("drivefeel", "mlflow", "casadi", "numpy", "pandas")]
-
-
-def ensure_experiment(name: str, tracking_uri: str | None = None) -> str:
-    """The id of MLflow experiment ``name`` (at ``tracking_uri``, else the current one), created when missing.
-
-    Safe when another training creates it at the same moment (two ``drivefeel train`` against one
-    tracking server): the loser of the race takes the winner's experiment. ``mlflow.set_experiment``
-    has the same fallback but then returns without making the experiment the active one (MLflow
-    3.x), so the runs would land in experiment 0.
-    """
-    mlflow = quiet_mlflow()
-    from mlflow.exceptions import MlflowException
-
-    client = mlflow.MlflowClient(tracking_uri)
-    found = client.get_experiment_by_name(name)
-    if found is None:
-        try:
-            return client.create_experiment(name)
-        except MlflowException as error:
-            if error.error_code != "RESOURCE_ALREADY_EXISTS":
-                raise
-            found = client.get_experiment_by_name(name)
-            if found is None:  # created and deleted for good in between: nothing sensible to join
-                raise
-    return found.experiment_id
 
 
 def crown(client, name: str, alias: str) -> str | None:
@@ -224,21 +187,20 @@ def export_model(model_uri: str, out: Path, tracking_uri: str | None = None) -> 
     return model
 
 
-def load_confidence_model(reference: str, out_dir: Path | str, tracking_uri: str | None = None):
+def load_confidence_model(reference: str, champion_path: Path | str, tracking_uri: str | None = None):
     """A confidence model for the planner and its provenance, from an export file or a registered model.
 
     ``reference`` is a ``FILE.json`` export, a ``models:/NAME@ALIAS`` or ``models:/NAME/VERSION``
-    URI (exported to ``out_dir/champion.json`` first, so the output folder keeps what it used),
+    URI (exported to ``champion_path`` first, so the output folder keeps what it used),
     or ``"none"`` (no model). Raises :class:`models.export.ExportError` (MLflow's errors too) or
     ``OSError`` with the reason.
     """
-    from pipeline.store import sha256
 
     if reference == "none":
         return None, None
     if reference.startswith("models:/"):
         mlflow = quiet_mlflow()
-        path = Path(out_dir) / "champion.json"
+        path = Path(champion_path)
         try:
             model = export_model(reference, path, tracking_uri)
             name, _, rest = reference.removeprefix("models:/").partition("@")

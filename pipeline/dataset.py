@@ -14,12 +14,13 @@ from pathlib import Path
 
 import pandas as pd
 
+from foundation.catalog import Store
+from foundation.files import sha256, write_json, write_parquet
 from pipeline import scores
-from pipeline.indices import INDEX_COLUMNS, Aggregates, DerivativeFilter, run_indices
-from pipeline.store import samples_path, sha256, write_json, write_parquet
 from schemas.questionnaire import ITEMS
+from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import Aggregates, DerivativeFilter, run_indices
 
-RUNS_TABLE = "runs.parquet"
 RUN_KEYS = ("session_id", "run_id", "driver_id", "test", "simulated", "target_speed_mps")
 COLUMNS = (*RUN_KEYS, *INDEX_COLUMNS, *ITEMS, "score", "label", "config_hash")
 
@@ -66,13 +67,14 @@ def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.
     """
     hash_ = config_hash(settings, derivatives)
     key = sha256(json.dumps({"sessions": manifest["sessions"], "config_hash": hash_}, sort_keys=True).encode())
-    if manifest.get("dataset", {}).get("key") == key and (out / RUNS_TABLE).exists():
+    store = Store(out)
+    if manifest.get("dataset", {}).get("key") == key and store.runs.exists():
         return None
     with_runs = [sid for sid, entry in sorted(manifest["sessions"].items()) if entry["runs_ingested"]]
     columns = ["session_id", "run_id", *INDEX_COLUMNS]
-    indices = [run_indices(pd.read_parquet(samples_path(out, sid), columns=columns), settings.aggregates) for sid in with_runs]
+    indices = [run_indices(pd.read_parquet(store.samples(sid), columns=columns), settings.aggregates) for sid in with_runs]
     table = runs_table(sessions, questionnaire, pd.concat(indices, ignore_index=True) if indices else pd.DataFrame(columns=columns), settings, hash_)
-    write_parquet(out / RUNS_TABLE, table)
+    write_parquet(store.runs, table)
     manifest["dataset"] = {"key": key, "config_hash": hash_, "config": {"dataset": asdict(settings), "derivatives": asdict(derivatives)}}
-    write_json(out / "manifest.json", manifest)
+    write_json(store.manifest, manifest)
     return table

@@ -26,22 +26,29 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from foundation.catalog import Store
+from foundation.files import (
+    hash_tree,
+    locked,
+    read_manifest,
+    remove_stale_temporaries,
+    sha256,
+    write_json,
+    write_parquet,
+)
 from pipeline import dataset
 from pipeline.failures import Failure
-from pipeline.indices import with_sample_indices
 from pipeline.readers import RawRun, read_csv, read_mdf, read_parquet
 from pipeline.runlog import canonical_runs
 from pipeline.session import LoadedSession, SessionSpec, load_session
 from pipeline.settings import IngestSettings
-from pipeline.store import hash_tree, locked, read_manifest, remove_stale_temporaries, samples_path, sha256, write_json, write_parquet
 from schemas.questionnaire import COLUMNS
 from schemas.session import GEOMETRY_KEYS
+from vehicle.indices import with_sample_indices
 
 STORE_FORMAT = 1
 READER_THREADS = 2
 PREFETCH_SESSIONS = 1
-SESSIONS_TABLE = "sessions.parquet"
-QUESTIONNAIRE_TABLE = "questionnaire.parquet"
 
 
 @dataclass
@@ -252,9 +259,9 @@ def _unchanged_inputs(known: dict | None, out: Path, session_id: str, rules_hash
     are all still in the store: the same inputs again leave it alone."""
     if not known or known["rules_hash"] != rules_hash:
         return None
-    samples_file, quarantine = _outputs(out, session_id)
+    samples_file, report = _outputs(out, session_id)
     expected = [samples_file] if known["runs_ingested"] else []
-    expected += [quarantine / "report.json"] if known["failures"] else []
+    expected += [report] if known["failures"] else []
     return known["inputs"] if all(p.exists() for p in expected) else None
 
 
@@ -293,41 +300,44 @@ class _Tables:
 
     @classmethod
     def read(cls, root: Path) -> "_Tables":
-        names = (SESSIONS_TABLE, QUESTIONNAIRE_TABLE)
-        return cls(root, {n: pd.read_parquet(root / n) if (root / n).exists() else pd.DataFrame() for n in names})
+        store = Store(root)
+        return cls(root, {name: pd.read_parquet(path) if path.exists() else pd.DataFrame() for name, path in (("sessions", store.sessions), ("questionnaire", store.questionnaire))})
 
     def replace(self, name: str, session_id: str, rows: pd.DataFrame) -> None:
-        """Rewrite table ``name`` with ``session_id``'s rows replaced by ``rows``."""
+        """Rewrite table ``name`` (``sessions`` or ``questionnaire``) with ``session_id``'s rows replaced by ``rows``."""
         table = self.frames[name]
+        path = getattr(Store(self.root), name)
         kept = table[table["session_id"] != session_id] if len(table) else table
-        if not len(kept) and not len(rows) and not (self.root / name).exists():
+        if not len(kept) and not len(rows) and not path.exists():
             return
         table = pd.concat([t for t in (kept, rows) if len(t)], ignore_index=True) if len(kept) or len(rows) else rows
         if len(table):
             table = table.sort_values(["session_id", "run_id"], ignore_index=True)
         self.frames[name] = table
-        write_parquet(self.root / name, table)
+        write_parquet(path, table)
 
 
 def _outputs(root: Path, session_id: str) -> tuple[Path, Path]:
-    return samples_path(root, session_id), root / "quarantine" / session_id
+    """A session's samples file and its quarantine report."""
+    store = Store(root)
+    return store.samples(session_id), store.quarantine_report(session_id)
 
 
 def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str) -> None:
     """Write one session's outputs, then record it in the manifest."""
     session_id = batch.outcome.session_id
-    samples_file, quarantine = _outputs(root, session_id)
+    samples_file, report = _outputs(root, session_id)
     if batch.samples is not None:
         write_parquet(samples_file, batch.samples)
     else:
         samples_file.unlink(missing_ok=True)
-    tables.replace(SESSIONS_TABLE, session_id, batch.runs)
-    tables.replace(QUESTIONNAIRE_TABLE, session_id, batch.questionnaire)
+    tables.replace("sessions", session_id, batch.runs)
+    tables.replace("questionnaire", session_id, batch.questionnaire)
     if batch.report is not None:
-        write_json(quarantine / "report.json", batch.report)
-        batch.outcome.report = quarantine / "report.json"
-    elif quarantine.exists():
-        shutil.rmtree(quarantine)
+        write_json(report, batch.report)
+        batch.outcome.report = report
+    elif report.parent.exists():
+        shutil.rmtree(report.parent)
     o = batch.outcome
     manifest["sessions"][session_id] = {
         "inputs": inputs,
@@ -338,18 +348,18 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
         "interpolated_samples": o.interpolated_samples,
         "failures": len(o.failures),
     }
-    write_json(root / "manifest.json", manifest)
+    write_json(Store(root).manifest, manifest)
 
 
 def _remove(root: Path, tables: _Tables, session_id: str, manifest: dict) -> None:
-    samples_file, quarantine = _outputs(root, session_id)
+    samples_file, report = _outputs(root, session_id)
     samples_file.unlink(missing_ok=True)
-    if quarantine.exists():
-        shutil.rmtree(quarantine)
-    tables.replace(SESSIONS_TABLE, session_id, pd.DataFrame())
-    tables.replace(QUESTIONNAIRE_TABLE, session_id, pd.DataFrame())
+    if report.parent.exists():
+        shutil.rmtree(report.parent)
+    tables.replace("sessions", session_id, pd.DataFrame())
+    tables.replace("questionnaire", session_id, pd.DataFrame())
     del manifest["sessions"][session_id]
-    write_json(root / "manifest.json", manifest)
+    write_json(Store(root).manifest, manifest)
 
 
 def session_folders(raw_root: Path) -> list[Path]:
@@ -450,7 +460,7 @@ def ingest(
 
     Sessions whose inputs and rules are unchanged since the last ingest are left alone; the
     dataset is rebuilt only when a session or the dataset's configuration changed. With a Dask
-    ``client`` (:func:`pipeline.cluster.dask_client`) the sessions are validated on its workers,
+    ``client`` (:func:`foundation.cluster.dask_client`) the sessions are validated on its workers,
     which must see ``raw_root`` at the same path; the result is the same.
     """
     from tqdm import tqdm
@@ -460,7 +470,7 @@ def ingest(
     outcomes: list[SessionOutcome] = []
     with locked(out, settings.lock_timeout_s, on_wait):
         remove_stale_temporaries(out)
-        manifest = read_manifest(out)
+        manifest = read_manifest(Store(out).manifest)
         manifest["rules"] = {**manifest.get("rules", {}), rules_hash: rules}
         tables = _Tables.read(out)
         folders = session_folders(raw_root)
@@ -470,6 +480,6 @@ def ingest(
         run = _Run(raw_root, out, settings, tables, manifest, rules_hash, dict(manifest["sessions"]))
         with tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False) as bar:
             outcomes += _in_threads(run, folders, bar) if client is None else _on_dask(run, folders, bar, client)
-        rebuilt = dataset.update(out, manifest, tables.frames[SESSIONS_TABLE], tables.frames[QUESTIONNAIRE_TABLE], dataset_settings, settings.derivatives)
+        rebuilt = dataset.update(out, manifest, tables.frames["sessions"], tables.frames["questionnaire"], dataset_settings, settings.derivatives)
     quarantined = sorted(s for s, entry in manifest["sessions"].items() if entry["failures"])
     return IngestResult(outcomes, quarantined, rebuilt)

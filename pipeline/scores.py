@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline import ahp
+from schemas.labels import LABELS
 from schemas.questionnaire import ITEMS
 
 #: Items q1..q5. Row i: how much more item i matters than each item j (Saaty's scale). The overall
@@ -28,7 +29,6 @@ DEFAULT_MATRIX = (
     (3.0, 1.0, 1.0, 1.0, 1 / 3),
     (3.0, 2.0, 2.0, 3.0, 1.0),
 )
-LABELS = ("good", "normal", "poor")
 WEIGHT_SUM_TOLERANCE = 1e-6
 SCORE_DECIMALS = 9  # a weighted mean that is exactly on a threshold stays on it despite float error
 
@@ -59,10 +59,6 @@ class QuestionnaireSettings:
         if len(self.score_scale) != 2 or not self.score_scale[0] < self.score_scale[1]:
             raise ValueError(f"score_scale must be [lowest, highest], got {list(self.score_scale)}")
         item_weights(self)  # a bad matrix or bad weights fail when the settings load
-
-    @property
-    def uses_matrix(self) -> bool:
-        return not self.weights
 
 
 @dataclass(frozen=True)

@@ -15,8 +15,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.dataset import RUNS_TABLE
-from pipeline.indices import INDEX_COLUMNS, Aggregates, DerivativeFilter, aggregate, derivative, run_indices
+from foundation.catalog import Store
+from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import (
+    Aggregates,
+    DerivativeFilter,
+    aggregate,
+    derivative,
+    run_indices,
+)
 
 KEYS = ["session_id", "run_id"]
 ALL = "all"
@@ -72,7 +79,7 @@ def _run_candidates(run: pd.DataFrame, derivatives: DerivativeFilter) -> pd.Seri
 def candidates(samples: pd.DataFrame, derivatives: DerivativeFilter, aggregates: Aggregates) -> pd.DataFrame:
     """Candidate run-level indices, one row per ``(session_id, run_id)`` of ``samples``.
 
-    The five model indices come from :func:`pipeline.indices.run_indices`, so they are the values
+    The five model indices come from :func:`vehicle.indices.run_indices`, so they are the values
     the dataset holds; the others are listed in :data:`EXTRA_CANDIDATES`.
     """
     grouped = samples.groupby(KEYS, observed=True, sort=True)
@@ -141,12 +148,13 @@ def screen(table: pd.DataFrame, candidate_columns: list[str], target: str = "sco
 
 def screen_store(store: Path, derivatives: DerivativeFilter, aggregates: Aggregates, bootstrap: int = 1000, seed: int = 0) -> pd.DataFrame:
     """Screen the candidates of every run in the processed ``store`` against its score."""
-    runs_path = store / RUNS_TABLE
+    store = Store(store)
+    runs_path = store.runs
     if not runs_path.exists():
         raise FileNotFoundError(f"{runs_path} does not exist: run `drivefeel ingest` first to build the labelled runs")
     runs = pd.read_parquet(runs_path, columns=[*KEYS, "test", "score"]).astype({"session_id": str, "run_id": str})
     table = pd.concat(
-        [candidates(pd.read_parquet(path), derivatives, aggregates) for path in sorted((store / "samples").glob("*.parquet"))],
+        [candidates(pd.read_parquet(path), derivatives, aggregates) for path in sorted(store.samples_dir.glob("*.parquet"))],
         ignore_index=True,
     ).astype({"session_id": str, "run_id": str})
     table = table.merge(runs, on=KEYS, how="inner", validate="one_to_one")

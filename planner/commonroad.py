@@ -33,7 +33,7 @@ Static obstacles -> :class:`~planner.scenario.StaticObstacle`
 Planning problem -> :class:`~planner.scenario.EgoStart`
     The first ``<planningProblem>``'s ``initialState``: ``position/point``, ``orientation/exact``
     and ``velocity/exact``. The position is taken as the centre of gravity, where
-    :mod:`planner.vehicle` centres the footprint (CommonRoad places a vehicle's shape at its
+    :mod:`vehicle.params` centres the footprint (CommonRoad places a vehicle's shape at its
     reference point). The ego's lane is the lane whose polygon contains its position.
 
 Duration

@@ -20,7 +20,7 @@ keeps its corners on the road; on the centre and the width alone, a plan that en
 across its lane at 0.26 rad, at 60 km/h with a confidence model, put a corner 0.2 m off it),
 a keep-out beside each obstacle (the field alone can be tunnelled through between prediction
 points), and the last point to steer: at the first predicted point at or past the larger last
-point to steer (:func:`planner.steering_point.required_onset_m`), the steering must point to the
+point to steer (:func:`vehicle.steering_point.required_onset_m`), the steering must point to the
 passing side. The slacks come in three groups per stage (:data:`SLACK_GROUPS`): the
 vehicle-state limits, the road edges, and the avoidance constraints.
 
@@ -45,7 +45,7 @@ functions can be compiled to C (:mod:`planner.codegen`), which the planner does 
 ``PlannerSettings.compile`` is set, falling back to the interpreted functions whenever that fails.
 
 This module is the planner alone; the closed loop with the path tracker and the plant comes with
-:mod:`planner.simulate`.
+:mod:`drivefeel.experiments.closedloop`.
 """
 
 from __future__ import annotations
@@ -60,8 +60,9 @@ import numpy as np
 
 from planner import codegen, fields, prediction
 from planner.scenario import Scenario
-from planner.steering_point import PhysicalLimits, lateral_offset_needed_m, required_onset_m
-from planner.vehicle import VehicleParams
+from planner.settings import PlannerSettings
+from vehicle.params import VehicleParams
+from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 
 #: The soft constraints' groups; each stage has one slack per group, the group's largest violation
 #: (an exact L-infinity penalty). fatrop counts slacks as controls, and its work grows with their
@@ -70,106 +71,7 @@ from planner.vehicle import VehicleParams
 SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance")
 
 
-#: The NLP solvers the planner can use (CasADi ``nlpsol`` plugins).
-SOLVERS = ("fatrop", "ipopt")
 
-
-@dataclass(frozen=True)
-class PlannerSettings:
-    """The planner's horizon, limits and solver.
-
-    Attributes
-    ----------
-    horizon_steps, dt_s : int, float
-        N = 30 steps of at least 0.1 s: 3 s ahead, 67 m at 80 km/h, which sees the obstacle
-        before the last point to steer at every test speed.
-    min_horizon_m : float
-        The steps lengthen at low speed so that the horizon spans at least this distance: at
-        10 km/h, 3 s are 8.3 m, shorter than the space kept out beside an obstacle, and a plan
-        that never saw the whole manoeuvre swerved to 0.7 rad of heading. 25 m gives 0.32 s
-        steps at 10 km/h and leaves 30 km/h and above at 0.1 s.
-    replan_period_s : float
-        Time between two solves, by which the warm start is shifted.
-    heading_weight, steer_rate_weight : float
-        Inside ``J_track``, relative to the squared lateral offset (m^2). The heading's follows
-        Bryson's rule: 0.2 rad of heading (a brisk lane change's) costs as much as 1 m of offset.
-        With 1 instead, the cost made lane changes late and abrupt: 0.53 rad of heading at
-        10 km/h, which the car overshot off the road in closed loop.
-    max_lateral_acceleration_mps2, max_sideslip_rad, max_yaw_rate_radps : float
-        Vehicle-state limits (soft).
-    slack_weight : float
-        Penalty per unit of slack on a soft constraint, linear and quadratic.
-    onset_steer_rad : float
-        At the last point to steer the steering must be at least this far towards the passing side.
-    approach_heading_tolerance_rad : float
-        Before it is beside an obstacle in its lane, the ego may head towards the closed side by
-        at most this much.
-    fields : fields.FieldSettings
-        Shape of the potential fields and of the keep-out.
-    limits : PhysicalLimits
-        What the physical last point to steer assumes.
-    max_iterations : int
-        The solver's iteration limit.
-    tolerance : float
-        The solver's convergence tolerance: 1e-6 (both solvers default to 1e-8). The plans are
-        in metres and radians, and the receding-horizon paths at 30 and 60 km/h did not change
-        in the third decimal of a metre, for one iteration fewer per solve.
-    barrier_init : float
-        fatrop's initial barrier parameter: 1e-3 instead of its 1e-1, since every solve but the
-        first starts from the shifted previous solution, close to the new one. With the
-        tolerance above it took fatrop from 8-9 to 6-7 iterations and its median solve down by
-        a quarter (6.1 to 4.9 ms at 30 km/h, 4.7 to 3.7 ms at 60 km/h, interpreted).
-    solver : str
-        "fatrop" or "ipopt". Measured on this 2-core machine (``bench/planner.py``, a
-        receding-horizon run of 130 solves at 30 km/h and 110 at 60 km/h), median / p95 per
-        solve: fatrop 3.9 / 6.6 ms and 2.9 / 5.0 ms interpreted, 2.4 / 4.1 ms and 2.4 / 3.7 ms
-        compiled, in 6 iterations (16 at most); IPOPT 12.1 / 16.5 ms and 9.3 / 13.9 ms
-        interpreted, 8.6 / 13.7 ms and 9.0 / 15.2 ms compiled (its own linear algebra dominates
-        it), in 8-9 iterations. Both give the same plan (to 2.5e-7 m). ``sqpmethod`` was tried
-        and left out: with qrqp it failed on most solves (up to 67 s each), with OSQP it took
-        80 ms, and with DAQP it failed every solve (the exact Hessian is indefinite).
-    compile : bool
-        Generate C for the NLP's functions, compile it and load it from the cache
-        (:mod:`planner.codegen`). It costs about 4 s of gcc once per distinct problem (the
-        obstacles, road and weights are constants in the source, so every scenario and every
-        weight has its own library) and saves 0.5-1.5 ms per solve, so it pays after some 3000
-        solves, about 20 closed-loop runs of one scenario. Off by default, so that a test run or
-        a one-off evaluation does not wait for the compiler; the benchmark and repeated
-        evaluations turn it on. The cold first solve (4-9 ms) is below 50 ms either way; the
-        compile is not part of it.
-    compiler : str
-        The C compiler (a name on PATH or a path); empty: ``$DRIVEFEEL_CC``, else gcc, cc or
-        clang. A missing or failing one falls back to the interpreted solver.
-    compile_flags : tuple of str
-        -O1: gcc takes 5.5 s against 8.8 s at -O2 and 9.4 s at -O3, for solves within the
-        machine's noise of theirs (3.6-4.4 ms at -O1, 3.4-4.9 ms at -O2 and -O3).
-    """
-
-    horizon_steps: int = 30
-    dt_s: float = 0.1
-    min_horizon_m: float = 25.0
-    replan_period_s: float = 0.1
-    heading_weight: float = 25.0
-    steer_rate_weight: float = 0.1
-    max_lateral_acceleration_mps2: float = 8.0
-    max_sideslip_rad: float = 0.1
-    max_yaw_rate_radps: float = 0.8
-    slack_weight: float = 1e3
-    onset_steer_rad: float = 0.005
-    approach_heading_tolerance_rad: float = 0.01
-    fields: fields.FieldSettings = fields.FieldSettings()
-    limits: PhysicalLimits = PhysicalLimits()
-    max_iterations: int = 200
-    tolerance: float = 1e-6
-    barrier_init: float = 1e-3
-    solver: str = "fatrop"
-    compile: bool = False
-    compiler: str = ""
-    compile_flags: tuple[str, ...] = ("-O1",)
-
-    def __post_init__(self):
-        if self.solver not in SOLVERS:
-            raise ValueError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
 
 
 @dataclass
@@ -256,7 +158,7 @@ class PathPlanner:
         n = s.horizon_steps
         n_obstacles = len(self.scenario.obstacles)
         n_slack = len(SLACK_GROUPS)
-        step = prediction.discrete(v, self.dt_s, self.speed_mps)
+        step = prediction.discrete(v, self.dt_s, self.speed_mps, s.prediction)
         out = prediction.outputs(v)
         use_confidence = confidence is not None and w.R > 0
 

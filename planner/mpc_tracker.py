@@ -1,7 +1,7 @@
 """The path tracker: a linear time-varying MPC on the single-track error model, solved as a QP.
 
 The planner hands over a path; the tracker turns it into road-wheel steering commands for the
-plant (:mod:`planner.plant`). Each step it
+plant (:mod:`vehicle.plant`). Each step it
 
 1. projects the measured centre of gravity on the path (:class:`ReferencePath`), which gives the
    lateral error ``e_y`` (left of the path positive, ISO 8855) and the heading error ``e_psi``;
@@ -53,14 +53,14 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Literal
 
 import casadi
 import numpy as np
 import scipy.linalg
 
 from planner.prediction import INPUTS, STATES, continuous
-from planner.vehicle import VehicleParams
+from planner.settings import TrackerSettings
+from vehicle.params import VehicleParams
 
 #: The error model's states, in order.
 ERROR_STATES = ("e_y_m", "e_psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
@@ -69,7 +69,6 @@ ERROR_STATES = ("e_y_m", "e_psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
 MEASUREMENT_KEYS = ("x_m", "y_m", "psi_rad", "vx_mps", "vy_mps", "yaw_rate_radps")
 #: The statuses of :class:`TrackerOutput`.
 OPTIMAL, INVALID_MEASUREMENT, SOLVER_FAILED = "optimal", "invalid_measurement", "solver_failed"
-SOLVERS = ("daqp", "qpoases")
 
 # The error states are the prediction model's states from y_m on; x_m, the position along the
 # path, drops out.
@@ -77,57 +76,6 @@ _ERROR_ROWS = slice(STATES.index("y_m"), len(STATES))
 _E_PSI = ERROR_STATES.index("e_psi_rad")
 
 
-@dataclass(frozen=True)
-class TrackerSettings:
-    """Horizon, weights and solver of the path tracker.
-
-    The weights follow Bryson's rule: each is one over the square of the deviation that is worth
-    one unit of cost, which puts a metre of lateral error and a radian of steering on one scale.
-
-    Attributes
-    ----------
-    horizon_steps : int
-        Steps of the prediction horizon, N.
-    dt_s : float
-        Step of the horizon and period of the control loop: 0.02 s (50 Hz, as the method asks of
-        a tracker). With N = 50 the horizon previews 1 s, 17 m at 60 km/h. The preview matters
-        more than the step: with N = 20 at 0.02 s (0.4 s) the tracker cut a 50 m bend at 30 km/h
-        by 7 cm instead of 3 cm and overshot a 0.5 m offset at 130 km/h by 9 cm instead of 5 cm,
-        and N = 25 (0.5 s, 1.4 m at 10 km/h) ran the 10 km/h avoidance off the road in closed
-        loop. The exact discretisation puts no bound on the step.
-    lateral_error_weight_1pm2 : float
-        Weight on ``e_y``: 1 / (0.2 m)^2.
-    heading_error_weight_1prad2 : float
-        Weight on ``e_psi`` minus its steady value: 1 / (0.05 rad)^2.
-    steer_rate_weight_s2prad2 : float
-        Weight on the steering rate: 1 / (0.2 rad/s)^2, half the actuator's limit. The cost sums
-        the increments per step, so each weighs this over ``dt_s``^2 (1e4 per rad^2 at 0.05 s):
-        the cost then means the same at any step. It must be positive, which keeps the QP
-        strictly convex.
-    steer_weight_1prad2 : float
-        Weight on the steering angle minus the steady angle: 1 / (1 rad)^2, a light regulariser.
-    solver : {"daqp", "qpoases"}
-        The active-set QP solver (a CasADi ``conic`` plugin). DAQP is the default. On the
-        tracker's QPs it took half of qpOASES's time inside the solver (median 12 vs 24 us),
-        with the same solutions. CasADi's DAQP interface reports no iteration count, and qpOASES
-        prints its licence banner for every solver it builds.
-    """
-
-    horizon_steps: int = 50
-    dt_s: float = 0.02
-    lateral_error_weight_1pm2: float = 25.0
-    heading_error_weight_1prad2: float = 400.0
-    steer_rate_weight_s2prad2: float = 25.0
-    steer_weight_1prad2: float = 1.0
-    solver: Literal["daqp", "qpoases"] = "daqp"
-
-    def __post_init__(self):
-        if self.horizon_steps < 1 or not self.dt_s > 0:
-            raise ValueError("the horizon needs at least one step and a positive dt_s")
-        if min(self.lateral_error_weight_1pm2, self.heading_error_weight_1prad2, self.steer_weight_1prad2) < 0 or not self.steer_rate_weight_s2prad2 > 0:
-            raise ValueError("the weights must be >= 0, the steering rate's > 0")
-        if self.solver not in SOLVERS:
-            raise ValueError(f"unknown tracker solver {self.solver!r}; known: {', '.join(SOLVERS)}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -340,7 +288,7 @@ class PathTracker:
     def step(self, measurement: dict[str, float], reference: ReferencePath) -> TrackerOutput:
         """One control step: the steering command for ``measurement`` on ``reference``.
 
-        ``measurement`` holds :data:`MEASUREMENT_KEYS` (the plant's :meth:`~planner.plant.Plant.measure`
+        ``measurement`` holds :data:`MEASUREMENT_KEYS` (the plant's :meth:`~vehicle.plant.Plant.measure`
         does). A failure never raises: the output holds the previous command and says why.
         """
         n, dt = self.settings.horizon_steps, self.settings.dt_s

@@ -1,7 +1,7 @@
 """The controller's prediction model: a dynamic single-track model with linear tyres, in CasADi.
 
 The planner predicts with its own model. It shares only the vehicle's parameters
-(:class:`~planner.vehicle.VehicleParams`) with the plant (:mod:`planner.plant`). The model is
+(:class:`~vehicle.params.VehicleParams`) with the plant (:mod:`vehicle.plant`). The model is
 written once, as CasADi expressions. The same :class:`casadi.Function` goes into the MPC's
 optimisation problem (called with SX or MX) and serves numerical evaluation (called with numbers
 or DM), so no numpy copy of it can drift away from it.
@@ -17,7 +17,7 @@ then ``vy' = (Fyf + Fyr) / m - v r``, ``r' = (lf Fyf - lr Fyr) / Iz``,
 ``x' = v cos psi - vy sin psi``, ``y' = v sin psi + vy cos psi``, ``psi' = r`` and ``delta' = u``.
 
 Outputs: the five indices that the confidence model (:mod:`models.cost`) rates, per point and in
-its feature order (:data:`pipeline.indices.INDEX_COLUMNS`), plus the sideslip angle. The lateral
+its feature order (:data:`vehicle.indices.INDEX_COLUMNS`), plus the sideslip angle. The lateral
 jerk is the time derivative of ``a_y`` along the dynamics, ``d(a_y)/dx . x'``. The model gives it
 exactly, so it needs no finite differences. ``a_y`` does not depend on the input, so this
 derivative has no input-rate term. The steering rate enters it through ``delta' = u``.
@@ -34,13 +34,13 @@ matrix, computed numerically (see :func:`stiffest_mode_1ps`), not from the bound
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import casadi
 import numpy as np
 
-from pipeline.indices import INDEX_COLUMNS
-from planner.vehicle import VehicleParams
+from planner.settings import PredictionSettings
+from schemas.signals import INDEX_COLUMNS
+from vehicle.params import VehicleParams
 
 #: The prediction model's states, in order.
 STATES = ("x_m", "y_m", "psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
@@ -51,19 +51,6 @@ INPUTS = ("steer_rate_radps",)
 RK4_STABILITY_BOUND = 2.78
 
 
-@dataclass(frozen=True)
-class PredictionSettings:
-    """How the prediction model is discretised.
-
-    Attributes
-    ----------
-    stability_fraction : float
-        Fraction of RK4's stability bound allowed for ``h |lambda|`` of the stiffest mode. Below 1
-        the discretisation has a margin, and it also keeps the damping of the fast modes close to
-        the exact damping.
-    """
-
-    stability_fraction: float = 0.5
 
 
 def _expressions(vehicle: VehicleParams):
@@ -102,7 +89,7 @@ def outputs(vehicle: VehicleParams) -> casadi.Function:
     """``(x, u, speed_mps) -> (indices, sideslip_rad)``, for the confidence cost at each point.
 
     ``indices`` holds ``vx_mps, ay_mps2, yaw_rate_radps, lateral_jerk_mps3, yaw_acc_radps2``, in
-    the order of :data:`pipeline.indices.INDEX_COLUMNS`, so it feeds the exported confidence
+    the order of :data:`vehicle.indices.INDEX_COLUMNS`, so it feeds the exported confidence
     function as it is.
     """
     x, u, v, _, indices, sideslip = _expressions(vehicle)

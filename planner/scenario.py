@@ -53,8 +53,8 @@ from typing import Any, NoReturn
 import numpy as np
 import shapely
 
-from planner.footprint import footprints
-from planner.steering_point import KMH
+from schemas.units import KMH
+from vehicle.footprint import footprints
 
 #: Where the bundled scenarios live.
 SCENARIO_DIR = Path(__file__).with_name("scenarios")
@@ -151,7 +151,7 @@ class Road:
 
     @functools.cached_property
     def polygon(self) -> shapely.Polygon:
-        """The road's area, for :func:`planner.footprint.road_margin_m`."""
+        """The road's area, for :func:`vehicle.footprint.road_margin_m`."""
         return shapely.Polygon(self.right_edge_xy_m + self.left_edge_xy_m[::-1])
 
 
@@ -180,7 +180,7 @@ class StaticObstacle:
 
     @functools.cached_property
     def polygon(self) -> shapely.Polygon:
-        """The obstacle's rectangle, for :func:`planner.footprint.clearance_m`."""
+        """The obstacle's rectangle, for :func:`vehicle.footprint.clearance_m`."""
         return footprints([self.x_m], [self.y_m], [self.psi_rad], self.length_m, self.width_m)[0]
 
 

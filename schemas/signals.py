@@ -32,3 +32,8 @@ SIGNALS: dict[str, Signal] = {
 }
 
 REQUIRED_SIGNALS: tuple[str, ...] = tuple(s.name for s in SIGNALS.values() if s.required)
+
+#: The five indices (the paper's: speed, lateral acceleration, yaw rate, lateral jerk, yaw
+#: acceleration), in the order the classifiers take them. The per-sample columns of the store's
+#: samples and the run-level columns of ``runs.parquet`` carry these names.
+INDEX_COLUMNS = ("vx_mps", "ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3", "yaw_acc_radps2")

@@ -7,12 +7,15 @@ from __future__ import annotations
 
 import math
 
+#: One km/h in m/s: the one place km/h meets SI (scenario files, bundled speeds and loggers' units).
+KMH = 1.0 / 3.6
+
 # unit -> (dimension, factor to the SI unit of that dimension)
 UNITS: dict[str, tuple[str, float]] = {
     "s": ("time", 1.0),
     "ms": ("time", 1e-3),
     "m/s": ("speed", 1.0),
-    "km/h": ("speed", 1.0 / 3.6),
+    "km/h": ("speed", KMH),
     "mph": ("speed", 0.44704),
     "m/s^2": ("acceleration", 1.0),
     "g": ("acceleration", 9.80665),

@@ -9,8 +9,7 @@ import pytest
 
 from pipeline.ingest import ingest
 
-REPO = Path(__file__).resolve().parents[1]
-SHARED_DATA = REPO.parent / "shared" / "data"
+from tests.support import REPO, SHARED_DATA  # noqa: F401  (re-exported for the test modules)
 
 
 class Store:

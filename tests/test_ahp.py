@@ -143,7 +143,7 @@ def test_unreadable_matrix_files_are_named(tmp_path, name, text, message):
 
 
 def drivefeel(*args, cwd) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pipeline.cli", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "drivefeel.cli", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def test_cli_prints_weights_and_json(tmp_path):

@@ -13,7 +13,7 @@ import termios
 from tests import factory
 from tests.conftest import REPO
 
-DRIVEFEEL = [sys.executable, "-m", "pipeline.cli"]
+DRIVEFEEL = [sys.executable, "-m", "drivefeel.cli"]
 
 
 def drivefeel(*args: str, **kwargs) -> subprocess.CompletedProcess:
@@ -23,7 +23,7 @@ def drivefeel(*args: str, **kwargs) -> subprocess.CompletedProcess:
 def test_help_imports_no_heavy_library():
     probe = (
         "import sys\n"
-        "from pipeline.cli import main\n"
+        "from drivefeel.cli import main\n"
         "try:\n"
         "    main(['--help'])\n"
         "except SystemExit:\n"
@@ -41,7 +41,7 @@ def test_loading_the_settings_imports_no_model_or_viewer_library():
     """Ingest and simulate load every setting; they must not pay for scikit-learn, MLflow or CasADi."""
     probe = (
         "import sys\n"
-        "from pipeline.settings import load_settings\n"
+        "from drivefeel.settings import load_settings\n"
         "load_settings()\n"
         "print(sorted({m.split('.')[0] for m in sys.modules} & {'mlflow', 'rerun', 'casadi', 'sklearn'}))\n"
     )

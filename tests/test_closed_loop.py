@@ -18,14 +18,27 @@ from click.testing import CliRunner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from drivefeel.cli import main
+from drivefeel.experiments.closedloop import (
+    LANE_KEEPING_BRAKE,
+    STOPPED,
+    format_summary,
+    resolve_scenario,
+    run_closed_loop,
+)
+from drivefeel.experiments.settings import LoopSettings
 from models import export
 from models.classifiers import CLASSIFIERS
-from pipeline.cli import main
-from planner.plant import PlantSettings
-from planner.scenario import ScenarioError, StaticObstacle, along_straight_road, bundled, load_bundled
-from planner.simulate import LANE_KEEPING_BRAKE, STOPPED, LoopSettings, format_summary, resolve_scenario, run_closed_loop
-from planner.vehicle import vehicle
+from planner.scenario import (
+    ScenarioError,
+    StaticObstacle,
+    along_straight_road,
+    bundled,
+    load_bundled,
+)
 from tests.test_export import labelled_indices
+from vehicle.params import vehicle
+from vehicle.plant import PlantSettings
 
 CAR = vehicle()
 FAST = LoopSettings(plant=PlantSettings(model="st"))

@@ -22,9 +22,9 @@ from planner.commonroad import (
     road_length_m,
     summary,
 )
-from planner.footprint import clearance_m, footprints, road_margin_m
 from planner.scenario import ScenarioError, Weights, load_bundled
-from planner.vehicle import vehicle
+from vehicle.footprint import clearance_m, footprints, road_margin_m
+from vehicle.params import vehicle
 
 COMMONROAD_DIR = Path(__file__).resolve().parents[1].parent / "shared/data/commonroad"
 OVER = COMMONROAD_DIR / "ZAM_Over-1_1.xml"

@@ -11,12 +11,21 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from drivefeel.settings import load_settings
+from foundation.config import SettingsError
 from pipeline.dataset import COLUMNS, DatasetSettings, config_hash
-from pipeline.indices import INDEX_COLUMNS, DerivativeFilter
 from pipeline.ingest import ingest
-from pipeline.scores import LabelThresholds, QuestionnaireSettings, item_weights, labels, scores
-from pipeline.settings import IngestSettings, SettingsError, load_settings
+from pipeline.scores import (
+    LabelThresholds,
+    QuestionnaireSettings,
+    item_weights,
+    labels,
+    scores,
+)
+from pipeline.settings import IngestSettings
+from schemas.signals import INDEX_COLUMNS
 from tests.conftest import REPO
+from vehicle.indices import DerivativeFilter
 
 PAPER_WEIGHTS = (0.09, 0.18, 0.18, 0.18, 0.37)
 DEMO = REPO / "data" / "raw"
@@ -78,7 +87,7 @@ def test_a_bad_project_config_is_refused_on_load_with_a_clear_message(tmp_path, 
 
 def test_the_cli_refuses_a_bad_config_before_ingesting(tmp_path):
     (tmp_path / "drivefeel.toml").write_text("[dataset.questionnaire]\nweights = [0.2, 0.2, 0.2, 0.2, 0.3]\n")
-    done = subprocess.run([sys.executable, "-m", "pipeline.cli", "ingest", str(DEMO), "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=tmp_path)
+    done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "ingest", str(DEMO), "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 2
     assert "dataset.questionnaire" in done.stderr and "sum to 1" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "out").exists()
@@ -148,7 +157,7 @@ def test_an_empty_raw_directory_gives_an_empty_dataset(tmp_path):
 
 
 def drivefeel(*args, cwd) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pipeline.cli", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "drivefeel.cli", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def test_screen_prints_its_table_and_json(demo_store, tmp_path):

@@ -11,27 +11,38 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
+from click.testing import CliRunner
 
+from drivefeel.cli import main
+from drivefeel.experiments.closedloop import run_closed_loop
+from drivefeel.experiments.figures import label_counts
+from drivefeel.experiments.settings import LoopSettings, SuiteSettings
+from drivefeel.experiments.suite import (
+    EXPERIMENT,
+    log_to_mlflow,
+    path_indices,
+    path_labels,
+    run_paper_suite,
+    styled,
+    summary_document,
+    write_suite,
+)
+from drivefeel.settings import load_settings
+from foundation.config import SettingsError
 from models import export
 from models.classifiers import CLASSIFIERS
 from models.training import ModelSettings, export_model, train
 from pipeline.ingest import ingest
-from click.testing import CliRunner
-
-from pipeline.cli import main
-from pipeline.settings import SettingsError, load_settings
-from planner.evaluate import EXPERIMENT, SuiteSettings, log_to_mlflow, path_indices, path_labels, run_paper_suite, styled, summary_document, write_suite
-from planner.presets import DRIVING_STYLES, PlannerConfig
 from planner.scenario import load_bundled
-from planner.plant import PlantSettings
-from planner.figures import label_counts
-from planner.simulate import LoopSettings, run_closed_loop
-from planner.vehicle import vehicle
+from planner.settings import DRIVING_STYLES, PlannerConfig
 from tests.conftest import REPO
 from tests.test_export import labelled_indices
+from vehicle.params import vehicle
+from vehicle.plant import PlantSettings
 
 CAR = vehicle()
-SMALL = SuiteSettings(sweep_S=(30.0, 50.0, 80.0), speed_scenarios=("single_obstacle_30kmh", "single_obstacle_60kmh"), loop=LoopSettings(plant=PlantSettings(model="st")))
+SMALL = SuiteSettings(sweep_S=(30.0, 50.0, 80.0), speed_scenarios=("single_obstacle_30kmh", "single_obstacle_60kmh"))
+FAST = LoopSettings(plant=PlantSettings(model="st"))
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +53,7 @@ def champion():
 
 @pytest.fixture(scope="module")
 def suite(champion):
-    return run_paper_suite(CAR, champion, SMALL)
+    return run_paper_suite(CAR, champion, SMALL, FAST)
 
 
 def test_the_ab_table_counts_every_point_of_each_path(suite):
@@ -169,8 +180,8 @@ TIMINGS = ["plan_solve_s", "tracker_solve_s"]
 
 
 def test_the_suite_reproduces_from_the_same_inputs(champion):
-    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), loop=SMALL.loop)
-    one, two = run_paper_suite(CAR, champion, tiny), run_paper_suite(CAR, champion, tiny)
+    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",))
+    one, two = run_paper_suite(CAR, champion, tiny, FAST), run_paper_suite(CAR, champion, tiny, FAST)
     assert one.runs.keys() == two.runs.keys() == {"A", "B", "double_obstacle"}
     for name in one.runs:
         pd.testing.assert_frame_equal(one.runs[name].log.drop(columns=TIMINGS), two.runs[name].log.drop(columns=TIMINGS))

@@ -7,12 +7,18 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from sklearn.metrics import accuracy_score, balanced_accuracy_score, confusion_matrix, f1_score, recall_score
+from sklearn.metrics import (
+    accuracy_score,
+    balanced_accuracy_score,
+    confusion_matrix,
+    f1_score,
+    recall_score,
+)
 
 from models import evaluation
 from models.classifiers import CLASSIFIERS
 from models.evaluation import CrossValidation
-from pipeline.indices import INDEX_COLUMNS
+from schemas.signals import INDEX_COLUMNS
 
 LABELS = np.array(["good", "normal", "poor"])
 

@@ -9,14 +9,14 @@ import numpy as np
 import pytest
 
 from planner import fields
-from planner.steering_point import (
+from vehicle.params import vehicle
+from vehicle.steering_point import (
     PhysicalLimits,
     lateral_offset_needed_m,
     physical_last_point_to_steer_m,
     psychological_last_point_to_steer_m,
     required_onset_m,
 )
-from planner.vehicle import vehicle
 
 EGO = vehicle()
 OBSTACLE = SimpleNamespace(x_m=50.0, y_m=0.0, psi_rad=0.0, length_m=4.0, width_m=1.8)

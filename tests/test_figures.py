@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from planner import figures
+from drivefeel.experiments import figures
 from planner.scenario import load_bundled
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

@@ -8,7 +8,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.indices import INDEX_COLUMNS, Aggregates, DerivativeFilter, derivative, run_indices, with_sample_indices
+from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import (
+    Aggregates,
+    DerivativeFilter,
+    derivative,
+    run_indices,
+    with_sample_indices,
+)
 
 RATE_HZ = 100.0
 # A sine steer at 0.5 Hz: lateral acceleration 3 m/s^2 peak, so lateral jerk 3 * 2 pi 0.5 = 9.42 m/s^3;
@@ -116,7 +123,7 @@ def test_filter_settings_are_validated():
 def test_the_cached_savitzky_golay_operators_give_scipys_values():
     from scipy import signal
 
-    from pipeline.indices import smooth
+    from vehicle.indices import smooth
 
     values = np.random.default_rng(5).normal(size=777).cumsum()
     for window_s, polyorder in ((0.2, 3), (0.11, 2), (0.5, 4)):

@@ -11,9 +11,9 @@ import sys
 import pandas as pd
 import pytest
 
-from pipeline.cluster import dask_client
+from foundation.cluster import dask_client
+from foundation.files import LOCK
 from pipeline.ingest import ingest
-from pipeline.store import LOCK
 from tests import factory
 from tests.conftest import REPO
 
@@ -76,7 +76,7 @@ def test_a_rerun_on_dask_leaves_unchanged_sessions_alone_and_takes_a_changed_one
 
 def test_the_command_validates_on_a_local_cluster(tmp_path):
     """``--workers 2`` from the command line, on the committed demo sessions."""
-    done = subprocess.run([sys.executable, "-m", "pipeline.cli", "ingest", str(REPO / "data" / "raw"), "--out", str(tmp_path / "store"), "--workers", "2"], capture_output=True, text=True, timeout=300)
+    done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "ingest", str(REPO / "data" / "raw"), "--out", str(tmp_path / "store"), "--workers", "2"], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     serial = ingest(REPO / "data" / "raw", tmp_path / "serial")
     assert serial.clean and contents(tmp_path / "store") == contents(tmp_path / "serial")

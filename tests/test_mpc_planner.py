@@ -1,16 +1,17 @@
 """The MPC planner, replanning on its own prediction model (the closed loop with the tracker and
-the plant is :mod:`planner.simulate`'s): it avoids, returns, and steers in time."""
+the plant is :mod:`drivefeel.experiments.closedloop`'s): it avoids, returns, and steers in time."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from planner import footprint, prediction
+from planner import prediction
 from planner.mpc_planner import PathPlanner
 from planner.scenario import bundled, load_scenario
-from planner.steering_point import lateral_offset_needed_m, required_onset_m
-from planner.vehicle import vehicle
+from vehicle import footprint
+from vehicle.params import vehicle
+from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 
 CAR = vehicle()
 

@@ -3,7 +3,7 @@
 The references do not come from the tracker's code. They are the prediction model's own RK4
 discretisation (:func:`planner.prediction.discrete`), the linear bicycle's steady steering angle
 (:meth:`VehicleParams.yaw_rate_gain_1ps`), the analytic geometry of the test paths, and
-CommonRoad's plants (:mod:`planner.plant`), which close the loop. The single-track plant ("st")
+CommonRoad's plants (:mod:`vehicle.plant`), which close the loop. The single-track plant ("st")
 carries most runs; the multi-body plant ("mb") runs the lane change.
 """
 
@@ -23,17 +23,17 @@ from planner.mpc_tracker import (
     INVALID_MEASUREMENT,
     OPTIMAL,
     SOLVER_FAILED,
-    SOLVERS,
     PathTracker,
     ReferencePath,
     TrackerOutput,
-    TrackerSettings,
     error_model,
     steady_state_per_curvature,
 )
-from planner.plant import Plant, PlantSettings, run
 from planner.prediction import STATES, rk4
-from planner.vehicle import PRESETS, VehicleParams, vehicle
+from planner.settings import TRACKER_SOLVERS as SOLVERS
+from planner.settings import TrackerSettings
+from vehicle.params import PRESETS, VehicleParams, vehicle
+from vehicle.plant import Plant, PlantSettings, run
 
 KMH = 1 / 3.6
 DEFAULTS = TrackerSettings()

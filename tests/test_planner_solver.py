@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 
 from planner import codegen, prediction
-from planner.mpc_planner import PathPlanner, PlannerSettings
+from planner.mpc_planner import PathPlanner
 from planner.scenario import load_bundled
-from planner.vehicle import vehicle
+from planner.settings import PlannerSettings
+from vehicle.params import vehicle
 
 CAR = vehicle()
 SCENARIO = load_bundled("single_obstacle_30kmh")

@@ -17,8 +17,15 @@ import pytest
 from vehiclemodels.init_mb import init_mb
 from vehiclemodels.vehicle_dynamics_mb import vehicle_dynamics_mb
 
-from planner.plant import LOGGED_SIGNALS, RK4_STABILITY_BOUND, TRUTH_SIGNALS, Plant, PlantSettings, run
-from planner.vehicle import COMMONROAD_GRAVITY_MPS2, VehicleParams, vehicle
+from vehicle.params import COMMONROAD_GRAVITY_MPS2, VehicleParams, vehicle
+from vehicle.plant import (
+    LOGGED_SIGNALS,
+    RK4_STABILITY_BOUND,
+    TRUTH_SIGNALS,
+    Plant,
+    PlantSettings,
+    run,
+)
 
 PERIOD_S = 0.01
 SPEED_60_KMH_MPS = 60 / 3.6

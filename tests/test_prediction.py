@@ -15,12 +15,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.indices import INDEX_COLUMNS
-from planner.plant import Plant, PlantSettings, run
 from planner.prediction import (
     RK4_STABILITY_BOUND,
     STATES,
-    PredictionSettings,
     continuous,
     discrete,
     discrete_parametric,
@@ -29,7 +26,10 @@ from planner.prediction import (
     stiffest_mode_1ps,
     substeps,
 )
-from planner.vehicle import PRESETS, vehicle
+from planner.settings import PredictionSettings
+from schemas.signals import INDEX_COLUMNS
+from vehicle.params import PRESETS, vehicle
+from vehicle.plant import Plant, PlantSettings, run
 
 KMH = 1 / 3.6
 SPEEDS_KMH = (10, 30, 60, 80)

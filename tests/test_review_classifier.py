@@ -9,13 +9,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from drivefeel.review.classifier import classifier_blueprint, plane, record_classifier
+from drivefeel.review.recording import LABEL_RGB, ReviewError, colormap_rgb
 from models import export
 from models.classifiers import CLASSIFIERS
 from models.training import read_dataset
-from pipeline.indices import INDEX_COLUMNS
 from pipeline.ingest import ingest
-from review.classifier import classifier_blueprint, plane, record_classifier
-from review.recording import LABEL_RGB, ReviewError, colormap_rgb
+from schemas.signals import INDEX_COLUMNS
 from tests import rrd
 from tests.conftest import REPO
 from tests.test_review_session import views_of

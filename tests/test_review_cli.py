@@ -12,8 +12,8 @@ import pytest
 
 from models import export
 from models.classifiers import CLASSIFIERS
-from pipeline.indices import INDEX_COLUMNS
 from pipeline.ingest import ingest
+from schemas.signals import INDEX_COLUMNS
 from tests import rrd
 from tests.conftest import REPO
 
@@ -21,7 +21,7 @@ HEADLESS = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND
 
 
 def drivefeel(*args: str, cwd) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pipeline.cli", *args], capture_output=True, text=True, timeout=300, cwd=cwd, env=HEADLESS)
+    return subprocess.run([sys.executable, "-m", "drivefeel.cli", *args], capture_output=True, text=True, timeout=300, cwd=cwd, env=HEADLESS)
 
 
 @pytest.fixture(scope="module")

@@ -15,20 +15,27 @@ import pandas as pd
 import pytest
 import rerun as rr
 
+from drivefeel.experiments.settings import LoopSettings, SuiteSettings
+from drivefeel.experiments.suite import run_paper_suite, write_suite
+from drivefeel.review.evaluation import (
+    LIMITS,
+    SIGNALS,
+    evaluation_blueprint,
+    field_rgb,
+    record_evaluation,
+)
+from drivefeel.review.recording import LABEL_RGB, ReviewError
 from models import export
 from models.classifiers import CLASSIFIERS
 from planner import fields
-from planner.evaluate import SuiteSettings, run_paper_suite, write_suite
-from planner.plant import PlantSettings
 from planner.scenario import Weights, load_bundled
-from planner.simulate import LoopSettings
-from planner.vehicle import vehicle
-from review.evaluation import LIMITS, SIGNALS, evaluation_blueprint, field_rgb, record_evaluation
-from review.recording import LABEL_RGB, ReviewError
 from tests import rrd
 from tests.test_export import labelled_indices
+from vehicle.params import vehicle
+from vehicle.plant import PlantSettings
 
-TINY = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), loop=LoopSettings(plant=PlantSettings(model="st")))
+TINY = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",))
+FAST = LoopSettings(plant=PlantSettings(model="st"))
 CAR = vehicle()
 
 
@@ -41,7 +48,7 @@ def folder(tmp_path_factory):
     X, y = labelled_indices()
     champion = export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes", {"data_sha256": "fixture"}))
     out = tmp_path_factory.mktemp("evaluation") / "paper"
-    write_suite(run_paper_suite(CAR, champion, TINY), out, {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "classifier": "minimum_risk_bayes", "sha256": "0" * 64}})
+    write_suite(run_paper_suite(CAR, champion, TINY, FAST), out, {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "classifier": "minimum_risk_bayes", "sha256": "0" * 64}})
     return out
 
 

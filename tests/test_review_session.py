@@ -8,10 +8,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.indices import INDEX_COLUMNS
+from drivefeel.review.recording import LABEL_RGB, ReviewError
+from drivefeel.review.session import (
+    record_session,
+    session_blueprint,
+    signal_columns,
+)
+from foundation.catalog import Store
 from pipeline.ingest import ingest
-from review.recording import LABEL_RGB, ReviewError
-from review.session import record_session, samples_path, session_blueprint, signal_columns
+from schemas.signals import INDEX_COLUMNS
 from tests import rrd
 from tests.conftest import REPO
 
@@ -177,15 +182,15 @@ def test_runs_without_positions_have_no_path_or_position(store, tmp_path):
     """A session logged without x_m / y_m, and a run whose positions are all missing (NaN)."""
     copy = tmp_path / "store"
     shutil.copytree(store, copy)
-    samples = pd.read_parquet(samples_path(copy, SESSION))
+    samples = pd.read_parquet(Store(copy).samples(SESSION))
     samples.loc[samples["run_id"] == "r002", ["x_m", "y_m"]] = np.nan
-    samples.to_parquet(samples_path(copy, SESSION), index=False)
+    samples.to_parquet(Store(copy).samples(SESSION), index=False)
     found = rrd.archetypes(record_session(copy, SESSION, tmp_path / "nan.rrd"))
     assert "/runs/r002/path" not in found and "/runs/r002/position" not in found and "/runs/r002/signals/x_m" not in found
     assert "/runs/r001/path" in found and "/runs/r001/signals/x_m" in found
 
-    other = pd.read_parquet(samples_path(copy, OTHER)).drop(columns=["x_m", "y_m"])
-    other.to_parquet(samples_path(copy, OTHER), index=False)
+    other = pd.read_parquet(Store(copy).samples(OTHER)).drop(columns=["x_m", "y_m"])
+    other.to_parquet(Store(copy).samples(OTHER), index=False)
     found = rrd.archetypes(record_session(copy, OTHER, tmp_path / "none.rrd"))
     assert not [e for e in found if e.endswith(("/path", "/position", "/x_m", "/y_m"))]
     assert "/runs/r001/signals/ay_mps2" in found

@@ -16,7 +16,6 @@ import pytest
 import shapely
 import tomli_w
 
-from planner.footprint import clearance_m, footprints, road_margin_m
 from planner.scenario import (
     SCENARIO_DIR,
     Lane,
@@ -28,7 +27,8 @@ from planner.scenario import (
     load_bundled,
     load_scenario,
 )
-from planner.vehicle import PRESETS, vehicle
+from vehicle.footprint import clearance_m, footprints, road_margin_m
+from vehicle.params import PRESETS, vehicle
 
 SINGLE_SPEEDS_KMH = (10, 30, 60, 80)
 BUNDLED_NAMES = {f"single_obstacle_{v}kmh" for v in SINGLE_SPEEDS_KMH} | {"double_obstacle_30kmh"}

@@ -13,8 +13,21 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.indices import INDEX_COLUMNS, Aggregates, DerivativeFilter, run_indices, with_sample_indices
-from pipeline.screen import CANDIDATES, as_json, candidates, format_table, screen, screen_store
+from pipeline.screen import (
+    CANDIDATES,
+    as_json,
+    candidates,
+    format_table,
+    screen,
+    screen_store,
+)
+from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import (
+    Aggregates,
+    DerivativeFilter,
+    run_indices,
+    with_sample_indices,
+)
 
 RATE_HZ = 100.0
 SESSIONS = ("s1", "s2", "s3")

@@ -24,13 +24,13 @@ import shapely
 from click.testing import CliRunner
 from scipy.optimize import brentq
 
-from pipeline.cli import main
+from drivefeel.cli import main
+from fieldsim import drivers, logger, rater, sessions
+from fieldsim.settings import Rater, SimulationSettings
 from pipeline.ingest import ingest
-from pipeline.simulate import drivers, logger, rater, sessions
-from pipeline.simulate.settings import Rater, SimulationSettings
-from planner import footprint
-from planner.vehicle import vehicle
 from tests.conftest import REPO
+from vehicle import footprint
+from vehicle.params import vehicle
 
 G = 9.80665
 DEG = math.pi / 180

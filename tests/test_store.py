@@ -14,12 +14,12 @@ import pandas as pd
 import pytest
 
 import pipeline.ingest
+from foundation.files import LOCK, atomic_write
 from pipeline.settings import IngestSettings
-from pipeline.store import LOCK, atomic_write
 from schemas.runlog import RunLogRules
 from tests import factory
 
-DRIVEFEEL = [sys.executable, "-m", "pipeline.cli"]
+DRIVEFEEL = [sys.executable, "-m", "drivefeel.cli"]
 
 
 def snapshot(folder: Path) -> dict[str, tuple[int, str]]:

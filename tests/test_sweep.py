@@ -23,14 +23,22 @@ import pandas as pd
 import pytest
 from click.testing import CliRunner
 
+from drivefeel.cli import main
+from drivefeel.experiments.settings import LoopSettings
+from drivefeel.experiments.sweep.grid import expand
+from drivefeel.experiments.sweep.point import point_scenario, run_point
+from drivefeel.experiments.sweep.run import run_sweep
+from drivefeel.experiments.sweep.spec import SweepError, load_sweep
+from drivefeel.experiments.sweep.table import VOLATILE_COLUMNS, results_table
+from drivefeel.experiments.sweep.tracking import EXPERIMENT
 from models import export
 from models.classifiers import CLASSIFIERS
-from pipeline.cli import main
 from planner import codegen
 from planner.scenario import load_bundled
-from planner.sweep import EXPERIMENT, VOLATILE_COLUMNS, SweepError, expand, load_sweep, point_scenario, results_table, run_point, run_sweep
+from planner.settings import PlannerSettings
 from tests.conftest import REPO
 from tests.test_export import labelled_indices
+from vehicle.plant import PlantSettings
 
 SHORT = """
 name = "short_obstacle_30kmh"
@@ -188,6 +196,16 @@ def test_points_are_the_product_in_grid_order_keyed_by_parameters_inputs_and_set
     assert not {p.key for p in expand(dataclasses.replace(spec, plant="mb"), tmp_path / "out" / "s")} & {p.key for p in edited}
 
 
+def test_the_points_run_with_the_callers_base_loop_but_the_files_plant_and_compile_flag_and_their_keys_cover_it(tmp_path):
+    spec = load_sweep(write_sweep(tmp_path / "s.toml", "s", 'scenarios = ["single_obstacle_30kmh"]\nS = [30, 80]'))
+    base = LoopSettings(planner_period_s=0.2, plant=PlantSettings(model="mb", steer_lag_s=0.1), planner=PlannerSettings(horizon_steps=40, compile=True))
+    default, based = expand(spec, tmp_path / "out"), expand(spec, tmp_path / "out", loop=base)
+    assert all(p.loop == LoopSettings(plant=PlantSettings(model="st"), planner=PlannerSettings(compile=False)) for p in default)
+    expected = dataclasses.replace(base, plant=dataclasses.replace(base.plant, model="st"), planner=dataclasses.replace(base.planner, compile=False))
+    assert all(p.loop == expected for p in based)
+    assert not {p.key for p in default} & {p.key for p in based} and len({p.settings_sha256 for p in based}) == 1
+
+
 def test_a_speed_override_keeps_the_scenarios_stretch_of_road_and_weights_override_the_style(tmp_path):
     spec = load_sweep(write_sweep(tmp_path / "s.toml", "s", 'scenarios = ["single_obstacle_30kmh"]\nspeeds_kmh = [60, 10]\nstyles = ["prudent"]\nS = [45]'))
     base = load_bundled("single_obstacle_30kmh")
@@ -287,7 +305,7 @@ def test_a_rerun_keeps_the_done_points_retries_the_failed_ones_and_adds_children
 
 @pytest.fixture(scope="module")
 def cluster():
-    from pipeline.cluster import dask_client
+    from foundation.cluster import dask_client
 
     with dask_client(workers=2) as client:
         yield client
@@ -351,7 +369,7 @@ def test_a_client_killed_mid_sweep_is_completed_by_a_rerun_which_then_has_nothin
     out = root / "client"
     points = out / "ok" / "points"
     process = subprocess.Popen(
-        [sys.executable, "-m", "pipeline.cli", "sweep", str(ok_grid), "--workers", "2", "--out", str(out), "--tracking-uri", uri],
+        [sys.executable, "-m", "drivefeel.cli", "sweep", str(ok_grid), "--workers", "2", "--out", str(out), "--tracking-uri", uri],
         cwd=REPO,
         start_new_session=True,
         stdout=subprocess.DEVNULL,

@@ -99,7 +99,7 @@ def clean_env(**extra: str) -> dict[str, str]:
 
 def drivefeel(*args: str, cwd: Path, env: dict[str, str] | None = None, wait: bool = True):
     """``drivefeel ARGS`` in a subprocess in ``cwd`` (where the default sqlite:///mlflow.db would go)."""
-    command = [sys.executable, "-m", "pipeline.cli", *args]
+    command = [sys.executable, "-m", "drivefeel.cli", *args]
     process = subprocess.Popen(command, cwd=cwd, env={**(env or clean_env()), "PYTHONPATH": str(REPO)}, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     return finish(process) if wait else process
 
@@ -243,7 +243,7 @@ def test_two_trainings_at_once_both_land_and_the_alias_ends_on_one(server, runs_
 
 def test_concurrent_experiment_creation_yields_one_experiment(server):
     """The race two trainings run into at their start, made certain: eight creators at once."""
-    from models.training import ensure_experiment
+    from foundation.tracking import ensure_experiment
 
     name = f"team-race-{uuid.uuid4().hex[:8]}"
     barrier, ids, errors = threading.Barrier(8), [], []
@@ -265,19 +265,24 @@ def test_concurrent_experiment_creation_yields_one_experiment(server):
 
 
 def test_evaluation_logs_to_the_server(server, default_training, tmp_path, in_process_mlflow):
+    from drivefeel.experiments.settings import LoopSettings, SuiteSettings
+    from drivefeel.experiments.suite import (
+        EXPERIMENT,
+        log_to_mlflow,
+        run_paper_suite,
+        write_suite,
+    )
     from models.training import load_confidence_model
-    from planner.evaluate import EXPERIMENT, SuiteSettings, log_to_mlflow, run_paper_suite, write_suite
-    from planner.plant import PlantSettings
-    from planner.simulate import LoopSettings
-    from planner.vehicle import vehicle
+    from vehicle.params import vehicle
+    from vehicle.plant import PlantSettings
 
     reference = f"models:/{DEFAULT.registered_model}@{DEFAULT.alias}"
-    model, provenance = load_confidence_model(reference, tmp_path, server.uri)
+    model, provenance = load_confidence_model(reference, tmp_path / "champion.json", server.uri)
     client = server.client()
     assert provenance["version"] == client.get_model_version_by_alias(DEFAULT.registered_model, DEFAULT.alias).version
-    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), loop=LoopSettings(plant=PlantSettings(model="st")))
+    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",))
     car = vehicle()
-    result = run_paper_suite(car, model, tiny)
+    result = run_paper_suite(car, model, tiny, LoopSettings(plant=PlantSettings(model="st")))
     info = {"suite": "paper", "vehicle": car.name, "model": provenance}
     paths = write_suite(result, tmp_path / "paper", info)
     run_id = log_to_mlflow(result, paths, info, server.uri)

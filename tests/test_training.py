@@ -13,9 +13,16 @@ import pytest
 
 from models import export
 from models.evaluation import CrossValidation
-from models.training import EXPORT_FILE, ModelSettings, TrainingError, export_model, read_dataset, train
-from pipeline.indices import INDEX_COLUMNS
+from models.training import (
+    EXPORT_FILE,
+    ModelSettings,
+    TrainingError,
+    export_model,
+    read_dataset,
+    train,
+)
 from pipeline.ingest import ingest
+from schemas.signals import INDEX_COLUMNS
 from tests.conftest import REPO
 
 QUICK = ModelSettings(cv=CrossValidation(repeats=2, bootstrap=200))
@@ -94,9 +101,9 @@ def test_training_needs_a_labelled_dataset(tmp_path):
 
 def test_cli_errors_are_messages_not_tracebacks(tmp_path):
     uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
-    done = subprocess.run([sys.executable, "-m", "pipeline.cli", "train", "--data", str(tmp_path / "none.parquet"), "--tracking-uri", uri], capture_output=True, text=True, cwd=tmp_path)
+    done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "train", "--data", str(tmp_path / "none.parquet"), "--tracking-uri", uri], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 2 and "drivefeel ingest" in done.stderr and "Traceback" not in done.stderr
-    done = subprocess.run([sys.executable, "-m", "pipeline.cli", "export", "--model", "models:/nothing@champion", "--out", str(tmp_path / "x.json"), "--tracking-uri", uri], capture_output=True, text=True, cwd=tmp_path)
+    done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "export", "--model", "models:/nothing@champion", "--out", str(tmp_path / "x.json"), "--tracking-uri", uri], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 2 and "nothing" in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "x.json").exists()
 

@@ -1,0 +1,82 @@
+"""The experiments' settings: the closed loop (``[loop]``) and the paper suite (``[suite]``).
+
+Light on purpose (dataclasses only): :mod:`drivefeel.settings` gathers them into the settings
+tree, which loading must not pay CasADi or pandas for.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from planner.settings import PlannerSettings, TrackerSettings
+from vehicle.plant import PlantSettings
+
+
+@dataclass(frozen=True)
+class LoopSettings:
+    """How the closed loop runs.
+
+    Attributes
+    ----------
+    planner_period_s : float
+        Replanning period: 10 Hz, within the 10-20 Hz the method asks for.
+    plant : PlantSettings
+        The plant the loop drives (CommonRoad multi-body by default).
+    comfortable_brake_mps2, max_brake_mps2 : float
+        Deceleration of the lane-keeping brake: the comfortable one, and the most it uses when
+        an obstacle ahead in the lane needs more (about the tyres' limit on a dry road).
+    stop_speed_mps : float
+        The braking fallback ends the run at this speed (the plant's models are singular at
+        standstill).
+    planner, tracker : PlannerSettings, TrackerSettings
+        The tracker's step is the loop's control period.
+    """
+
+    planner_period_s: float = 0.1
+    plant: PlantSettings = field(default_factory=PlantSettings)
+    comfortable_brake_mps2: float = 4.0
+    max_brake_mps2: float = 8.0
+    stop_speed_mps: float = 1.0
+    planner: PlannerSettings = field(default_factory=PlannerSettings)
+    tracker: TrackerSettings = field(default_factory=TrackerSettings)
+
+    def __post_init__(self):
+        if not self.planner_period_s >= self.tracker.dt_s > 0:
+            raise ValueError("the planner's period must be at least the tracker's step")
+        if not 0 < self.comfortable_brake_mps2 <= self.max_brake_mps2:
+            raise ValueError("the brake decelerations must satisfy 0 < comfortable <= max")
+
+
+@dataclass(frozen=True)
+class SuiteSettings:
+    """Which scenarios the paper's suite runs, and how.
+
+    Attributes
+    ----------
+    ab_scenario : str
+        The A/B comparison's scenario (bundled name; runs ``A`` and ``B``), and the sweep's and
+        the dynamics'.
+    ab_extra_scenarios : tuple of str
+        Further scenarios A and B are compared on (runs ``A_<name>`` and the speeds' run of
+        ``<name>``, else ``B_<name>``): at 60 km/h the paths reach the a_y and jerk of the
+        field tests' normal and poor runs, which the 30 km/h paths do not.
+    sweep_S : tuple of float
+        The obstacle-field weights of the sweep: the paper's 30 to 80.
+    sweep_horizon_steps : tuple of int
+        The planner horizons (steps) the sweep runs each S with: the planner's default 30
+        (25 m at 30 km/h) and 50 (42 m, beyond where the largest S starts steering).
+    double_scenario : str
+        The two cross-distributed obstacles (S = 20 in the scenario file).
+    speed_scenarios : tuple of str
+        One obstacle at each of the paper's four test speeds.
+
+    The closed loop every run uses and the driving style and weights are the settings tree's
+    ``[loop]`` and ``[planner]`` (:class:`drivefeel.settings.Settings`); the sweep sets S on top.
+    """
+
+    ab_scenario: str = "single_obstacle_30kmh"
+    ab_extra_scenarios: tuple[str, ...] = ("single_obstacle_60kmh",)
+    sweep_S: tuple[float, ...] = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
+    sweep_horizon_steps: tuple[int, ...] = (30, 50)
+    double_scenario: str = "double_obstacle_30kmh"
+    speed_scenarios: tuple[str, ...] = ("single_obstacle_10kmh", "single_obstacle_30kmh", "single_obstacle_60kmh", "single_obstacle_80kmh")

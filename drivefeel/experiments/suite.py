@@ -1,0 +1,345 @@
+"""Planner evaluations: the paper's suite, run as closed loops and told as tables and figures.
+
+The suite (:func:`run_paper_suite`, pure: scenarios and a model in, results out) holds the
+paper's five results:
+
+``ab``
+    The same scenario with planner A (R = 0, no confidence term) and planner B (the champion's
+    cost in the planner's objective). The champion then classifies every point of each executed
+    path from its per-sample indices (:func:`path_labels`), which gives the good / normal / poor
+    counts of the paper's Table 3, beside each planner's clearance, peak |a_y|, peak |lateral
+    jerk|, steering onset and time back in the lane; on the 30 km/h scenario and at 60 km/h.
+``s_sweep``
+    The obstacle-field weight S swept at 30 km/h (the paper's Figure 10): steering onset and
+    clearance per S, with the planner's own horizon and with a longer one. The planner's default
+    3 s reach only 25 m at 30 km/h, and there every S starts steering within about a metre of
+    where the obstacle comes into the horizon, so the horizon, not S, sets the onset; the longer
+    horizon shows what S does when the horizon does not decide.
+``double_obstacle``
+    The two cross-distributed obstacles at S = 20 and 30 km/h (Figure 11).
+``speeds``
+    One obstacle at 10, 30, 60 and 80 km/h, steering onset against both last points to steer.
+``dynamics``
+    Planner B's 30 km/h run: sideslip, lateral acceleration, front-wheel angle and yaw rate
+    with their limits (Figure 9).
+
+Every run but A's uses the champion when one is given (planner B is the method); without one,
+every run is planner A and the A/B table is left out. Runs that the suite would repeat (planner
+B at 30 km/h with the scenario's own S is the A/B's B, the sweep's S = 50 and the speeds' 30 km/h)
+run once.
+
+:func:`write_suite` writes ``<out>/<name>/``: ``logs/<run>.parquet`` per closed loop (A's and
+B's with the champion's ``label`` of every point), ``horizons/<run>.parquet`` (every plan),
+``summary.json`` (each run's bundled scenario and weights among it) and ``report.md`` with the figures (:mod:`drivefeel.experiments.figures`); :func:`log_to_mlflow`
+records the suite as a parent run with one nested run per result in experiment
+``drivefeel-planner``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from drivefeel.experiments import figures
+from drivefeel.experiments.closedloop import LoopResult, run_closed_loop
+from drivefeel.experiments.figures import label_counts
+from drivefeel.experiments.settings import LoopSettings, SuiteSettings
+from foundation.catalog import EvaluationFolder
+from foundation.files import atomic_write, json_ready, write_json, write_parquet
+from foundation.tracking import ensure_experiment, quiet_mlflow
+from planner.scenario import Scenario, load_bundled
+from planner.settings import PlannerConfig
+from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import DerivativeFilter, derivative
+from vehicle.params import VehicleParams
+
+#: The MLflow experiment of the planner evaluations.
+EXPERIMENT = "drivefeel-planner"
+#: The summary entries each result table carries, per closed loop.
+RUN_METRICS = ("collision", "min_clearance_m", "max_abs_ay_mps2", "max_abs_lateral_jerk_mps3", "steering_onset_m", "psychological_last_point_m", "physical_last_point_m", "horizon_m", "back_in_lane_s", "fallbacks")
+
+
+
+
+@dataclass
+class SuiteResult:
+    """The suite's closed loops (by run name), their scenarios and loop settings, the five results
+    as tables, and the settings the suite ran with."""
+
+    runs: dict[str, LoopResult]
+    scenarios: dict[str, Scenario]
+    loops: dict[str, LoopSettings]
+    labels: dict[str, np.ndarray]
+    tables: dict[str, pd.DataFrame]
+    settings: SuiteSettings
+    loop: LoopSettings
+    planner: PlannerConfig
+    model_classes: tuple[str, ...] | None
+
+
+def path_indices(log: pd.DataFrame) -> pd.DataFrame:
+    """The five indices at every point of an executed path, per sample as at ingestion.
+
+    The lateral jerk is the log's own (the ingestion differentiator); the yaw acceleration comes
+    from the same differentiator applied to the yaw rate.
+    """
+    t = log["t_s"].to_numpy()
+    frame = log[["vx_mps", "ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3"]].copy()
+    frame["yaw_acc_radps2"] = derivative(t, log["yaw_rate_radps"].to_numpy(), DerivativeFilter())
+    return frame[list(INDEX_COLUMNS)]
+
+
+def path_labels(log: pd.DataFrame, model) -> np.ndarray:
+    """The champion's class at every point of an executed path."""
+    return model.predict(path_indices(log).to_numpy())
+
+
+def styled(scenario: Scenario, config: PlannerConfig) -> Scenario:
+    """The scenario with the weights of ``config`` (its style's, then those given one by one)."""
+    overrides = config.overrides()
+    return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, **overrides)) if overrides else scenario
+
+
+def _with_S(scenario: Scenario, S: float) -> Scenario:
+    """The scenario with obstacle-field weight S; it keeps its (bundled) name, the run's name says S."""
+    return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, S=S))
+
+
+def _metrics(summary: dict) -> dict:
+    return {key: summary[key] for key in RUN_METRICS}
+
+
+def run_paper_suite(
+    vehicle: VehicleParams,
+    model=None,
+    settings: SuiteSettings = SuiteSettings(),
+    loop: LoopSettings = LoopSettings(),
+    planner_config: PlannerConfig = PlannerConfig(),
+    progress=None,
+) -> SuiteResult:
+    """Run the paper's suite (see the module) with closed loops ``loop`` and the weights of
+    ``planner_config``; ``progress(name)`` is told each run as it starts."""
+    scenarios: dict[str, Scenario] = {}
+    loops: dict[str, LoopSettings] = {}
+
+    def load(name: str) -> Scenario:
+        return styled(load_bundled(name), planner_config)
+
+    base = load(settings.ab_scenario)
+    b_name = "B" if model is not None else "A"
+    pairs: list[tuple[str, str, str]] = []  # (scenario, planner A's run, planner B's run)
+    if model is not None:
+        scenarios["A"] = base
+        pairs.append((settings.ab_scenario, "A", "B"))
+    scenarios[b_name] = base
+    own_steps = loop.planner.horizon_steps
+
+    def run_of_S(S: float, steps: int) -> str:
+        if steps == own_steps:
+            return b_name if S == base.weights.S else f"S{S:g}"
+        return f"S{S:g}_N{steps}"
+
+    for steps in settings.sweep_horizon_steps:
+        for S in settings.sweep_S:
+            name = run_of_S(S, steps)
+            if name != b_name:
+                scenarios[name] = _with_S(base, S)
+                if steps != own_steps:
+                    loops[name] = dataclasses.replace(loop, planner=dataclasses.replace(loop.planner, horizon_steps=steps))
+    scenarios["double_obstacle"] = load(settings.double_scenario)
+    def run_of_speed(name: str) -> str:
+        return b_name if name == settings.ab_scenario else name
+
+    for name in settings.speed_scenarios:
+        if name != settings.ab_scenario:
+            scenarios[name] = load(name)
+    if model is not None:
+        for name in settings.ab_extra_scenarios:
+            b_run = run_of_speed(name) if name in settings.speed_scenarios else f"B_{name}"
+            scenarios[f"A_{name}"] = scenarios.get(b_run) or load(name)
+            scenarios.setdefault(b_run, scenarios[f"A_{name}"])
+            pairs.append((name, f"A_{name}", b_run))
+    planner_a = {a for _, a, _ in pairs}
+    runs = {}
+    for name, scenario in scenarios.items():
+        if progress:
+            progress(name)
+        loops.setdefault(name, loop)
+        runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
+    labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
+
+    tables = {}
+    if model is not None:
+        rows = []
+        for scenario_name, a, b in pairs:
+            for run, title in ((a, "A (R = 0)"), (b, f"B (R = {scenarios[b].weights.R:g}, {model.classifier or 'champion'})")):
+                rows.append({"scenario": scenario_name, "planner": title, "run": run, **label_counts(labels[run]), "points": len(labels[run]), **_metrics(runs[run].summary)})
+        tables["ab"] = pd.DataFrame(rows)
+    tables["s_sweep"] = pd.DataFrame([{"S": S, "horizon_steps": steps, "run": run_of_S(S, steps), **_metrics(runs[run_of_S(S, steps)].summary)} for steps in settings.sweep_horizon_steps for S in settings.sweep_S])
+    tables["double_obstacle"] = pd.DataFrame([{"run": "double_obstacle", "S": scenarios["double_obstacle"].weights.S, **_metrics(runs["double_obstacle"].summary)}])
+    speed_rows = []
+    for name in settings.speed_scenarios:
+        s = runs[run_of_speed(name)].summary
+        larger = max(v for v in (s["psychological_last_point_m"], s["physical_last_point_m"]) if v is not None)
+        speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["steering_onset_m"] is not None and s["steering_onset_m"] >= larger})
+    tables["speeds"] = pd.DataFrame(speed_rows)
+    dynamics = runs[b_name].log
+    planner = loop.planner
+    limits = {"max_sideslip_rad": planner.max_sideslip_rad, "max_lateral_acceleration_mps2": planner.max_lateral_acceleration_mps2, "max_yaw_rate_radps": planner.max_yaw_rate_radps, "max_steer_rad": vehicle.max_steer_rad}
+    peaks = {"max_sideslip_rad": dynamics["sideslip_rad"].abs().max(), "max_lateral_acceleration_mps2": dynamics["ay_mps2"].abs().max(), "max_yaw_rate_radps": dynamics["yaw_rate_radps"].abs().max(), "max_steer_rad": dynamics["steer_rad"].abs().max()}
+    tables["dynamics"] = pd.DataFrame([{"quantity": key, "peak": float(peaks[key]), "limit": limits[key], "within": bool(peaks[key] <= limits[key])} for key in limits])
+    return SuiteResult(runs, scenarios, loops, labels, tables, settings, loop, planner_config, tuple(model.classes) if model is not None else None)
+
+
+def summary_document(result: SuiteResult, provenance: dict) -> dict:
+    """The suite's ``summary.json``: its tables, each run's summary, the settings and provenance."""
+    return json_ready(
+        {
+            "suite": "paper",
+            "tables": {name: table.to_dict(orient="records") for name, table in result.tables.items()},
+            "runs": {name: {k: v for k, v in run.summary.items() if k != "settings"} for name, run in result.runs.items()},
+            "scenarios": {name: {"scenario": s.name, "weights": dataclasses.asdict(s.weights), "horizon_steps": result.loops[name].planner.horizon_steps} for name, s in result.scenarios.items()},
+            "settings": {"suite": dataclasses.asdict(result.settings), "loop": dataclasses.asdict(result.loop), "planner": dataclasses.asdict(result.planner)},
+            "provenance": provenance,
+        }
+    )
+
+
+def _markdown(table: pd.DataFrame, digits: int = 2) -> str:
+    """A table as Markdown (numbers rounded, None as "-")."""
+
+    def cell(value) -> str:
+        if value is None or (isinstance(value, float) and not np.isfinite(value)):
+            return "-"
+        if isinstance(value, (bool, np.bool_)):
+            return "yes" if value else "no"
+        if isinstance(value, (float, np.floating)):
+            return f"{value:.{digits}f}"
+        return str(value)
+
+    header = "| " + " | ".join(table.columns) + " |"
+    rule = "|" + "|".join(" --- " for _ in table.columns) + "|"
+    rows = ["| " + " | ".join(cell(v) for v in row) + " |" for row in table.itertuples(index=False)]
+    return "\n".join([header, rule, *rows])
+
+
+def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenance: dict) -> str:
+    """The readable report: the five results' tables, and links to their figures."""
+    lines = ["# drivefeel planner evaluation: the paper suite", ""]
+    model = provenance.get("model")
+    lines.append(f"Model: {model['source']} ({model.get('classifier', '')}, export sha256 {model.get('sha256', '')[:12]})." if model else "No confidence model: every run is planner A (R = 0).")
+    lines.append(f"Plant: {result.loop.plant.model}; vehicle: {provenance.get('vehicle', '')}. The sessions behind a demo champion are simulated.")
+    overrides = result.planner.overrides()
+    lines.append(f"Driving style: {result.planner.style}" + (f" (weights {', '.join(f'{k} = {v:g}' for k, v in overrides.items())} in every run; the sweep sets S)." if overrides else " (each scenario's own weights)."))
+    lines.append("")
+    if "ab" in result.tables:
+        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), ""]
+        lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
+    lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", "Each S with the planner's own horizon and with a longer one. Compare the onset with `horizon_m`, how far ahead the planner looks: an onset just inside it was set by the horizon, not by S.", "", _markdown(result.tables["s_sweep"]), ""]
+    lines += [f"![paths per S, horizon {key.removeprefix('s_sweep:N')} steps]({path})" for key, path in figure_paths.items() if key.startswith("s_sweep:")] + [""]
+    lines += ["## Two cross-distributed obstacles, S = 20, 30 km/h (Figure 11)", "", _markdown(result.tables["double_obstacle"]), "", f"![double obstacle]({figure_paths['double_obstacle']})", ""]
+    lines += ["## Four speeds against both last points to steer", "", _markdown(result.tables["speeds"]), ""]
+    lines += ["## Dynamics of the 30 km/h run (Figure 9)", "", _markdown(result.tables["dynamics"], 3), "", f"![dynamics]({figure_paths['dynamics']})", ""]
+    return "\n".join(lines)
+
+
+def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> dict[str, Path]:
+    """Write the suite's folder (logs, figures, ``summary.json``, ``report.md``); returns the paths."""
+    out_dir = Path(out_dir)
+    folder = EvaluationFolder(out_dir)
+    paths: dict[str, Path] = {}
+    for name, run in result.runs.items():
+        paths[f"log:{name}"] = folder.log(name)
+        write_parquet(paths[f"log:{name}"], run.log.assign(label=result.labels[name]) if name in result.labels else run.log)
+        paths[f"horizons:{name}"] = folder.horizons(name)
+        write_parquet(paths[f"horizons:{name}"], run.horizons)
+    b_name = "B" if "B" in result.runs else "A"
+    figure_dir = folder.figures
+    names = {}
+    if "ab" in result.tables:
+        for i, (scenario, rows) in enumerate(result.tables["ab"].groupby("scenario", sort=False)):
+            a, b = rows["run"]
+            panels = {"A (R = 0)": a, "B (with the confidence model)": b}
+            key, file = ("ab", "ab_paths.png") if i == 0 else (f"ab:{scenario}", f"ab_paths_{scenario}.png")
+            names[key] = figures.confidence_paths({t: result.runs[r].log for t, r in panels.items()}, {t: result.labels[r] for t, r in panels.items()}, result.scenarios[a], figure_dir / file)
+    sweep = result.tables["s_sweep"]
+    for steps, rows in sweep.groupby("horizon_steps", sort=False):
+        sweep_runs = {f"S = {row.S:g}": result.runs[row.run].log for row in rows.itertuples()}
+        names[f"s_sweep:N{steps}"] = figures.paths(sweep_runs, result.scenarios[b_name], figure_dir / f"s_sweep_paths_N{steps}.png", f"Paths for each obstacle-field weight S, 30 km/h, horizon {steps} steps ({rows['horizon_m'].iloc[0]:.0f} m)")
+    names["double_obstacle"] = figures.paths({"S = 20": result.runs["double_obstacle"].log}, result.scenarios["double_obstacle"], figure_dir / "double_obstacle_path.png", "Two cross-distributed obstacles, 30 km/h")
+    limits = {row.quantity: row.limit for row in result.tables["dynamics"].itertuples()}
+    names["dynamics"] = figures.dynamics(result.runs[b_name].log, limits, figure_dir / "dynamics_30kmh.png")
+    paths |= {f"figure:{k}": Path(v) for k, v in names.items()}
+    relative = {k: str(Path(v).relative_to(out_dir)) for k, v in names.items()}
+    paths["summary"] = folder.summary
+    write_json(paths["summary"], summary_document(result, provenance))
+    paths["report"] = folder.report
+    text = report_markdown(result, relative, provenance)
+    atomic_write(paths["report"], lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    return paths
+
+
+def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int]]:
+    """A result table as MLflow metrics ``(key, value, step)``: per run for the A/B table,
+    per horizon with S as the step for the sweep, with the speed (km/h) as the step for the speeds."""
+    metrics = []
+    for row in table.to_dict(orient="records"):
+        if kind == "ab":
+            prefix, step = f"{row['run']}.", 0
+        elif kind == "dynamics":
+            prefix, step = f"{row.pop('quantity')}.", 0
+        elif kind == "s_sweep":
+            prefix, step = f"N{row['horizon_steps']}.", int(round(row["S"]))
+        else:
+            prefix, step = "", int(round(row.get("S", row.get("speed_kmh", 0))))
+        for key, value in row.items():
+            if isinstance(value, (bool, np.bool_, int, float, np.integer, np.floating)) and np.isfinite(float(value)):
+                metrics.append((prefix + key, float(value), step))
+    return metrics
+
+
+def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict, tracking_uri: str) -> str:
+    """Record the suite in experiment :data:`EXPERIMENT`: a parent run (summary, report and the
+    Rerun recording when ``paths`` has one) and one nested run per result (scenario, weights and
+    model as params; counts and figures as metrics; logs as artifacts).
+    Returns the parent run's id."""
+
+    mlflow = quiet_mlflow()
+    mlflow.set_tracking_uri(tracking_uri)
+    mlflow.set_experiment(experiment_id=ensure_experiment(EXPERIMENT, tracking_uri))
+    model = provenance.get("model") or {}
+    common = {"style": result.planner.style, "plant": result.loop.plant.model, "vehicle": provenance.get("vehicle", ""), "model_source": model.get("source", "none"), "model_version": model.get("version", ""), "model_sha256": model.get("sha256", ""), "data_sha256": model.get("data_sha256", "")}
+    b_name = "B" if "B" in result.runs else "A"
+    members = {
+        "ab": list(result.tables["ab"]["run"]) if "ab" in result.tables else [],
+        "s_sweep": list(dict.fromkeys(result.tables["s_sweep"]["run"])),
+        "double_obstacle": ["double_obstacle"],
+        "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
+        "dynamics": [b_name],
+    }
+    with mlflow.start_run(run_name="paper suite") as parent:
+        mlflow.log_params(common)
+        mlflow.log_artifact(str(paths["summary"]))
+        mlflow.log_artifact(str(paths["report"]))
+        if "recording" in paths:
+            mlflow.log_artifact(str(paths["recording"]))
+        for kind, table in result.tables.items():
+            with mlflow.start_run(run_name=kind, nested=True):
+                runs = members[kind]
+                mlflow.log_params({**common, "evaluation": kind, "runs": ",".join(runs)})
+                mlflow.log_params({f"{name}.scenario": result.scenarios[name].name for name in runs})
+                mlflow.log_params({f"{name}.weights": json.dumps(dataclasses.asdict(result.scenarios[name].weights)) for name in runs})
+                mlflow.log_params({f"{name}.horizon_steps": result.loops[name].planner.horizon_steps for name in runs})
+                for key, value, step in _table_metrics(kind, table):
+                    mlflow.log_metric(key, value, step=step)
+                for name in runs:
+                    mlflow.log_artifact(str(paths[f"log:{name}"]), artifact_path="logs")
+                for key, figure in paths.items():
+                    if key.split(":")[:2] == ["figure", kind]:
+                        mlflow.log_artifact(str(figure), artifact_path="figures")
+        return parent.info.run_id

@@ -1,0 +1,18 @@
+"""The occupant-confidence labels, in their order (best first), and the one colour of each.
+
+Every stage names the labels from here: the questionnaire's cut of the score, the classifiers'
+classes, the planner evaluation's per-point counts, the report's figures and the recordings.
+"""
+
+from __future__ import annotations
+
+LABELS = ("good", "normal", "poor")
+
+#: Each label's colour (hex RGB), for the report's figures and the recordings alike.
+LABEL_COLOURS = {"good": "#2ca02c", "normal": "#ffbf00", "poor": "#d62728"}
+
+
+def label_rgb(label: str) -> tuple[int, int, int]:
+    """A label's colour as RGB bytes."""
+    code = LABEL_COLOURS[label].lstrip("#")
+    return tuple(int(code[i : i + 2], 16) for i in (0, 2, 4))

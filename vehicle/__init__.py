@@ -1,0 +1,5 @@
+"""Shared physics, below both the field-test simulator and the planner: the vehicle's parameters
+(:mod:`vehicle.params`), the plants (:mod:`vehicle.plant`), footprints (:mod:`vehicle.footprint`),
+the last points to steer (:mod:`vehicle.steering_point`) and the index formulas
+(:mod:`vehicle.indices`). Imports ``schemas`` only.
+"""
