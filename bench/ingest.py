@@ -36,7 +36,7 @@ import pyarrow.csv as pacsv  # noqa: E402
 
 from bench.timing import timed  # noqa: E402
 from pipeline.ingest import IngestResult, ingest  # noqa: E402
-from tests.factory import run_signals, session_document, write_session  # noqa: E402
+from fieldsim.closedform import run_signals, session_document, write_session  # noqa: E402
 
 RATE_HZ = 100.0
 TARGET = 3.0

@@ -10,7 +10,7 @@ import subprocess
 import sys
 import termios
 
-from tests import factory
+from fieldsim import closedform
 from tests.conftest import REPO
 
 DRIVEFEEL = [sys.executable, "-m", "drivefeel.cli"]
@@ -51,7 +51,7 @@ def test_loading_the_settings_imports_no_model_or_viewer_library():
 
 
 def test_clean_ingest_exits_zero(tmp_path):
-    factory.write_session(tmp_path / "raw")
+    closedform.write_session(tmp_path / "raw")
     done = drivefeel("ingest", str(tmp_path / "raw"), "--out", str(tmp_path / "out"))
     assert done.returncode == 0, done.stderr
     assert "s1: ingested - 3 runs in, 0 quarantined" in done.stdout
@@ -61,9 +61,9 @@ def test_clean_ingest_exits_zero(tmp_path):
 
 
 def test_quarantine_exits_non_zero_with_a_readable_summary(tmp_path):
-    answers = factory.questionnaire(factory.session_document()).astype(object)
+    answers = closedform.questionnaire(closedform.session_document()).astype(object)
     answers.loc[2, "q4"] = "12"
-    factory.write_session(tmp_path / "raw", answers=answers)
+    closedform.write_session(tmp_path / "raw", answers=answers)
     done = drivefeel("ingest", str(tmp_path / "raw"), "--out", str(tmp_path / "out"))
     assert done.returncode == 1
     assert "s1: partial - 2 runs in, 1 quarantined" in done.stdout
@@ -84,9 +84,9 @@ def test_usage_errors(tmp_path):
 
 
 def test_settings_file_and_override(tmp_path):
-    frame = factory.run_signals("turning", 30.0)
+    frame = closedform.run_signals("turning", 30.0)
     frame = frame.drop(index=range(100, 115))  # a 0.15 s time gap
-    factory.write_session(tmp_path / "raw", signals={"r1": frame})
+    closedform.write_session(tmp_path / "raw", signals={"r1": frame})
     strict = drivefeel("ingest", str(tmp_path / "raw"), "--out", str(tmp_path / "a"))
     assert strict.returncode == 1 and "[max_gap]" in strict.stdout
     (tmp_path / "drivefeel.toml").write_text("[ingest.rules]\nmax_gap_s = 0.2\n")
@@ -102,7 +102,7 @@ def test_settings_file_and_override(tmp_path):
 
 def test_progress_bar_only_on_a_terminal(tmp_path):
     for k in range(3):
-        factory.write_session(tmp_path / "raw", factory.session_document(f"s{k}"))
+        closedform.write_session(tmp_path / "raw", closedform.session_document(f"s{k}"))
     piped = drivefeel("ingest", str(tmp_path / "raw"), "--out", str(tmp_path / "piped"))
     assert piped.returncode == 0 and piped.stderr == ""
 

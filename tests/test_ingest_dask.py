@@ -14,7 +14,7 @@ import pytest
 from foundation.cluster import dask_client
 from foundation.files import LOCK
 from pipeline.ingest import ingest
-from tests import factory
+from fieldsim import closedform
 from tests.conftest import REPO
 
 
@@ -37,10 +37,10 @@ def raw(tmp_path_factory):
     """Four small sessions, one of them with a bad answer (quarantined in part)."""
     root = tmp_path_factory.mktemp("raw")
     for k in range(1, 4):
-        factory.write_session(root, factory.session_document(f"s{k}"))
-    answers = factory.questionnaire(factory.session_document("s4")).astype(object)
+        closedform.write_session(root, closedform.session_document(f"s{k}"))
+    answers = closedform.questionnaire(closedform.session_document("s4")).astype(object)
     answers.loc[0, "q1"] = "x"
-    factory.write_session(root, factory.session_document("s4"), answers)
+    closedform.write_session(root, closedform.session_document("s4"), answers)
     return root
 
 
@@ -68,7 +68,7 @@ def test_a_rerun_on_dask_leaves_unchanged_sessions_alone_and_takes_a_changed_one
     assert {p: p.stat().st_mtime_ns for p in out.rglob("*.parquet")} == before
     changed = tmp_path / "raw"
     subprocess.run(["cp", "-r", str(raw), str(changed)], check=True)
-    factory.write_session(changed, factory.session_document("s2", n_runs=2))
+    closedform.write_session(changed, closedform.session_document("s2", n_runs=2))
     third = ingest(changed, out, client=client)
     assert {o.session_id: o.status for o in third.outcomes}["s2"] == "ingested"
     assert pd.read_parquet(out / "sessions.parquet").query("session_id == 's2'").shape[0] == 2

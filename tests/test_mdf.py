@@ -17,7 +17,7 @@ import pytest
 from asammdf import MDF, Signal
 
 from pipeline.ingest import ingest
-from tests.factory import questionnaire, session_document, write_session
+from fieldsim.closedform import questionnaire, session_document, write_session
 
 REAL_LOG = Path(__file__).resolve().parents[1].parent / "shared/data/real/comma2k19_segment40.mf4"
 

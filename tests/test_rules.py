@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tests import factory
+from fieldsim import closedform
 
 
 def only(failures: list[dict]) -> dict:
@@ -17,8 +17,8 @@ def only(failures: list[dict]) -> dict:
 
 
 def ingest_with(store, document=None, answers=None, signals=None):
-    document = document or factory.session_document()
-    folder = factory.write_session(store.raw, document, answers, signals, folder_name="s1")
+    document = document or closedform.session_document()
+    folder = closedform.write_session(store.raw, document, answers, signals, folder_name="s1")
     return store.ingest(), folder
 
 
@@ -47,7 +47,7 @@ def assert_session_quarantined(store, result):
     ],
 )
 def test_session_fields(store, change, rule, column, value):
-    document = factory.session_document()
+    document = closedform.session_document()
     for key, new in change.items():
         if new is None:
             del document[key]
@@ -62,15 +62,15 @@ def test_session_fields(store, change, rule, column, value):
 
 
 def test_session_id_pattern(store):
-    document = factory.session_document("-s1")
-    factory.write_session(store.raw, document)
+    document = closedform.session_document("-s1")
+    closedform.write_session(store.raw, document)
     store.ingest()
     failure = only(store.failures("-s1", "id_pattern"))
     assert failure["column"] == "session_id" and failure["value"] == "-s1"
 
 
 def test_toml_syntax(store):
-    folder = factory.write_session(store.raw)
+    folder = closedform.write_session(store.raw)
     (folder / "session.toml").write_text("session_id = 's1'\ndate = \n")
     result = store.ingest()
     assert_session_quarantined(store, result)
@@ -79,7 +79,7 @@ def test_toml_syntax(store):
 
 
 def test_missing_session_toml(store):
-    folder = factory.write_session(store.raw)
+    folder = closedform.write_session(store.raw)
     (folder / "session.toml").unlink()
     result = store.ingest()
     assert_session_quarantined(store, result)
@@ -96,7 +96,7 @@ def test_missing_session_toml(store):
     ],
 )
 def test_channel_map(store, change, rule, column, value):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["channels"].update(change)
     result, _ = ingest_with(store, document)
     assert_session_quarantined(store, result)
@@ -105,7 +105,7 @@ def test_channel_map(store, change, rule, column, value):
 
 
 def test_signal_mapped_twice(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["channels"]["Speed2"] = {"canonical": "vx_mps", "unit": "m/s"}
     result, _ = ingest_with(store, document)
     assert_session_quarantined(store, result)
@@ -114,7 +114,7 @@ def test_signal_mapped_twice(store):
 
 
 def test_required_signal_unmapped(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     del document["channels"]["YawRate"]
     result, _ = ingest_with(store, document)
     assert_session_quarantined(store, result)
@@ -122,9 +122,9 @@ def test_required_signal_unmapped(store):
 
 
 def test_no_runs(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["runs"] = []
-    result, _ = ingest_with(store, document, answers=factory.questionnaire(factory.session_document()).iloc[:0])
+    result, _ = ingest_with(store, document, answers=closedform.questionnaire(closedform.session_document()).iloc[:0])
     assert_session_quarantined(store, result)
     assert only(store.failures(rule="structure"))["column"] == "runs"
 
@@ -133,7 +133,7 @@ def test_no_runs(store):
 
 
 def test_missing_questionnaire(store):
-    folder = factory.write_session(store.raw)
+    folder = closedform.write_session(store.raw)
     (folder / "questionnaire.csv").unlink()
     result = store.ingest()
     assert_session_quarantined(store, result)
@@ -141,7 +141,7 @@ def test_missing_questionnaire(store):
 
 
 def test_questionnaire_columns(store):
-    answers = factory.questionnaire(factory.session_document()).drop(columns="q5").assign(q6=1)
+    answers = closedform.questionnaire(closedform.session_document()).drop(columns="q5").assign(q6=1)
     result, _ = ingest_with(store, answers=answers)
     assert_session_quarantined(store, result)
     assert only(store.failures(rule="required_column"))["column"] == "q5"
@@ -180,13 +180,13 @@ def assert_run_kept_out(store, result, run_id, ingested=2):
     ],
 )
 def test_run_entry(store, key, new, rule, value):
-    document = factory.session_document()
+    document = closedform.session_document()
     run = document["runs"][1]  # r2, an obstacle-avoidance run
     if new is None:
         del run[key]
     else:
         run[key] = new
-    answers = factory.questionnaire(document)
+    answers = closedform.questionnaire(document)
     if key == "driver_id":
         answers.loc[1, "driver_id"] = new
     result, _ = ingest_with(store, document, answers)
@@ -198,7 +198,7 @@ def test_run_entry(store, key, new, rule, value):
 
 
 def test_turning_run_needs_radius(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     del document["runs"][0]["curve_radius_m"]
     result, _ = ingest_with(store, document)
     assert_run_kept_out(store, result, "r1")
@@ -207,9 +207,9 @@ def test_turning_run_needs_radius(store):
 
 
 def test_run_id_pattern(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["runs"][2]["run_id"] = "r 3"
-    answers = factory.questionnaire(document)
+    answers = closedform.questionnaire(document)
     result, _ = ingest_with(store, document, answers)
     assert result.outcomes[0].runs_ingested == 2
     failures = {f["file"].rsplit("/", 1)[1]: f for f in store.failures(rule="id_pattern")}
@@ -218,9 +218,9 @@ def test_run_id_pattern(store):
 
 
 def test_unique_run_ids(store):
-    document = factory.session_document(n_runs=4)
+    document = closedform.session_document(n_runs=4)
     document["runs"][3]["run_id"] = "r2"
-    answers = factory.questionnaire(document).drop_duplicates("run_id")
+    answers = closedform.questionnaire(document).drop_duplicates("run_id")
     result, _ = ingest_with(store, document, answers)
     assert result.outcomes[0].runs_ingested == 2
     assert sorted(f["row"] for f in store.failures(rule="unique_run_id")) == [2, 4]
@@ -228,8 +228,8 @@ def test_unique_run_ids(store):
 
 
 def test_run_without_questionnaire_row(store):
-    document = factory.session_document()
-    answers = factory.questionnaire(document).iloc[[0, 2]]
+    document = closedform.session_document()
+    answers = closedform.questionnaire(document).iloc[[0, 2]]
     result, _ = ingest_with(store, document, answers)
     assert result.outcomes[0].runs_ingested == 2
     failure = only(store.failures(rule="has_questionnaire_row"))
@@ -237,8 +237,8 @@ def test_run_without_questionnaire_row(store):
 
 
 def test_missing_run_file(store):
-    document = factory.session_document()
-    folder = factory.write_session(store.raw, document)
+    document = closedform.session_document()
+    folder = closedform.write_session(store.raw, document)
     (folder / "runs" / "r2.csv").unlink()
     result = store.ingest()
     assert_run_kept_out(store, result, "r2")
@@ -251,7 +251,7 @@ def test_missing_run_file(store):
     [("7.5", "answer_integer"), ("x", "answer_integer"), ("", "answer_integer"), ("11", "answer_on_scale"), ("0", "answer_on_scale")],
 )
 def test_answers(store, answer, rule):
-    answers = factory.questionnaire(factory.session_document()).astype(object)
+    answers = closedform.questionnaire(closedform.session_document()).astype(object)
     answers.loc[1, "q3"] = answer
     result, _ = ingest_with(store, answers=answers)
     assert_run_kept_out(store, result, "r2")
@@ -261,9 +261,9 @@ def test_answers(store, answer, rule):
 
 
 def test_declared_scale(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["questionnaire"] = {"scale": [1, 5]}
-    answers = factory.questionnaire(document)
+    answers = closedform.questionnaire(document)
     answers[["q1", "q2", "q3", "q4", "q5"]] = 3
     answers.loc[0, "q1"] = 6
     result, _ = ingest_with(store, document, answers)
@@ -273,7 +273,7 @@ def test_declared_scale(store):
 
 
 def test_questionnaire_row_without_run(store):
-    answers = factory.questionnaire(factory.session_document())
+    answers = closedform.questionnaire(closedform.session_document())
     answers = pd.concat([answers, answers.iloc[[0]].assign(run_id="r9")], ignore_index=True)
     result, _ = ingest_with(store, answers=answers)
     assert result.outcomes[0].runs_ingested == 3
@@ -283,7 +283,7 @@ def test_questionnaire_row_without_run(store):
 
 
 def test_two_questionnaire_rows_for_a_run(store):
-    answers = factory.questionnaire(factory.session_document())
+    answers = closedform.questionnaire(closedform.session_document())
     answers = pd.concat([answers, answers.iloc[[1]]], ignore_index=True)
     result, _ = ingest_with(store, answers=answers)
     assert_run_kept_out(store, result, "r2")
@@ -291,7 +291,7 @@ def test_two_questionnaire_rows_for_a_run(store):
 
 
 def test_driver_matches_run(store):
-    answers = factory.questionnaire(factory.session_document())
+    answers = closedform.questionnaire(closedform.session_document())
     answers.loc[1, "driver_id"] = "d7"
     result, _ = ingest_with(store, answers=answers)
     assert_run_kept_out(store, result, "r2")
@@ -304,7 +304,7 @@ def test_driver_matches_run(store):
 
 def broken_run(store, edit, run_id="r3"):
     """Ingest a session whose run ``run_id`` went through ``edit`` (a function of its frame)."""
-    frame = factory.run_signals("turning", 30.0)
+    frame = closedform.run_signals("turning", 30.0)
     frame = edit(frame) if edit else frame
     result, _ = ingest_with(store, signals={run_id: frame})
     return result
@@ -419,7 +419,7 @@ def test_sample_jitter(store):
 
 
 def test_min_sample_rate(store):
-    slow = factory.run_signals("turning", 30.0, rate_hz=10.0)
+    slow = closedform.run_signals("turning", 30.0, rate_hz=10.0)
     result, _ = ingest_with(store, signals={"r3": slow})
     assert_run_kept_out(store, result, "r3")
     failure = only(store.failures(rule="min_sample_rate"))
@@ -427,7 +427,7 @@ def test_min_sample_rate(store):
 
 
 def test_short_gaps_are_interpolated_and_counted(store):
-    frame = factory.run_signals("turning", 30.0)
+    frame = closedform.run_signals("turning", 30.0)
     truth = frame.copy()
     frame.loc[100:109, "AccY"] = np.nan  # 10 samples = 0.1 s: the longest gap filled
     frame = frame.drop(index=range(300, 305))  # 5 lost rows: a time gap of 0.05 s
@@ -467,9 +467,9 @@ def test_long_time_gap(store):
 
 
 def test_unreadable_file(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["runs"][2]["file"] = "runs/r3.parquet"
-    folder = factory.write_session(store.raw, document)
+    folder = closedform.write_session(store.raw, document)
     (folder / "runs" / "r3.parquet").write_bytes(b"PAR1 this is not parquet")
     result = store.ingest()
     assert_run_kept_out(store, result, "r3")
@@ -477,9 +477,9 @@ def test_unreadable_file(store):
 
 
 def test_parquet_run_file(store):
-    document = factory.session_document()
+    document = closedform.session_document()
     document["runs"][2]["file"] = "runs/r3.parquet"
-    factory.write_session(store.raw, document)
+    closedform.write_session(store.raw, document)
     assert store.ingest().clean
     samples = pd.read_parquet(store.out / "samples" / "s1.parquet")
     assert (samples["run_id"] == "r3").sum() == 600
@@ -487,11 +487,11 @@ def test_parquet_run_file(store):
 
 def test_every_failure_in_one_pass(store):
     """Lazy validation: one ingest reports the failures of every file at once."""
-    document = factory.session_document(n_runs=4)
+    document = closedform.session_document(n_runs=4)
     document["runs"][0]["target_speed_kmh"] = -1
-    answers = factory.questionnaire(document).astype(object)
+    answers = closedform.questionnaire(document).astype(object)
     answers.loc[1, "q1"] = "x"
-    bad = factory.run_signals("turning", 30.0)
+    bad = closedform.run_signals("turning", 30.0)
     bad.loc[10, "VehicleSpeed"] = 999.0
     bad.loc[20, "YawRate"] = np.inf
     result, _ = ingest_with(store, document, answers, {"r3": bad})
@@ -505,10 +505,10 @@ def test_every_failure_in_one_pass(store):
 
 @pytest.mark.parametrize("path", ["../s0/runs/r1.csv", "/etc/hostname", "runs/../../s0/runs/r1.csv"])
 def test_path_traversal(store, path):
-    factory.write_session(store.raw, factory.session_document("s0"))
-    document = factory.session_document()
+    closedform.write_session(store.raw, closedform.session_document("s0"))
+    document = closedform.session_document()
     document["runs"][1]["file"] = path
-    factory.write_session(store.raw, document)
+    closedform.write_session(store.raw, document)
     result = store.ingest()
     outcome = {o.session_id: o for o in result.outcomes}["s1"]
     assert outcome.runs_ingested == 2
@@ -518,8 +518,8 @@ def test_path_traversal(store, path):
 
 def test_symlink_leading_out(store, tmp_path):
     outside = tmp_path / "outside.csv"
-    factory.run_signals("obstacle_avoidance", 60.0).to_csv(outside, index=False)
-    folder = factory.write_session(store.raw)
+    closedform.run_signals("obstacle_avoidance", 60.0).to_csv(outside, index=False)
+    folder = closedform.write_session(store.raw)
     (folder / "runs" / "r2.csv").unlink()
     os.symlink(outside, folder / "runs" / "r2.csv")
     result = store.ingest()
@@ -528,7 +528,7 @@ def test_symlink_leading_out(store, tmp_path):
 
 
 def test_symlink_inside_is_followed(store):
-    folder = factory.write_session(store.raw)
+    folder = closedform.write_session(store.raw)
     (folder / "runs" / "r2.csv").rename(folder / "runs" / "take2.csv")
     os.symlink("take2.csv", folder / "runs" / "r2.csv")
     assert store.ingest().clean
@@ -536,8 +536,8 @@ def test_symlink_inside_is_followed(store):
 
 def test_metadata_link_leading_out(store, tmp_path):
     outside = tmp_path / "elsewhere.csv"
-    factory.questionnaire(factory.session_document()).to_csv(outside, index=False)
-    folder = factory.write_session(store.raw)
+    closedform.questionnaire(closedform.session_document()).to_csv(outside, index=False)
+    folder = closedform.write_session(store.raw)
     (folder / "questionnaire.csv").unlink()
     os.symlink(outside, folder / "questionnaire.csv")
     result = store.ingest()
@@ -546,7 +546,7 @@ def test_metadata_link_leading_out(store, tmp_path):
 
 
 def test_questionnaire_that_is_not_csv(store):
-    folder = factory.write_session(store.raw)
+    folder = closedform.write_session(store.raw)
     (folder / "questionnaire.csv").write_text('run_id,driver_id,q1,q2,q3,q4,q5\n"r1,d1,1,1,1,1,1\n')
     result = store.ingest()
     assert_session_quarantined(store, result)
@@ -555,8 +555,8 @@ def test_questionnaire_that_is_not_csv(store):
 
 def test_every_failing_row_is_kept_out(store):
     """Failures are summarised past twenty per run, never past twenty questionnaire rows."""
-    document = factory.session_document(n_runs=25)
-    answers = factory.questionnaire(document).assign(q1=11)
+    document = closedform.session_document(n_runs=25)
+    answers = closedform.questionnaire(document).assign(q1=11)
     result, _ = ingest_with(store, document, answers)
     assert result.outcomes[0].runs_ingested == 0
     assert sorted(f["row"] for f in store.failures(rule="answer_on_scale")) == list(range(1, 26))

@@ -327,7 +327,7 @@ def test_rater_answers_are_integers_on_the_scale():
 
 def test_rater_source_knows_no_ahp_weights():
     """The AHP must find the weights in the answers; a rater that used them would hand them over."""
-    source = (REPO / "pipeline" / "simulate" / "rater.py").read_text()
+    source = (REPO / "fieldsim" / "rater.py").read_text()
     tree_ = ast.parse(source)
     docstrings = {id(node.body[0].value) for node in ast.walk(tree_) if isinstance(node, (ast.Module, ast.FunctionDef, ast.ClassDef)) and ast.get_docstring(node)}
     numbers = {node.value for node in ast.walk(tree_) if isinstance(node, ast.Constant) and isinstance(node.value, float)}

@@ -17,7 +17,7 @@ import pipeline.ingest
 from foundation.files import LOCK, atomic_write
 from pipeline.settings import IngestSettings
 from schemas.runlog import RunLogRules
-from tests import factory
+from fieldsim import closedform
 
 DRIVEFEEL = [sys.executable, "-m", "drivefeel.cli"]
 
@@ -32,12 +32,12 @@ def snapshot(folder: Path) -> dict[str, tuple[int, str]]:
 
 
 def two_sessions(store, bad_second: bool = False):
-    factory.write_session(store.raw, factory.session_document("s1"))
+    closedform.write_session(store.raw, closedform.session_document("s1"))
     answers = None
     if bad_second:
-        answers = factory.questionnaire(factory.session_document("s2")).astype(object)
+        answers = closedform.questionnaire(closedform.session_document("s2")).astype(object)
         answers.loc[0, "q1"] = "x"
-    factory.write_session(store.raw, factory.session_document("s2"), answers)
+    closedform.write_session(store.raw, closedform.session_document("s2"), answers)
 
 
 def assert_readable(out: Path) -> None:
@@ -91,7 +91,7 @@ def test_added_and_removed_sessions(store):
     two_sessions(store)
     store.ingest()
     before = snapshot(store.out)
-    factory.write_session(store.raw, factory.session_document("s3"))
+    closedform.write_session(store.raw, closedform.session_document("s3"))
     result = store.ingest()
     assert {o.session_id: o.status for o in result.outcomes} == {"s1": "up_to_date", "s2": "up_to_date", "s3": "ingested"}
     assert snapshot(store.out)["samples/s1.parquet"] == before["samples/s1.parquet"]
@@ -112,7 +112,7 @@ def test_fixed_session_leaves_quarantine(store):
     two_sessions(store, bad_second=True)
     store.ingest()
     assert (store.out / "quarantine" / "s2" / "report.json").exists()
-    factory.questionnaire(factory.session_document("s2")).to_csv(store.raw / "s2" / "questionnaire.csv", index=False)
+    closedform.questionnaire(closedform.session_document("s2")).to_csv(store.raw / "s2" / "questionnaire.csv", index=False)
     result = store.ingest()
     assert result.clean and not (store.out / "quarantine" / "s2").exists()
     assert len(pd.read_parquet(store.out / "questionnaire.parquet")) == 6
@@ -137,11 +137,11 @@ def test_raw_data_is_never_modified(store):
 
 def test_crash_between_sessions_leaves_store_readable(store, monkeypatch):
     for name in ("s1", "s2", "s3"):
-        factory.write_session(store.raw, factory.session_document(name))
+        closedform.write_session(store.raw, closedform.session_document(name))
     store.ingest()
     for name in ("s1", "s2", "s3"):  # change every session, then crash after the first commit
         (store.raw / name / "questionnaire.csv").write_text(
-            factory.questionnaire(factory.session_document(name)).assign(q1=9).to_csv(index=False)
+            closedform.questionnaire(closedform.session_document(name)).assign(q1=9).to_csv(index=False)
         )
     commit = pipeline.ingest._commit
     calls = []
@@ -166,9 +166,9 @@ def test_crash_between_sessions_leaves_store_readable(store, monkeypatch):
 
 def test_killed_process_leaves_store_readable(store):
     for k in range(8):
-        document = factory.session_document(f"s{k}", n_runs=6)
-        signals = {r["run_id"]: factory.run_signals(r["test"], r["target_speed_kmh"], duration_s=20.0) for r in document["runs"]}
-        factory.write_session(store.raw, document, signals=signals)
+        document = closedform.session_document(f"s{k}", n_runs=6)
+        signals = {r["run_id"]: closedform.run_signals(r["test"], r["target_speed_kmh"], duration_s=20.0) for r in document["runs"]}
+        closedform.write_session(store.raw, document, signals=signals)
     process = subprocess.Popen([*DRIVEFEEL, "ingest", str(store.raw), "--out", str(store.out)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
     while not (store.out / "manifest.json").exists() and process.poll() is None and time.monotonic() < deadline:
@@ -197,7 +197,7 @@ def test_failed_write_keeps_the_old_file(tmp_path):
 
 def test_concurrent_ingests(store):
     for k in range(4):
-        factory.write_session(store.raw, factory.session_document(f"s{k}"))
+        closedform.write_session(store.raw, closedform.session_document(f"s{k}"))
     command = [*DRIVEFEEL, "ingest", str(store.raw), "--out", str(store.out)]
     processes = [subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(2)]
     outputs = [p.communicate(timeout=120) for p in processes]
@@ -212,7 +212,7 @@ def test_concurrent_ingests(store):
 def test_lock_timeout(store):
     from filelock import FileLock
 
-    factory.write_session(store.raw)
+    closedform.write_session(store.raw)
     store.out.mkdir()
     with FileLock(store.out / LOCK):
         done = subprocess.run(
@@ -227,7 +227,7 @@ def test_lock_timeout(store):
 
 
 def test_stale_temporary_files_are_cleared(store):
-    factory.write_session(store.raw)
+    closedform.write_session(store.raw)
     (store.out / "samples").mkdir(parents=True)
     stale = store.out / "samples" / ".s1.parquet.999.tmp"
     stale.write_bytes(b"half")

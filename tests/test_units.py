@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from pipeline.ingest import ingest
 from schemas.signals import SIGNALS
 from schemas.units import ALIASES, UNITS, canonical_unit, si_factor
-from tests.factory import session_document, write_session
+from fieldsim.closedform import session_document, write_session
 
 # --------------------------------------------------------------------------- the table itself
 

@@ -1,7 +1,9 @@
-"""Hand-made raw sessions for the tests: a valid session as plain data, mutated per test.
+"""Closed-form raw sessions: a valid session as plain data, any part of which can be replaced.
 
-Signals are closed-form (a steady circle, a cosine lane change) in a logger's own names and units,
-so each test can break one rule and assert exactly that failure.
+Signals are closed-form (a steady circle, a cosine lane change) in a logger's own names and units
+(km/h, g, deg/s, deg), with none of the driver simulation's cost. The tests break one rule of such
+a session and assert exactly that failure; ``bench/ingest.py`` builds its large stores from them.
+They are simulated data like the rest of :mod:`fieldsim`: ``session_document`` says so.
 """
 
 from __future__ import annotations
