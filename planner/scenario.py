@@ -269,20 +269,24 @@ class Scenario:
         return self.road.lanes[self.ego.lane]
 
 
-def load_scenario(path: Path | str) -> Scenario:
-    """Read a scenario file (schema in the module docstring), checking every key and value."""
-    path = Path(path)
+def read_toml(path: Path, error: type[RuleError]) -> dict:
+    """A TOML file's document; a missing, unreadable or malformed file is ``error`` naming the rule."""
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ScenarioError(path, "", "file_exists", "no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise ScenarioError(path, "", "readable", str(error)) from None
+        raise error(path, "", "file_exists", "no such file") from None
+    except (OSError, UnicodeDecodeError) as reason:
+        raise error(path, "", "readable", str(reason)) from None
     try:
-        document = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise ScenarioError(path, "", "toml_syntax", str(error)) from None
-    return _Reader(path).scenario(document)
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as reason:
+        raise error(path, "", "toml_syntax", str(reason)) from None
+
+
+def load_scenario(path: Path | str) -> Scenario:
+    """Read a scenario file (schema in the module docstring), checking every key and value."""
+    path = Path(path)
+    return _Reader(path).scenario(read_toml(path, ScenarioError))
 
 
 def along_straight_road(scenario: Scenario, tolerance_m: float = 0.05, source: Path | str | None = None) -> Scenario:

@@ -124,12 +124,7 @@ def confidence_paths(
     scenario : planner.scenario.Scenario
         Gives the road and the obstacles drawn under the paths.
     path : pathlib.Path
-        Where the PNG goes.
-
-    Returns
-    -------
-    pathlib.Path
-        ``path``, once written.
+        Where the PNG goes; returned once it is written.
 
     Raises
     ------

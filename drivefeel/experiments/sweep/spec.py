@@ -6,14 +6,13 @@ import dataclasses
 import json
 import math
 import re
-import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from drivefeel.experiments.settings import LoopSettings
-from planner.scenario import FileChecks, RuleError
+from planner.scenario import FileChecks, RuleError, read_toml
 from planner.settings import DRIVING_STYLES
 
 #: The weight axes, in the grid's order.
@@ -157,14 +156,4 @@ def load_sweep(path: Path | str) -> SweepSpec:
     the S axis) and the rule.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise SweepError(path, "", "file_exists", "no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise SweepError(path, "", "readable", str(error)) from None
-    try:
-        document = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise SweepError(path, "", "toml_syntax", str(error)) from None
-    return _Reader(path).spec(document)
+    return _Reader(path).spec(read_toml(path, SweepError))
