@@ -4,6 +4,7 @@ the results table, ``sweep.json`` and the MLflow record (files in :mod:`drivefee
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import json
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -205,13 +206,15 @@ def _submit_and_collect(client, todo: list[SweepPoint], files: SweepFolder, reco
 
 
 def _sweep_document(spec: SweepSpec, folder: Path, points: list[SweepPoint], table: pd.DataFrame, ran: int, skipped: int) -> dict:
-    """``sweep.json``: the spec, the counts, and the MLflow parents recorded so far."""
+    """``sweep.json``: the spec, the closed loop's effective settings, the counts, and the MLflow
+    parents recorded so far."""
     previous = _read_record(SweepFolder(folder).document) or {}
     counts = table["status"].value_counts()
     return {
         "spec": spec_document(spec),
         "format": FORMAT,
         "settings_sha256": points[0].settings_sha256 if points else None,
+        "loop": json_ready(dataclasses.asdict(points[0].loop)) if points else None,
         "points": len(points),
         "ok": int(counts.get("ok", 0)),
         "failed": int(counts.get("failed", 0)),
