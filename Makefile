@@ -43,14 +43,21 @@ services: $(STAMP)
 services-stop:
 	VENV=$(VENV) scripts/services.sh stop
 
-# tests/test_team_server.py (marker `server`) needs the services: started here unless they already
-# run (then left running), stopped afterwards whatever pytest's result, Ctrl-C included.
+# tests/drivefeel/test_team_server.py (marker `server`) needs the services: started here unless
+# they already run (then left running), stopped afterwards whatever pytest's result, Ctrl-C included.
+# Their MLflow server runs without its job runner (MLflow's GenAI jobs, which drivefeel does not
+# use): its nine consumer processes would take half a minute of CPU from the tests as they start.
+# The tests run on PYTEST_WORKERS pytest-xdist processes (0: all in one), a whole test file at a
+# time per worker (--dist loadfile), so that a file's module fixtures are built once, in the order
+# tests/conftest.py collects them (longest files first, --no-loadscope-reorder); the session
+# fixtures of tests/conftest.py are built once per run whatever the number of workers.
+PYTEST_WORKERS ?= 2
 PYTEST_ARGS ?=
 test: $(STAMP)
 	@owned=0; VENV=$(VENV) scripts/services.sh status >/dev/null 2>&1 || owned=1; \
 	trap 'if [ $$owned = 1 ]; then VENV=$(VENV) scripts/services.sh stop; fi' EXIT; trap 'exit 130' INT TERM HUP; \
-	if [ $$owned = 1 ]; then VENV=$(VENV) scripts/services.sh start >/dev/null || exit 1; fi; \
-	$(PY) -m pytest $(PYTEST_ARGS)
+	if [ $$owned = 1 ]; then MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false VENV=$(VENV) scripts/services.sh start >/dev/null || exit 1; fi; \
+	$(PY) -m pytest -n $(PYTEST_WORKERS) --dist loadfile --no-loadscope-reorder $(PYTEST_ARGS)
 
 bench: $(STAMP)
 	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team,bench]'

@@ -62,12 +62,37 @@ def scalars(found: dict[str, pa.Table], entity: str) -> tuple[np.ndarray, np.nda
     return times, values
 
 
-def content(path: Path) -> dict[str, list[str]]:
-    """Everything in the recording, comparable across writes: entity -> its rows, each as sorted JSON."""
+class Rows:
+    """An entity's rows, compared as a multiset: equal when, row for row in some order, the rows
+    as JSON (keys sorted) are the same.
+
+    Arrow decides first: the same columns (by name) holding the same values in time order are the
+    same rows, and nothing is converted. Only when Arrow sees a difference (NaN is never equal to
+    itself in Arrow, and rows of one time may come in another order) are the rows compared as
+    sorted JSON text, row by row, which is slow on the large recordings.
+    """
+
+    def __init__(self, table: pa.Table):
+        self.table = table.select(sorted(table.column_names))
+
+    def json(self) -> list[str]:
+        return sorted(json.dumps(row, sort_keys=True, default=str) for row in self.table.to_pylist())
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, Rows):
+            return NotImplemented
+        return self.table.equals(other.table) or self.json() == other.json()
+
+    def __repr__(self) -> str:
+        return f"Rows({self.table.num_rows} rows: {', '.join(self.table.column_names)})"
+
+
+def content(path: Path) -> dict[str, Rows]:
+    """Everything in the recording, comparable across writes: entity -> its :class:`Rows`."""
     rows = {}
     for static in (True, False):
         for entity, table in tables(path, static).items():
-            rows[f"{entity} static={static}"] = sorted(json.dumps(row, sort_keys=True, default=str) for row in table.to_pylist())
+            rows[f"{entity} static={static}"] = Rows(table)
     return rows
 
 

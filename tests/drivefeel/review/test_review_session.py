@@ -15,21 +15,18 @@ from drivefeel.review.session import (
     signal_columns,
 )
 from foundation.catalog import Store
-from pipeline.ingest import ingest
 from schemas.signals import INDEX_COLUMNS
 from tests import rrd
-from tests.conftest import REPO
+from tests.support import views_of
 
 SESSION = "sim2026-obstacle"  # 40 runs
 OTHER = "sim2026-turning"  # 20 runs
 
 
 @pytest.fixture(scope="module")
-def store(tmp_path_factory):
-    """The committed demo sessions, ingested."""
-    out = tmp_path_factory.mktemp("store")
-    ingest(REPO / "data" / "raw", out)
-    return out
+def store(demo_store):
+    """The committed demo sessions, ingested (the shared ``demo_store``: read-only)."""
+    return demo_store.path
 
 
 @pytest.fixture(scope="module")
@@ -50,15 +47,6 @@ def source(store):
 @pytest.fixture(scope="module")
 def recording(store, tmp_path_factory):
     return record_session(store, SESSION, tmp_path_factory.mktemp("rec") / "session.rrd")
-
-
-def views_of(container):
-    """Every view below a blueprint container."""
-    for part in container.contents:
-        if hasattr(part, "class_identifier"):
-            yield part
-        else:
-            yield from views_of(part)
 
 
 SIGNALS = ("vx_mps", "ay_mps2", "yaw_rate_radps", "x_m", "y_m", "psi_rad", "ax_mps2", "steer_rad", "lateral_jerk_mps3", "yaw_acc_radps2")

@@ -15,7 +15,7 @@ from foundation.cluster import dask_client
 from foundation.files import LOCK
 from pipeline.ingest import ingest
 from fieldsim import closedform
-from tests.conftest import REPO
+from tests.support import DEMO_RAW
 
 
 def contents(folder) -> dict[str, str]:
@@ -74,9 +74,10 @@ def test_a_rerun_on_dask_leaves_unchanged_sessions_alone_and_takes_a_changed_one
     assert pd.read_parquet(out / "sessions.parquet").query("session_id == 's2'").shape[0] == 2
 
 
-def test_the_command_validates_on_a_local_cluster(tmp_path):
-    """``--workers 2`` from the command line, on the committed demo sessions."""
-    done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "ingest", str(REPO / "data" / "raw"), "--out", str(tmp_path / "store"), "--workers", "2"], capture_output=True, text=True, timeout=300)
+def test_the_command_validates_on_a_local_cluster(tmp_path, demo_store):
+    """``--workers 2`` from the command line, on the committed demo sessions; the serial ingest
+    of the same sessions is the shared ``demo_store``."""
+    done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "ingest", str(DEMO_RAW), "--out", str(tmp_path / "store"), "--workers", "2"], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    serial = ingest(REPO / "data" / "raw", tmp_path / "serial")
-    assert serial.clean and contents(tmp_path / "store") == contents(tmp_path / "serial")
+    serial = demo_store.result
+    assert serial.clean and contents(tmp_path / "store") == contents(demo_store.path)

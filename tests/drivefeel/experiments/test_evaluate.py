@@ -30,13 +30,10 @@ from drivefeel.experiments.suite import (
 from drivefeel.settings import load_settings
 from foundation.config import SettingsError
 from models import export
-from models.classifiers import CLASSIFIERS
 from models.training import ModelSettings, export_model, train
-from pipeline.ingest import ingest
 from planner.scenario import load_bundled
 from planner.settings import DRIVING_STYLES, PlannerConfig
-from tests.conftest import REPO
-from tests.test_export import labelled_indices
+from tests.support import mlflow_copy, mlflow_state_restored, run_tiny_suite
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
 
@@ -46,9 +43,8 @@ FAST = LoopSettings(plant=PlantSettings(model="st"))
 
 
 @pytest.fixture(scope="module")
-def champion():
-    X, y = labelled_indices()
-    return export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes", {"data_sha256": "fixture"}))
+def champion(fixture_champion):
+    return fixture_champion
 
 
 @pytest.fixture(scope="module")
@@ -124,10 +120,13 @@ def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(sui
     assert not [p for p in (tmp_path / "one").rglob(".*")]
 
 
-def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, tmp_path):
+def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, tmp_path, mlflow_template):
     import mlflow
 
-    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    uri = mlflow_copy(mlflow_template, tmp_path)
+    # the suite's experiment with its artifacts under tmp_path (log_to_mlflow would otherwise make it
+    # with the default artifact root, ./mlruns of the working directory)
+    mlflow.MlflowClient(uri).create_experiment(EXPERIMENT, artifact_location=(tmp_path / "mlruns").as_uri())
     provenance = {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "version": "", "classifier": "minimum_risk_bayes", "sha256": "1" * 64, "data_sha256": "fixture"}}
     paths = write_suite(suite, tmp_path / "out", provenance)
     parent = log_to_mlflow(suite, paths, provenance, uri)
@@ -179,9 +178,10 @@ def test_planner_weights_come_from_set_and_bad_ones_are_refused():
 TIMINGS = ["plan_solve_s", "tracker_solve_s"]
 
 
-def test_the_suite_reproduces_from_the_same_inputs(champion):
-    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",))
-    one, two = run_paper_suite(CAR, champion, tiny, FAST), run_paper_suite(CAR, champion, tiny, FAST)
+def test_the_suite_reproduces_from_the_same_inputs(champion, tiny_suite):
+    """The shared ``tiny_suite`` (run once per test run, maybe in another process) against a run
+    of its own from the same builder: two independent computations from the same inputs."""
+    one, two = tiny_suite, run_tiny_suite(champion)
     assert one.runs.keys() == two.runs.keys() == {"A", "B", "double_obstacle"}
     for name in one.runs:
         pd.testing.assert_frame_equal(one.runs[name].log.drop(columns=TIMINGS), two.runs[name].log.drop(columns=TIMINGS))
@@ -190,18 +190,18 @@ def test_the_suite_reproduces_from_the_same_inputs(champion):
 
 
 @pytest.fixture(scope="module")
-def demo_champion(tmp_path_factory):
-    """The champion `make demo` exports: the committed sessions, ingested and trained as the demo does."""
+def demo_champion(tmp_path_factory, demo_store, mlflow_template):
+    """The champion `make demo` exports: the committed sessions, ingested (the shared
+    ``demo_store``) and trained as the demo does."""
     import mlflow
 
-    store = tmp_path_factory.mktemp("store")
-    ingest(REPO / "data" / "raw", store)
     root = tmp_path_factory.mktemp("mlflow")
-    uri = f"sqlite:///{root / 'mlflow.db'}"
-    mlflow.set_tracking_uri(uri)
-    mlflow.create_experiment(ModelSettings().experiment, artifact_location=(root / "mlruns").as_uri())
-    train(store / "runs.parquet", ModelSettings(), uri)
-    return export_model("models:/drivefeel-confidence@champion", root / "champion.json", uri)
+    uri = mlflow_copy(mlflow_template, root)
+    with mlflow_state_restored():
+        mlflow.set_tracking_uri(uri)
+        mlflow.create_experiment(ModelSettings().experiment, artifact_location=(root / "mlruns").as_uri())
+        train(demo_store.runs, ModelSettings(), uri)
+        yield export_model("models:/drivefeel-confidence@champion", root / "champion.json", uri)
 
 
 def test_with_the_demo_champion_planner_b_has_no_fewer_good_and_no_more_poor_points(demo_champion):

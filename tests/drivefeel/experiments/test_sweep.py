@@ -32,12 +32,10 @@ from drivefeel.experiments.sweep.spec import SweepError, load_sweep
 from drivefeel.experiments.sweep.table import VOLATILE_COLUMNS, results_table
 from drivefeel.experiments.sweep.tracking import EXPERIMENT
 from models import export
-from models.classifiers import CLASSIFIERS
 from planner import codegen
 from planner.scenario import load_bundled
 from planner.settings import PlannerSettings
-from tests.conftest import REPO
-from tests.test_export import labelled_indices
+from tests.support import REPO, fixture_champion_document, mlflow_copy
 from vehicle.plant import PlantSettings
 
 SHORT = """
@@ -65,16 +63,16 @@ def write_sweep(path: Path, name: str, grid: str, plant: str = "st") -> Path:
 
 
 @pytest.fixture(scope="module")
-def root(tmp_path_factory):
-    """Inputs (a short scenario, one that does not load, a fixture champion) and an MLflow store."""
+def root(tmp_path_factory, mlflow_template):
+    """Inputs (a short scenario, one that does not load, a fixture champion) and an MLflow store
+    (a copy of the migrated template)."""
     import mlflow
 
     root = tmp_path_factory.mktemp("sweep")
     (root / "short.toml").write_text(SHORT, encoding="utf-8")
     (root / "broken.toml").write_text(SHORT.replace("lanes = 2", "lanes = 2\nbanking_deg = 3"), encoding="utf-8")
-    X, y = labelled_indices()
-    export.write(root / "model.json", export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes", {"data_sha256": "fixture"}))
-    uri = f"sqlite:///{root / 'mlflow.db'}"
+    export.write(root / "model.json", fixture_champion_document())
+    uri = mlflow_copy(mlflow_template, root)
     mlflow.MlflowClient(uri).create_experiment(EXPERIMENT, artifact_location=(root / "mlruns").as_uri())
     return root
 

@@ -18,8 +18,9 @@ from asammdf import MDF, Signal
 
 from pipeline.ingest import ingest
 from fieldsim.closedform import questionnaire, session_document, write_session
+from tests.support import SHARED_DATA
 
-REAL_LOG = Path(__file__).resolve().parents[1].parent / "shared/data/real/comma2k19_segment40.mf4"
+REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
 
 # --------------------------------------------------------------------------- synthetic files
 

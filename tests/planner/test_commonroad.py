@@ -24,9 +24,10 @@ from planner.commonroad import (
 )
 from planner.scenario import ScenarioError, Weights, load_bundled
 from vehicle.footprint import clearance_m, footprints, road_margin_m
+from tests.support import COMMONROAD
 from vehicle.params import vehicle
 
-COMMONROAD_DIR = Path(__file__).resolve().parents[1].parent / "shared/data/commonroad"
+COMMONROAD_DIR = COMMONROAD
 OVER = COMMONROAD_DIR / "ZAM_Over-1_1.xml"
 TUTORIAL = COMMONROAD_DIR / "ZAM_Tutorial-1_2_T-1.xml"
 

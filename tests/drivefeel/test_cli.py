@@ -11,7 +11,7 @@ import sys
 import termios
 
 from fieldsim import closedform
-from tests.conftest import REPO
+from tests.support import REPO
 
 DRIVEFEEL = [sys.executable, "-m", "drivefeel.cli"]
 

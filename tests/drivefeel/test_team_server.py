@@ -26,7 +26,7 @@ import pytest
 
 from models import export
 from models.settings import ModelSettings
-from tests.conftest import REPO
+from tests.support import REPO
 
 pytestmark = pytest.mark.server
 
@@ -69,12 +69,8 @@ def server() -> Server:
 
 
 @pytest.fixture(scope="module")
-def runs_parquet(tmp_path_factory) -> Path:
-    from pipeline.ingest import ingest
-
-    store = tmp_path_factory.mktemp("store")
-    ingest(REPO / "data" / "raw", store)
-    return store / "runs.parquet"
+def runs_parquet(demo_store) -> Path:
+    return demo_store.runs
 
 
 @pytest.fixture

@@ -15,8 +15,7 @@ import pandas as pd
 import pytest
 import rerun as rr
 
-from drivefeel.experiments.settings import LoopSettings, SuiteSettings
-from drivefeel.experiments.suite import run_paper_suite, write_suite
+from drivefeel.experiments.suite import write_suite
 from drivefeel.review.evaluation import (
     LIMITS,
     SIGNALS,
@@ -25,17 +24,11 @@ from drivefeel.review.evaluation import (
     record_evaluation,
 )
 from drivefeel.review.recording import LABEL_RGB, ReviewError
-from models import export
-from models.classifiers import CLASSIFIERS
 from planner import fields
 from planner.scenario import Weights, load_bundled
 from tests import rrd
-from tests.test_export import labelled_indices
 from vehicle.params import vehicle
-from vehicle.plant import PlantSettings
 
-TINY = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",))
-FAST = LoopSettings(plant=PlantSettings(model="st"))
 CAR = vehicle()
 
 
@@ -44,11 +37,10 @@ def f32(values) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def folder(tmp_path_factory):
-    X, y = labelled_indices()
-    champion = export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes", {"data_sha256": "fixture"}))
+def folder(tmp_path_factory, tiny_suite):
+    """The shared ``tiny_suite`` (the fixture champion's), written as `drivefeel evaluate` writes it."""
     out = tmp_path_factory.mktemp("evaluation") / "paper"
-    write_suite(run_paper_suite(CAR, champion, TINY, FAST), out, {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "classifier": "minimum_risk_bayes", "sha256": "0" * 64}})
+    write_suite(tiny_suite, out, {"suite": "paper", "vehicle": CAR.name, "model": {"source": "fixture.json", "classifier": "minimum_risk_bayes", "sha256": "0" * 64}})
     return out
 
 

@@ -24,11 +24,11 @@ from pipeline.scores import (
 )
 from pipeline.settings import IngestSettings
 from schemas.signals import INDEX_COLUMNS
-from tests.conftest import REPO
+from tests.support import DEMO_RAW
 from vehicle.indices import DerivativeFilter
 
 PAPER_WEIGHTS = (0.09, 0.18, 0.18, 0.18, 0.37)
-DEMO = REPO / "data" / "raw"
+DEMO = DEMO_RAW
 
 
 def answers(rows, scale=(1, 10)) -> pd.DataFrame:
@@ -93,15 +93,8 @@ def test_the_cli_refuses_a_bad_config_before_ingesting(tmp_path):
     assert not (tmp_path / "out").exists()
 
 
-@pytest.fixture(scope="module")
-def demo_store(tmp_path_factory):
-    out = tmp_path_factory.mktemp("store")
-    result = ingest(DEMO, out)
-    return out, result
-
-
 def test_ingest_builds_runs_parquet_from_the_demo_sessions(demo_store):
-    out, result = demo_store
+    out, result = demo_store.path, demo_store.result
     runs = pd.read_parquet(out / "runs.parquet")
     assert result.dataset is not None and len(result.dataset) == len(runs) == 60
     assert list(runs.columns) == list(COLUMNS)
@@ -112,7 +105,7 @@ def test_ingest_builds_runs_parquet_from_the_demo_sessions(demo_store):
 
 
 def test_run_rows_agree_with_the_store(demo_store):
-    out, _ = demo_store
+    out = demo_store.path
     runs = pd.read_parquet(out / "runs.parquet")
     questionnaire = pd.read_parquet(out / "questionnaire.parquet")
     joined = runs.merge(questionnaire, on=["session_id", "run_id"], suffixes=("", "_store"))
@@ -161,7 +154,7 @@ def drivefeel(*args, cwd) -> subprocess.CompletedProcess:
 
 
 def test_screen_prints_its_table_and_json(demo_store, tmp_path):
-    out, _ = demo_store
+    out = demo_store.path
     done = drivefeel("screen", "--store", str(out), "--bootstrap", "200", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     for scope in ("all:", "turning:", "obstacle_avoidance:"):

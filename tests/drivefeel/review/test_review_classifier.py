@@ -14,22 +14,18 @@ from drivefeel.review.recording import LABEL_RGB, ReviewError, colormap_rgb
 from models import export
 from models.classifiers import CLASSIFIERS
 from models.training import read_dataset
-from pipeline.ingest import ingest
 from schemas.signals import INDEX_COLUMNS
 from tests import rrd
-from tests.conftest import REPO
-from tests.test_review_session import views_of
+from tests.support import views_of
 
 X_INDEX, Y_INDEX = "ay_mps2", "lateral_jerk_mps3"
 GRID = 120
 
 
 @pytest.fixture(scope="module")
-def runs_path(tmp_path_factory):
+def runs_path(demo_store):
     """The committed demo sessions, ingested: runs.parquet holds their labelled runs."""
-    store = tmp_path_factory.mktemp("store")
-    ingest(REPO / "data" / "raw", store)
-    return store / "runs.parquet"
+    return demo_store.runs
 
 
 def write_model(runs_path, folder, name="minimum_risk_bayes", data_sha256=None):

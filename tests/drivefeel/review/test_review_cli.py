@@ -12,10 +12,9 @@ import pytest
 
 from models import export
 from models.classifiers import CLASSIFIERS
-from pipeline.ingest import ingest
 from schemas.signals import INDEX_COLUMNS
 from tests import rrd
-from tests.conftest import REPO
+from tests.support import copy_demo_store
 
 HEADLESS = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
 
@@ -25,11 +24,11 @@ def drivefeel(*args: str, cwd) -> subprocess.CompletedProcess:
 
 
 @pytest.fixture(scope="module")
-def project(tmp_path_factory):
-    """A working folder with the demo sessions ingested and a classifier exported."""
+def project(tmp_path_factory, demo_store):
+    """A working folder with the demo sessions ingested (a copy of the shared store: the tests
+    write into it) and a classifier exported."""
     root = tmp_path_factory.mktemp("project")
-    store = root / "data" / "processed"
-    ingest(REPO / "data" / "raw", store)
+    store = copy_demo_store(demo_store, root / "data" / "processed")
     runs = pd.read_parquet(store / "runs.parquet")
     model = CLASSIFIERS["euclidean_centre"]().fit(runs[list(INDEX_COLUMNS)].to_numpy(), runs["label"].to_numpy())
     export.write(store / "confidence-model.json", export.document(model, "euclidean_centre", {"data_sha256": "test"}))

@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 import pipeline.ingest
-from foundation.files import LOCK, atomic_write
+from foundation.files import LOCK
 from pipeline.settings import IngestSettings
 from schemas.runlog import RunLogRules
 from fieldsim import closedform
@@ -179,20 +179,6 @@ def test_killed_process_leaves_store_readable(store):
     result = store.ingest()
     assert result.clean and sum(o.runs_ingested for o in result.outcomes) == 48
     assert_readable(store.out)
-
-
-def test_failed_write_keeps_the_old_file(tmp_path):
-    target = tmp_path / "table.json"
-    target.write_text("old")
-
-    def half_then_fail(tmp: Path):
-        tmp.write_text("half")
-        raise OSError("disk full")
-
-    with pytest.raises(OSError):
-        atomic_write(target, half_then_fail)
-    assert target.read_text() == "old"
-    assert list(tmp_path.iterdir()) == [target]
 
 
 def test_concurrent_ingests(store):

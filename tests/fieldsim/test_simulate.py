@@ -28,7 +28,7 @@ from drivefeel.cli import main
 from fieldsim import drivers, logger, rater, sessions
 from fieldsim.settings import Rater, SimulationSettings
 from pipeline.ingest import ingest
-from tests.conftest import REPO
+from tests.support import DEMO_RAW, REPO
 from vehicle import footprint
 from vehicle.params import vehicle
 
@@ -45,7 +45,6 @@ SMALL = dataclasses.replace(
 )
 SMALL_SEED = 11
 POPULATION_DRIVERS, POPULATION_SEED = 12, 7
-DEMO_RAW = REPO / "data" / "raw"
 DEMO_DRIVERS, DEMO_SEED = 10, 2026
 AHP_WEIGHTS_PERCENT = np.array([9, 18, 18, 18, 37])  # the paper's 0.09/0.18/0.18/0.18/0.37, exact
 ITEMS = ["q1", "q2", "q3", "q4", "q5"]
@@ -91,12 +90,11 @@ def driver_of(outcome: sessions.RunOutcome) -> str:
 
 
 @pytest.fixture(scope="module")
-def demo(tmp_path_factory) -> Path:
-    """The committed demo sessions ingested into a temporary store."""
-    out = tmp_path_factory.mktemp("demo") / "processed"
-    result = ingest(DEMO_RAW, out)
+def demo(demo_store) -> Path:
+    """The committed demo sessions ingested into a temporary store (the shared ``demo_store``)."""
+    result = demo_store.result
     assert result.clean, result.quarantined_sessions
-    return out
+    return demo_store.path
 
 
 # --- determinism -------------------------------------------------------------------------------

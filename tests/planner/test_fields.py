@@ -1,4 +1,4 @@
-"""The potential fields and the last points to steer."""
+"""The potential fields (the last points to steer are in tests/vehicle/test_steering_point.py)."""
 
 from __future__ import annotations
 
@@ -10,13 +10,6 @@ import pytest
 
 from planner import fields
 from vehicle.params import vehicle
-from vehicle.steering_point import (
-    PhysicalLimits,
-    lateral_offset_needed_m,
-    physical_last_point_to_steer_m,
-    psychological_last_point_to_steer_m,
-    required_onset_m,
-)
 
 EGO = vehicle()
 OBSTACLE = SimpleNamespace(x_m=50.0, y_m=0.0, psi_rad=0.0, length_m=4.0, width_m=1.8)
@@ -95,24 +88,3 @@ def test_the_grid_is_the_same_function_and_gradients_are_finite():
 def test_field_settings_are_checked():
     with pytest.raises(ValueError):
         fields.FieldSettings(xi=0.0)
-
-
-def test_psychological_last_point_to_steer_is_the_papers_table_interpolated():
-    for kmh, metres in ((10, 7.67), (30, 8.65), (60, 15.27), (80, 18.15)):
-        assert psychological_last_point_to_steer_m(kmh / 3.6) == pytest.approx(metres)
-    assert psychological_last_point_to_steer_m(45 / 3.6) == pytest.approx((8.65 + 15.27) / 2)
-    for kmh in (5, 100):
-        with pytest.raises(ValueError, match="10-80 km/h"):
-            psychological_last_point_to_steer_m(kmh / 3.6)
-
-
-def test_physical_last_point_to_steer_and_the_larger_of_the_two():
-    limits = PhysicalLimits(max_lateral_acceleration_mps2=8.0, reaction_time_s=0.2)
-    dy = lateral_offset_needed_m(0.0, 1.8, 0.0, EGO.width_m, 0.3)
-    assert dy == pytest.approx((1.8 + EGO.width_m) / 2 + 0.3)
-    assert lateral_offset_needed_m(0.0, 1.8, 3.5, EGO.width_m, 0.3) == 0.0  # already beside it
-    v = 80 / 3.6
-    assert physical_last_point_to_steer_m(v, dy, limits) == pytest.approx(v * 0.2 + v * math.sqrt(2 * dy / 8.0))
-    # at 80 km/h the physics asks for more than the drivers' feeling; at 30 km/h the feeling does
-    assert required_onset_m(v, dy, limits) == pytest.approx(physical_last_point_to_steer_m(v, dy, limits))
-    assert required_onset_m(30 / 3.6, dy, limits) == pytest.approx(8.65)

@@ -21,30 +21,29 @@ from models.training import (
     read_dataset,
     train,
 )
-from pipeline.ingest import ingest
 from schemas.signals import INDEX_COLUMNS
-from tests.conftest import REPO
+from tests.support import mlflow_copy, mlflow_state_restored
 
 QUICK = ModelSettings(cv=CrossValidation(repeats=2, bootstrap=200))
 
 
 @pytest.fixture(scope="module")
-def runs_parquet(tmp_path_factory):
-    out = tmp_path_factory.mktemp("store")
-    ingest(REPO / "data" / "raw", out)
-    return out / "runs.parquet"
+def runs_parquet(demo_store):
+    return demo_store.runs
 
 
 @pytest.fixture(scope="module")
-def trained(runs_parquet, tmp_path_factory):
-    """One training against a sqlite store whose artifacts also live under the test's folder."""
+def trained(runs_parquet, tmp_path_factory, mlflow_template):
+    """One training against a sqlite store (a copy of the migrated template) whose artifacts also
+    live under the test's folder. MLflow's global tracking URI is this store's for the module."""
     import mlflow
 
     root = tmp_path_factory.mktemp("mlflow")
-    uri = f"sqlite:///{root / 'mlflow.db'}"
-    mlflow.set_tracking_uri(uri)
-    mlflow.create_experiment(QUICK.experiment, artifact_location=(root / "mlruns").as_uri())
-    return uri, root, train(runs_parquet, QUICK, uri)
+    uri = mlflow_copy(mlflow_template, root)
+    with mlflow_state_restored():
+        mlflow.set_tracking_uri(uri)
+        mlflow.create_experiment(QUICK.experiment, artifact_location=(root / "mlruns").as_uri())
+        yield uri, root, train(runs_parquet, QUICK, uri)
 
 
 def test_training_records_a_parent_and_one_nested_run_per_classifier(trained, runs_parquet):
@@ -99,8 +98,8 @@ def test_training_needs_a_labelled_dataset(tmp_path):
         read_dataset(tmp_path / "foreign.parquet")
 
 
-def test_cli_errors_are_messages_not_tracebacks(tmp_path):
-    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+def test_cli_errors_are_messages_not_tracebacks(tmp_path, mlflow_template):
+    uri = mlflow_copy(mlflow_template, tmp_path)  # an empty store, migrated already
     done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "train", "--data", str(tmp_path / "none.parquet"), "--tracking-uri", uri], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 2 and "drivefeel ingest" in done.stderr and "Traceback" not in done.stderr
     done = subprocess.run([sys.executable, "-m", "drivefeel.cli", "export", "--model", "models:/nothing@champion", "--out", str(tmp_path / "x.json"), "--tracking-uri", uri], capture_output=True, text=True, cwd=tmp_path)

@@ -10,23 +10,7 @@ import pytest
 
 from models import export
 from models.classifiers import CLASSIFIERS
-
-LABELS = np.array(["good", "normal", "poor"])
-
-
-def labelled_indices(n=90, seed=0):
-    """Five indices in SI with three labels that depend on them (a stand-in for runs.parquet)."""
-    rng = np.random.default_rng(seed)
-    y = LABELS[np.arange(n) % 3]
-    level = np.array([{"good": 0.0, "normal": 1.0, "poor": 2.0}[v] for v in y])
-    X = np.column_stack([
-        10 + 5 * rng.random(n),
-        2 + 2 * level + rng.normal(0, 0.7, n),
-        0.2 + 0.1 * level + rng.normal(0, 0.05, n),
-        5 + 5 * level + rng.normal(0, 2, n),
-        0.5 + 0.5 * level + rng.normal(0, 0.2, n),
-    ])  # fmt: skip
-    return X, y
+from tests.support import LABELS, REPO, labelled_indices
 
 
 @pytest.fixture(params=list(CLASSIFIERS))
@@ -123,5 +107,5 @@ def test_the_loader_needs_no_mlflow_sklearn_or_pickle(fitted, tmp_path):
     assert json.loads(done.stdout) == []
     # and nothing on the loader's path unpickles (pyarrow imports pickle modules itself; we never call them)
     for module in ("models/export.py", "models/cost.py"):
-        source = (export.Path(__file__).resolve().parents[1] / module).read_text()
+        source = (REPO / module).read_text()
         assert "pickle" not in source.replace("no pickle", "") and "joblib" not in source

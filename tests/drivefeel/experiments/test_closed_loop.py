@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -36,13 +35,12 @@ from planner.scenario import (
     bundled,
     load_bundled,
 )
-from tests.test_export import labelled_indices
+from tests.support import COMMONROAD, labelled_indices
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
 
 CAR = vehicle()
 FAST = LoopSettings(plant=PlantSettings(model="st"))
-COMMONROAD = Path(__file__).resolve().parents[2] / "shared" / "data" / "commonroad"
 needs_commonroad = pytest.mark.skipif(not COMMONROAD.is_dir(), reason=f"the shared CommonRoad scenarios are not at {COMMONROAD}")
 
 
