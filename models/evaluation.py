@@ -238,28 +238,39 @@ def _best(table: pd.DataFrame) -> str:
     return str(table.loc[table["balanced_accuracy"].idxmax(), "classifier"])
 
 
-def compare(results: dict[str, Scores], oof: dict[str, np.ndarray], y, cv: CrossValidation, simplicity: tuple[str, ...] = SIMPLICITY) -> pd.DataFrame:
-    """The comparison table (the paper's Table 2): one row per classifier, simplest first.
+def _row(name: str, scores: Scores) -> dict:
+    row = {"classifier": name}
+    for metric in ("accuracy", "balanced_accuracy", "macro_f1"):
+        row[metric], row[f"{metric}_low"], row[f"{metric}_high"] = getattr(scores, metric)
+    return row | {f"recall_{c}": estimate.point for c, estimate in scores.recall.items()}
+
+
+def compare(
+    results: dict[str, Scores],
+    oof: dict[str, np.ndarray],
+    y,
+    cv: CrossValidation,
+    simplicity: tuple[str, ...] = SIMPLICITY,
+    baselines: dict[str, tuple[Scores, np.ndarray]] | None = None,
+) -> pd.DataFrame:
+    """The comparison table (the paper's Table 2): one row per classifier, simplest first, then
+    one per baseline (:mod:`models.baselines`: scores and out-of-fold predictions).
 
     Columns: ``classifier``; ``accuracy``, ``balanced_accuracy``, ``macro_f1``, each with
     ``_low`` and ``_high``; ``recall_<class>`` per class; ``mcnemar_p``, the exact McNemar test of
-    the classifier of highest balanced accuracy against this one on the per-run modal predictions
-    (NaN on its own row); ``champion``, True on the row :func:`champion` picks.
+    the classifier of highest balanced accuracy against this row on the per-run modal predictions
+    (NaN on its own row); ``baseline``, True on a baseline's row; ``champion``, True on the row
+    :func:`champion` picks (never a baseline).
     """
     if set(results) != set(oof):
         raise ValueError(f"results and oof must name the same classifiers, not {sorted(results)} and {sorted(oof)}")
     y = np.asarray(y)
-    rows = []
-    for name in _simplicity_order(results, simplicity):
-        scores = results[name]
-        row = {"classifier": name}
-        for metric in ("accuracy", "balanced_accuracy", "macro_f1"):
-            row[metric], row[f"{metric}_low"], row[f"{metric}_high"] = getattr(scores, metric)
-        row.update({f"recall_{c}": estimate.point for c, estimate in scores.recall.items()})
-        rows.append(row)
-    table = pd.DataFrame(rows)
+    baselines = baselines or {}
+    table = pd.DataFrame([_row(name, results[name]) for name in _simplicity_order(results, simplicity)])
     best = _best(table)
-    correct = {name: modal_prediction(oof[name]) == y for name in table["classifier"]}
+    table = pd.concat([table.assign(baseline=False), pd.DataFrame([_row(name, scores) for name, (scores, _) in baselines.items()]).assign(baseline=True)], ignore_index=True) if baselines else table.assign(baseline=False)
+    predictions = oof | {name: predicted for name, (_, predicted) in baselines.items()}
+    correct = {name: modal_prediction(predictions[name]) == y for name in table["classifier"]}
     table["mcnemar_p"] = [math.nan if name == best else mcnemar(correct[best], correct[name])["p_value"] for name in table["classifier"]]
     name, _ = champion(table, cv, simplicity)
     table["champion"] = table["classifier"] == name
@@ -276,6 +287,8 @@ def champion(table: pd.DataFrame, cv: CrossValidation, simplicity: tuple[str, ..
     its balanced-accuracy interval above 1 / (number of classes). Without that guard a small data
     set, where McNemar has little power, would crown the simplest classifier however poor.
     """
+    if "baseline" in table:
+        table = table[~table["baseline"].astype(bool)]
     table = table.set_index("classifier").loc[_simplicity_order(table["classifier"], simplicity)].reset_index()
     best = _best(table)
     best_balanced = table.loc[table["classifier"] == best, "balanced_accuracy"].item()
@@ -311,11 +324,13 @@ def format_table(table: pd.DataFrame) -> str:
     recall_headers = [f"recall {c.removeprefix('recall_')} %" for c in recall_columns]
     lines = ["  ".join([f"  {'classifier':<{width}}", *headers, *recall_headers, "McNemar p"])]
     for row in table.to_dict("records"):
+        if row.get("baseline") and not any(line.startswith("  baselines") for line in lines):
+            lines.append("  baselines (never champion):")
         cells = [_percent(row[m], row[f"{m}_low"], row[f"{m}_high"]) for m in ("accuracy", "balanced_accuracy", "macro_f1")]
         cells += [f"{100 * row[c]:>{len(h)}.1f}" for c, h in zip(recall_columns, recall_headers)]
         cells.append(f"{'-' if pd.isna(row['mcnemar_p']) else format(row['mcnemar_p'], '.3f'):>9}")
         lines.append("  ".join([f"{'*' if row['champion'] else ' '} {row['classifier']:<{width}}", *cells]))
-    best = _best(table)
+    best = _best(table[~table["baseline"].astype(bool)] if "baseline" in table else table)
     lines += [
         "",
         "Means over the repeats of out-of-fold predictions; [low, high]: percentile bootstrap interval over the runs.",

@@ -24,7 +24,7 @@ import pandas as pd
 
 from foundation.files import sha256
 from foundation.tracking import ensure_experiment, quiet_mlflow
-from models import evaluation, export
+from models import baselines, evaluation, export
 from models.settings import ModelSettings
 from schemas.signals import INDEX_COLUMNS
 
@@ -66,13 +66,15 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
 
 
 def cross_validate(table: pd.DataFrame, settings: ModelSettings):
-    """Out-of-fold predictions, scores, the comparison table and the champion, on the same folds."""
+    """Out-of-fold predictions, scores and the comparison table (with the trivial baselines of
+    :mod:`models.baselines`), all on the same folds."""
     X = table[list(INDEX_COLUMNS)].to_numpy(dtype=float)
     y = table["label"].astype(str).to_numpy()
     fold_sets = evaluation.folds(table, settings.cv)
     oof = {name: evaluation.out_of_fold(factory, X, y, fold_sets) for name, factory in settings.factories().items()}
     scores = {name: evaluation.score_predictions(y, predictions, settings.cv) for name, predictions in oof.items()}
-    comparison = evaluation.compare(scores, oof, y, settings.cv)
+    trivial = {name: baselines.out_of_fold(name, table, fold_sets) for name in baselines.BASELINES}
+    comparison = evaluation.compare(scores, oof, y, settings.cv, baselines={name: (evaluation.score_predictions(y, p, settings.cv), p) for name, p in trivial.items()})
     return fold_sets, scores, comparison
 
 

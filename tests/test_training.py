@@ -64,7 +64,7 @@ def test_training_records_a_parent_and_one_nested_run_per_classifier(trained, ru
         artifacts = {a.path for a in client.list_artifacts(child.info.run_id)}
         assert {"confusion_matrix.json", "config.json", "export"} <= artifacts
     assert str(root) in parent.info.artifact_uri  # nothing written outside the test's folder
-    assert set(result.table["classifier"]) == {r.data.params["classifier"] for r in children}
+    assert set(result.table.loc[~result.table["baseline"], "classifier"]) == {r.data.params["classifier"] for r in children}
     assert result.table["champion"].sum() == 1
 
 

@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 import shapely
 
+from drivefeel.experiments import judges
 from drivefeel.experiments.settings import LoopSettings
 from foundation.catalog import LoopRunFolder
 from foundation.files import write_json, write_parquet
@@ -270,7 +271,9 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     obstacle in the ego's lane; beside it the two last points to steer for that obstacle.
     "Back in lane" is the first time after which the whole footprint stays inside the original
     lane (0 if it never left, ``None`` if it never came back). ``horizon_m`` is how far ahead the
-    planner looks (its horizon at the scenario's speed).
+    planner looks (its horizon at the scenario's speed). ``judges`` holds the independent judges of
+    :mod:`drivefeel.experiments.judges`: nuPlan's comfort checks, settling and weave, and the onset
+    of the avoidance manoeuvre (``manoeuvre_onset_m``, which a steering wiggle cannot set).
     """
     safety = _Safety(scenario, vehicle)
     shapes = safety.shapes(log["x_m"], log["y_m"], log["psi_rad"])
@@ -288,6 +291,9 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     else:
         back_s = None
     onset = {"steering_onset_m": None, "psychological_last_point_m": None, "physical_last_point_m": None}
+    x_m = log["x_m"].to_numpy()
+    offset_m = lane.lateral_offset_m(x_m, log["y_m"].to_numpy())
+    manoeuvre_onset = None
     ahead = [o for o in scenario.obstacles if planner.in_the_way(o)]
     speed = scenario.ego.speed_mps
     if ahead:
@@ -295,7 +301,8 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         near_face = first.x_m - first.length_m / 2
         steering = planner.side * log["steer_rad"].to_numpy() >= settings.planner.onset_steer_rad
         if steering.any():
-            onset["steering_onset_m"] = float(near_face - (log["x_m"].to_numpy()[np.argmax(steering)] + vehicle.length_m / 2))
+            onset["steering_onset_m"] = float(near_face - (x_m[np.argmax(steering)] + vehicle.length_m / 2))
+        manoeuvre_onset = judges.manoeuvre_onset_m(x_m, offset_m, planner.side, near_face, vehicle.length_m / 2)
         offset = lateral_offset_needed_m(first.y_m, first.width_m, planner.lane_y_m, vehicle.width_m, settings.planner.limits.clearance_m)
         try:
             onset["psychological_last_point_m"] = psychological_last_point_to_steer_m(speed)
@@ -324,6 +331,11 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         "tracker_solve_median_ms": float(log["tracker_solve_s"].median() * 1e3),
         "fallbacks": int(len(fallbacks)),
         "fallbacks_by_kind": {str(k): int(v) for k, v in fallbacks["fallback"].value_counts().items()},
+        "judges": {
+            "nuplan": judges.nuplan_comfort(log),
+            **judges.settling(log["t_s"].to_numpy(), offset_m, log["ay_mps2"].to_numpy()),
+            "manoeuvre_onset_m": manoeuvre_onset,
+        },
         "settings": dataclasses.asdict(settings),
     }
 

@@ -48,6 +48,7 @@ import pandas as pd
 from drivefeel.experiments import figures
 from drivefeel.experiments.closedloop import LoopResult, run_closed_loop
 from drivefeel.experiments.figures import label_counts
+from drivefeel.experiments.judges import judge_metrics
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
 from foundation.catalog import EvaluationFolder
 from foundation.files import atomic_write, json_ready, write_json, write_parquet
@@ -111,7 +112,7 @@ def _with_S(scenario: Scenario, S: float) -> Scenario:
 
 
 def _metrics(summary: dict) -> dict:
-    return {key: summary[key] for key in RUN_METRICS}
+    return {key: summary[key] for key in RUN_METRICS} | judge_metrics(summary)
 
 
 def run_paper_suite(
@@ -165,6 +166,8 @@ def run_paper_suite(
             scenarios.setdefault(b_run, scenarios[f"A_{name}"])
             pairs.append((name, f"A_{name}", b_run))
     planner_a = {a for _, a, _ in pairs}
+    for a in planner_a:  # planner A runs without the confidence term: its record says R = 0
+        scenarios[a] = dataclasses.replace(scenarios[a], weights=dataclasses.replace(scenarios[a].weights, R=0.0))
     runs = {}
     for name, scenario in scenarios.items():
         if progress:
@@ -173,7 +176,7 @@ def run_paper_suite(
         runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
     labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
 
-    tables = {}
+    tables = {"judges": pd.DataFrame([{"run": name, "scenario": scenarios[name].name, "R": scenarios[name].weights.R if name not in planner_a and model is not None else 0.0, "collision": runs[name].summary["collision"], "left_road": runs[name].summary["left_road"], **judge_metrics(runs[name].summary)} for name in runs])}
     if model is not None:
         rows = []
         for scenario_name, a, b in pairs:
@@ -186,7 +189,7 @@ def run_paper_suite(
     for name in settings.speed_scenarios:
         s = runs[run_of_speed(name)].summary
         larger = max(v for v in (s["psychological_last_point_m"], s["physical_last_point_m"]) if v is not None)
-        speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["steering_onset_m"] is not None and s["steering_onset_m"] >= larger})
+        speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["judges"]["manoeuvre_onset_m"] is not None and s["judges"]["manoeuvre_onset_m"] >= larger})
     tables["speeds"] = pd.DataFrame(speed_rows)
     dynamics = runs[b_name].log
     planner = loop.planner
@@ -229,7 +232,8 @@ def _markdown(table: pd.DataFrame, digits: int = 2) -> str:
 
 
 def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenance: dict) -> str:
-    """The readable report: the five results' tables, and links to their figures."""
+    """The readable report: the independent judges of every run first, then the five results'
+    tables, and links to their figures."""
     lines = ["# drivefeel planner evaluation: the paper suite", ""]
     model = provenance.get("model")
     lines.append(f"Model: {model['source']} ({model.get('classifier', '')}, export sha256 {model.get('sha256', '')[:12]})." if model else "No confidence model: every run is planner A (R = 0).")
@@ -237,6 +241,18 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
     overrides = result.planner.overrides()
     lines.append(f"Driving style: {result.planner.style}" + (f" (weights {', '.join(f'{k} = {v:g}' for k, v in overrides.items())} in every run; the sweep sets S)." if overrides else " (each scenario's own weights)."))
     lines.append("")
+    judged = result.tables["judges"]
+    passed = int(judged["comfortable"].sum())
+    lines += [
+        "## Independent judges",
+        "",
+        f"Judges that no planner optimises (`drivefeel/experiments/judges.py`): nuPlan's six comfort checks with its thresholds and filters ({passed} of {len(judged)} runs comfortable;"
+        " `comfort_failed` names the checks a run failed), settling within 0.2 m of the lane centre with |a_y| < 0.5 m/s² (`settling_s`, from the run's start),"
+        " RMS a_y over the last 3 s, crossings of the lane centre after the return (a weave), and the onset of the avoidance manoeuvre (`manoeuvre_onset_m`, which a steering wiggle cannot set).",
+        "",
+        _markdown(judged),
+        "",
+    ]
     if "ab" in result.tables:
         lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), ""]
         lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
@@ -289,7 +305,7 @@ def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int
     per horizon with S as the step for the sweep, with the speed (km/h) as the step for the speeds."""
     metrics = []
     for row in table.to_dict(orient="records"):
-        if kind == "ab":
+        if kind in ("ab", "judges"):
             prefix, step = f"{row['run']}.", 0
         elif kind == "dynamics":
             prefix, step = f"{row.pop('quantity')}.", 0
@@ -320,6 +336,7 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
         "s_sweep": list(dict.fromkeys(result.tables["s_sweep"]["run"])),
         "double_obstacle": ["double_obstacle"],
         "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
+        "judges": list(result.runs),
         "dynamics": [b_name],
     }
     with mlflow.start_run(run_name="paper suite") as parent:

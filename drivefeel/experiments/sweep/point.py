@@ -92,6 +92,7 @@ def run_point(point: SweepPoint) -> dict:
         # (the closed loop, which the suite imports) and matplotlib (the figures)
         from drivefeel.experiments.closedloop import resolve_scenario, run_closed_loop
         from drivefeel.experiments.figures import label_counts
+        from drivefeel.experiments.judges import judge_metrics
         from drivefeel.experiments.suite import RUN_METRICS, path_labels
 
         _check_input(point.scenario_source, point.scenario_sha256, "scenario")
@@ -107,6 +108,7 @@ def run_point(point: SweepPoint) -> dict:
         record |= {w: getattr(scenario.weights, w) for w in WEIGHTS}
         record |= {"classifier": model.classifier if model is not None else None, "loop_status": summary["status"], "points": len(result.log)}
         record |= {k: summary[k] for k in (*RUN_METRICS, *EXTRA_METRICS, "planner_solve_median_ms", "planner_solve_p95_ms", "tracker_solve_median_ms")}
+        record |= judge_metrics(summary)
         if model is not None:
             record |= label_counts(path_labels(result.log, model))
         record |= {"wall_s": time.perf_counter() - started, "worker": _worker(), "finished_at": now()}

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import pandas as pd
 
+from drivefeel.experiments.judges import JUDGE_COLUMNS
+
 #: The summary entries of a closed loop each record carries, beside :data:`drivefeel.experiments.suite.RUN_METRICS`.
 EXTRA_METRICS = ("left_road", "min_road_margin_m", "final_lateral_offset_m", "planner_solves")
 #: Columns that differ between two runs of the same point (timings, where and when it ran).
@@ -43,6 +45,7 @@ COLUMN_TYPES = {
     "min_road_margin_m": "float64",
     "final_lateral_offset_m": "float64",
     "planner_solves": "Int64",
+    **JUDGE_COLUMNS,
     "points": "Int64",
     "good": "Int64",
     "normal": "Int64",

@@ -8,6 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from drivefeel.experiments.sweep.spec import WEIGHTS, SweepSpec
+from drivefeel.experiments.sweep.table import COLUMN_TYPES
 from foundation.tracking import ensure_experiment, quiet_mlflow, redacted
 
 #: The MLflow experiment of the sweeps.
@@ -68,7 +69,7 @@ def log_sweep(spec: SweepSpec, table: pd.DataFrame, paths: dict[str, Path], trac
     logged = _child_runs(client, experiment_id, parent)
     now = int(time.time() * 1000)
     params_of = ("index", "key", "label", "scenario", "scenario_name", "speed_kmh", "duration_s", "style", *WEIGHTS, "model", "classifier", "plant", "scenario_sha256", "model_sha256", "settings_sha256")
-    text_of = {"status", "error", "worker", "finished_at", "loop_status", "traceback", *params_of}
+    text_of = {column for column, kind in COLUMN_TYPES.items() if kind == "string"} | set(params_of)
     for row in table.to_dict(orient="records"):
         row = {k: (None if _missing(v) else v) for k, v in row.items()}
         if (row["key"], row["finished_at"] or "") in logged:
