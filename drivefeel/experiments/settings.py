@@ -69,6 +69,17 @@ class SuiteSettings:
         The two cross-distributed obstacles (S = 20 in the scenario file).
     speed_scenarios : tuple of str
         One obstacle at each of the paper's four test speeds.
+    variations : int
+        Table 3 over scenario variations: A and B on this many variations of each speed scenario
+        and of the double obstacle (0 leaves it out), each variation drawn from ``variation_seed``:
+        every obstacle moved along the road by up to ``obstacle_shift_m`` and across it by up to
+        ``obstacle_offset_m``, the ego's speed changed by up to ``speed_delta_kmh`` (uniform, both
+        ways). A and B drive the same variations, so their judges are compared pair by pair.
+    variation_plant : {"st", "mb"}
+        The plant of the variations' closed loops: the single-track one by default, 20 times
+        faster than the multi-body one, so that 20 variations per scenario fit a suite run.
+    interval_confidence, interval_bootstrap : float, int
+        The paired differences' percentile-bootstrap intervals (95 %, 2000 resamples).
 
     The closed loop every run uses and the driving style and weights are the settings tree's
     ``[loop]`` and ``[planner]`` (:class:`drivefeel.settings.Settings`); the sweep sets S on top.
@@ -80,3 +91,17 @@ class SuiteSettings:
     sweep_horizon_steps: tuple[int, ...] = (30, 50)
     double_scenario: str = "double_obstacle_30kmh"
     speed_scenarios: tuple[str, ...] = ("single_obstacle_10kmh", "single_obstacle_30kmh", "single_obstacle_60kmh", "single_obstacle_80kmh")
+    variations: int = 20
+    variation_seed: int = 2026
+    obstacle_shift_m: float = 10.0
+    obstacle_offset_m: float = 0.3
+    speed_delta_kmh: float = 3.0
+    variation_plant: str = "st"
+    interval_confidence: float = 0.95
+    interval_bootstrap: int = 2000
+
+    def __post_init__(self):
+        if self.variations < 0 or self.interval_bootstrap < 1 or not 0 < self.interval_confidence < 1:
+            raise ValueError("variations must be >= 0, interval_bootstrap >= 1 and interval_confidence in (0, 1)")
+        if self.variation_plant not in ("st", "mb"):
+            raise ValueError(f"variation_plant must be 'st' or 'mb', not {self.variation_plant!r}")

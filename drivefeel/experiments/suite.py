@@ -50,11 +50,13 @@ from drivefeel.experiments.closedloop import LoopResult, run_closed_loop
 from drivefeel.experiments.figures import label_counts
 from drivefeel.experiments.judges import judge_metrics
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
+from drivefeel.experiments.variations import judged_figures, paired_table, variations
 from foundation.catalog import EvaluationFolder
 from foundation.files import atomic_write, json_ready, write_json, write_parquet
 from foundation.tracking import ensure_experiment, quiet_mlflow
 from planner.scenario import Scenario, load_bundled
 from planner.settings import PlannerConfig
+from schemas.labels import LABELS
 from schemas.signals import INDEX_COLUMNS
 from vehicle.indices import DerivativeFilter, derivative
 from vehicle.params import VehicleParams
@@ -113,6 +115,30 @@ def _with_S(scenario: Scenario, S: float) -> Scenario:
 
 def _metrics(summary: dict) -> dict:
     return {key: summary[key] for key in RUN_METRICS} | judge_metrics(summary)
+
+
+def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress) -> dict[str, pd.DataFrame]:
+    """Table 3 over variations (:mod:`drivefeel.experiments.variations`): A and B on the same
+    variations of every speed scenario and the double obstacle; the paired judges and the
+    per-point counts summed over the variations."""
+    plant = dataclasses.replace(loop, plant=dataclasses.replace(loop.plant, model=settings.variation_plant))
+    paired, counts = [], []
+    for k, name in enumerate(dict.fromkeys((*settings.speed_scenarios, settings.double_scenario))):
+        if progress:
+            progress(f"{name}: {settings.variations} variations, A and B")
+        figures = {"A": [], "B": []}
+        totals = {"A": dict.fromkeys(LABELS, 0), "B": dict.fromkeys(LABELS, 0)}
+        for scenario in variations(load(name), settings.variations, settings.variation_seed + k, settings.obstacle_shift_m, settings.obstacle_offset_m, settings.speed_delta_kmh):
+            for planner, confidence in (("A", None), ("B", model)):
+                weights = scenario.weights if confidence is not None else dataclasses.replace(scenario.weights, R=0.0)
+                result = run_closed_loop(dataclasses.replace(scenario, weights=weights), vehicle, confidence, plant)
+                labels = path_labels(result.log, model)
+                figures[planner].append(judged_figures(result.summary, labels))
+                for label, count in label_counts(labels).items():
+                    totals[planner][label] += count
+        paired.append(paired_table(name, figures["A"], figures["B"], settings.interval_confidence, settings.interval_bootstrap, settings.variation_seed + k))
+        counts += [{"scenario": name, "planner": planner, "variations": settings.variations, **totals[planner]} for planner in ("A", "B")]
+    return {"table3": pd.concat(paired, ignore_index=True), "table3_points": pd.DataFrame(counts)}
 
 
 def run_paper_suite(
@@ -175,6 +201,7 @@ def run_paper_suite(
         loops.setdefault(name, loop)
         runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
     labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
+    varied = _table3(vehicle, model, settings, loop, load, progress) if model is not None and settings.variations else {}
 
     tables = {"judges": pd.DataFrame([{"run": name, "scenario": scenarios[name].name, "R": scenarios[name].weights.R if name not in planner_a and model is not None else 0.0, "collision": runs[name].summary["collision"], "left_road": runs[name].summary["left_road"], **judge_metrics(runs[name].summary)} for name in runs])}
     if model is not None:
@@ -191,6 +218,7 @@ def run_paper_suite(
         larger = max(v for v in (s["psychological_last_point_m"], s["physical_last_point_m"]) if v is not None)
         speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["judges"]["manoeuvre_onset_m"] is not None and s["judges"]["manoeuvre_onset_m"] >= larger})
     tables["speeds"] = pd.DataFrame(speed_rows)
+    tables |= varied
     dynamics = runs[b_name].log
     planner = loop.planner
     limits = {"max_sideslip_rad": planner.max_sideslip_rad, "max_lateral_acceleration_mps2": planner.max_lateral_acceleration_mps2, "max_yaw_rate_radps": planner.max_yaw_rate_radps, "max_steer_rad": vehicle.max_steer_rad}
@@ -253,6 +281,24 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
         _markdown(judged),
         "",
     ]
+    if "table3" in result.tables:
+        table3 = result.tables["table3"]
+        verdicts = table3[table3["verdict"].isin(["B better", "B worse"])]
+        lines += [
+            "## Table 3 over scenario variations: B against A, judge by judge",
+            "",
+            f"A and B drove the same {result.settings.variations} variations of each scenario (obstacles moved by up to ±{result.settings.obstacle_shift_m:g} m along and ±{result.settings.obstacle_offset_m:g} m across the road,"
+            f" the speed by up to ±{result.settings.speed_delta_kmh:g} km/h; {result.settings.variation_plant} plant). `mean_diff` is the mean of the paired differences B - A with its"
+            f" {100 * result.settings.interval_confidence:g} % bootstrap interval; a verdict stands only where the interval excludes zero ({len(verdicts)} of {len(table3)}: "
+            + (", ".join(f"{r.scenario} {r.judge} {r.verdict}" for r in verdicts.itertuples()) or "none") + "). `n` counts the pairs where both runs have a value (a run that never settles has no settling time).",
+            "",
+            _markdown(table3),
+            "",
+            "Points of every variation's path by the champion's label (the model the planner optimised: not a judge of B).",
+            "",
+            _markdown(result.tables["table3_points"]),
+            "",
+        ]
     if "ab" in result.tables:
         lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), ""]
         lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
@@ -307,6 +353,10 @@ def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int
     for row in table.to_dict(orient="records"):
         if kind in ("ab", "judges"):
             prefix, step = f"{row['run']}.", 0
+        elif kind == "table3":
+            prefix, step = f"{row['scenario']}.{row['judge']}.", 0
+        elif kind == "table3_points":
+            prefix, step = f"{row['scenario']}.{row['planner']}.", 0
         elif kind == "dynamics":
             prefix, step = f"{row.pop('quantity')}.", 0
         elif kind == "s_sweep":
@@ -338,6 +388,8 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
         "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
         "judges": list(result.runs),
         "dynamics": [b_name],
+        "table3": [],  # the variations' loops are summarised, not kept
+        "table3_points": [],
     }
     with mlflow.start_run(run_name="paper suite") as parent:
         mlflow.log_params(common)
