@@ -26,7 +26,7 @@ from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
-from models import cost
+from models import cost, domain
 
 #: Expected unease per label: the default class costs of the confidence cost.
 DEFAULT_CLASS_COSTS = {"good": 0.0, "normal": 0.5, "poor": 1.0}
@@ -54,6 +54,7 @@ class _ConfidenceClassifier(ClassifierMixin, BaseEstimator):
         self.mean_ = X.mean(axis=0)
         scale = X.std(axis=0)
         self.scale_ = np.where(scale > 0, scale, 1.0)
+        self.domain_ = domain.learn(X, self.mean_, self.scale_, pseudo_count=X.shape[1] + 1.0)
         return (X - self.mean_) / self.scale_, y_index
 
     def _costs(self) -> list[float] | None:
@@ -71,6 +72,7 @@ class _ConfidenceClassifier(ClassifierMixin, BaseEstimator):
             "mean": self.mean_.tolist(),
             "scale": self.scale_.tolist(),
             "class_costs": self._costs(),
+            "domain": self.domain_,
             **self._kind_parameters(),
         }
 

@@ -20,11 +20,11 @@ from typing import Any
 import numpy as np
 
 from foundation.files import atomic_write
-from models import cost
+from models import audit, cost, domain
 from schemas.signals import INDEX_COLUMNS
 
 FORMAT = "drivefeel-confidence-model"
-VERSION = 1
+VERSION = 2
 #: The features the planner feeds in, in this order, in these units.
 FEATURE_UNITS = {"vx_mps": "m/s", "ay_mps2": "m/s^2", "yaw_rate_radps": "rad/s", "lateral_jerk_mps3": "m/s^3", "yaw_acc_radps2": "rad/s^2"}
 
@@ -38,7 +38,8 @@ def _checksum(parameters: dict) -> str:
 
 
 def document(classifier, name: str, provenance: dict | None = None) -> dict:
-    """The export of a fitted classifier of :mod:`models.classifiers` (``name``: its CLASSIFIERS key)."""
+    """The export of a fitted classifier of :mod:`models.classifiers` (``name``: its CLASSIFIERS key),
+    with its training domain (in the parameters) and its monotonicity audit (:mod:`models.audit`)."""
     parameters = classifier.parameters()
     if parameters["class_costs"] is None:
         raise ExportError(f"classes {parameters['classes']} have no confidence cost: the planner needs one per class")
@@ -51,6 +52,7 @@ def document(classifier, name: str, provenance: dict | None = None) -> dict:
         "features": [{"name": n, "unit": FEATURE_UNITS[n]} for n in INDEX_COLUMNS],
         "parameters": parameters,
         "checksum": _checksum(parameters),
+        "audit": {"monotonicity": audit.monotonicity(cost.build(parameters), parameters)},
         "provenance": provenance or {},
     }
 
@@ -66,6 +68,7 @@ class ConfidenceModel:
     """A loaded export: the CasADi function ``x -> (scores, probabilities, cost)`` and what it means."""
 
     function: Any
+    domain_function: Any
     classes: tuple[str, ...]
     features: tuple[str, ...]
     classifier: str
@@ -79,6 +82,14 @@ class ConfidenceModel:
         """The class at each row of ``X``: the smallest score, as the classifiers decide."""
         scores, _, _ = self.evaluate(X)
         return np.asarray(self.classes)[np.argmin(scores, axis=1)]
+
+    def domain_excess(self, X) -> np.ndarray:
+        """How far each row of ``X`` lies outside the training domain (:mod:`models.domain`), 0 inside."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        return np.array(self.domain_function.map(len(X))(X.T)).ravel() if len(X) else np.zeros(0)
+
+    def in_domain(self, X) -> np.ndarray:
+        return self.domain_excess(X) <= 0
 
 
 def _fail(field: str, message: str):
@@ -149,6 +160,16 @@ def validate(doc: Any) -> dict:
         for c, precision in enumerate(p["precisions"]):
             if any(abs(precision[i][j] - precision[j][i]) > 1e-9 * (1 + abs(precision[i][j])) for i in range(n) for j in range(n)):
                 _fail(f"parameters.precisions[{c}]", "must be symmetric")
+    found = p.get("domain")
+    if not isinstance(found, dict):
+        _fail("parameters.domain", "must be an object: the training domain (low, high, centre, precision, radius)")
+    _matrix(found.get("low"), "parameters.domain.low", (n,))
+    _matrix(found.get("high"), "parameters.domain.high", (n,))
+    _matrix(found.get("centre"), "parameters.domain.centre", (n,))
+    _matrix(found.get("precision"), "parameters.domain.precision", (n, n))
+    _matrix(found.get("radius"), "parameters.domain.radius", ())
+    if any(lo > hi for lo, hi in zip(found["low"], found["high"])) or found["radius"] < 0:
+        _fail("parameters.domain", "low must not exceed high, and the radius must be >= 0")
     if kind == "bayes":
         _matrix(p.get("log_dets"), "parameters.log_dets", (k,))
         _matrix(p.get("log_priors"), "parameters.log_priors", (k,))
@@ -168,4 +189,11 @@ def load(source: Path | dict) -> ConfidenceModel:
         except json.JSONDecodeError as error:
             raise ExportError(f"{source}: not JSON: {error}") from None
     parameters = validate(doc)
-    return ConfidenceModel(cost.build(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), doc.get("classifier", ""), doc.get("provenance") or {})
+    return ConfidenceModel(cost.build(parameters), _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), doc.get("classifier", ""), doc.get("provenance") or {})
+
+
+def _domain_function(parameters: dict):
+    import casadi
+
+    x = casadi.SX.sym("x", len(INDEX_COLUMNS))
+    return casadi.Function("domain_excess", [x], [domain.excess(parameters, x)], ["x"], ["excess"])

@@ -152,7 +152,11 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
                 path = Path(scratch) / classifier / EXPORT_FILE
                 path.parent.mkdir()
                 run_id = mlflow.active_run().info.run_id
-                export.write(path, export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}))
+                doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash})
+                export.write(path, doc)
+                monotonicity = doc["audit"]["monotonicity"]
+                mlflow.log_metrics({"monotone_sweeps": monotonicity["monotone"], "rewarding_sweeps": monotonicity["rewarding"], "audit_sweeps": monotonicity["sweeps"]})
+                mlflow.log_dict(monotonicity, "monotonicity.json")
                 mlflow.log_artifact(str(path), "export")
                 signature = infer_signature(X.head(2), np.array(["good", "poor"]))
                 info = mlflow.pyfunc.log_model(

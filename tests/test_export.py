@@ -63,7 +63,7 @@ def test_a_damaged_or_foreign_export_is_refused(fitted, tmp_path):
     doc = export.document(clf, name)
     cases = {
         "format": lambda d: d.update(format="something-else"),
-        "version": lambda d: d.update(version=2),
+        "version": lambda d: d.update(version=export.VERSION + 1),
         "features": lambda d: d["features"].reverse(),
         "checksum": lambda d: d["parameters"]["mean"].__setitem__(0, d["parameters"]["mean"][0] + 1.0),
     }

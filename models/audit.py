@@ -1,0 +1,55 @@
+"""The monotonicity audit: does a classifier's cost ever reward a harder manoeuvre?
+
+A planner that minimises the confidence cost steers wherever the cost falls. If the cost falls as
+a lateral index grows (a_y, yaw rate, lateral jerk, yaw acceleration), the planner is paid to move
+the car harder: the demo's champion cost 0.278 driving straight at 60 km/h and 0.081 at
+a_y = -4 m/s². The audit sweeps each lateral index from 0 outwards, in both signs, at each of
+:data:`SPEEDS_KMH`, with the other indices at 0 (straight driving at that speed), out to the
+training domain's largest magnitude of that index, and reports which sweeps are non-decreasing in
+the magnitude and which fall below straight driving. Evaluated through the exported CasADi
+function itself (:mod:`models.cost`), so it audits what the planner gets.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from models import cost
+from schemas.signals import INDEX_COLUMNS
+from schemas.units import KMH
+
+LATERAL = ("ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3", "yaw_acc_radps2")
+SPEEDS_KMH = (30.0, 60.0, 80.0)
+POINTS = 101
+#: A fall smaller than this is numerical noise, not a reward.
+TOLERANCE = 1e-9
+
+
+def monotonicity(function, parameters: dict) -> dict:
+    """The audit of the cost of ``function`` (``models.cost.build(parameters)``): one entry per
+    sweep, and the counts ``sweeps``, ``monotone`` (non-decreasing in the magnitude) and
+    ``rewarding`` (somewhere below straight driving at that speed)."""
+    domain = parameters["domain"]
+    details = []
+    for speed_kmh in SPEEDS_KMH:
+        for index in LATERAL:
+            column = INDEX_COLUMNS.index(index)
+            reach = max(abs(domain["low"][column]), abs(domain["high"][column]))
+            for sign in (1.0, -1.0):
+                X = np.zeros((POINTS, len(INDEX_COLUMNS)))
+                X[:, INDEX_COLUMNS.index("vx_mps")] = speed_kmh * KMH
+                X[:, column] = sign * np.linspace(0.0, reach, POINTS)
+                costs = cost.evaluate(function, X)[2]
+                details.append(
+                    {
+                        "speed_kmh": speed_kmh,
+                        "index": index,
+                        "sign": int(sign),
+                        "reach": reach,
+                        "straight_cost": float(costs[0]),
+                        "min_cost": float(costs.min()),
+                        "monotone": bool(np.all(np.diff(costs) >= -TOLERANCE)),
+                        "rewarding": bool(costs.min() < costs[0] - TOLERANCE),
+                    }
+                )
+    return {"sweeps": len(details), "monotone": sum(d["monotone"] for d in details), "rewarding": sum(d["rewarding"] for d in details), "details": details}
