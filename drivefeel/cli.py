@@ -294,8 +294,9 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
 @plant_option
 @tracking_option
 @click.option("--recording/--no-recording", default=True, show_default=True, help="Write the Rerun recording <out>/<suite>/recording.rrd beside the report.")
+@click.option("--passengers", "passengers_dir", default=None, type=click.Path(file_okay=False, path_type=Path), help="A simulated session's raw folder (with simulation.json): its simulated drivers rate A and B on Table 3's variations.")
 @click.pass_context
-def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, out_dir: Path | None, plant_model: str | None, tracking_uri: str | None, recording: bool) -> None:
+def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, out_dir: Path | None, plant_model: str | None, tracking_uri: str | None, recording: bool, passengers_dir: Path | None) -> None:
     """Run the paper's planner evaluations: A/B with the confidence model, the S sweep, the
     double obstacle, the four speeds and the 30 km/h dynamics.
 
@@ -304,6 +305,7 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, ou
     and --set planner.S=60 (or Q, L, R), before the command; the suite's scenarios: [suite].
     """
     settings = _settings(ctx)
+    from drivefeel.experiments.passengers import PassengerError, session_passengers
     from drivefeel.experiments.suite import log_to_mlflow, run_paper_suite, write_suite
     from foundation.catalog import EvaluationFolder
     from foundation.config import as_dict
@@ -312,9 +314,14 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, ou
     uri = resolve_tracking_uri(tracking_uri)
     folder = EvaluationFolder(out_dir / suite) if out_dir is not None else Store(store_dir).evaluation(suite)
     model, model_provenance = _confidence_model(model_ref, folder.champion, uri)
+    try:
+        passengers = session_passengers(passengers_dir) if passengers_dir is not None else None
+    except PassengerError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
     car = vehicle()
     loop = _loop_settings(settings, plant_model)
-    result = run_paper_suite(car, model, settings.suite, loop, settings.planner, progress=lambda name: click.echo(f"running {name} ...", err=True))
+    result = run_paper_suite(car, model, settings.suite, loop, settings.planner, progress=lambda name: click.echo(f"running {name} ...", err=True), passengers=passengers)
     provenance = {"suite": suite, "vehicle": car.name, "model": model_provenance, "settings": as_dict(settings) | {"loop": as_dict(loop)}}
     paths = write_suite(result, folder.root, provenance)
     if recording:

@@ -52,18 +52,33 @@ def json_ready(value):
     return value
 
 
+def read_parquet_metadata(path: Path) -> dict:
+    """The metadata :func:`write_parquet` stored in ``path`` ({} when there is none)."""
+    import pyarrow.parquet as pq
+
+    found = (pq.read_schema(path).metadata or {}).get(PARQUET_METADATA_KEY)
+    return json.loads(found) if found else {}
+
+
 def write_json(path: Path, document: dict) -> None:
     text = json.dumps(document, indent=2, sort_keys=True, allow_nan=False) + "\n"
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
-def write_parquet(path: Path, frame) -> None:
+#: The key of drivefeel's own metadata in a Parquet file's schema (JSON).
+PARQUET_METADATA_KEY = b"drivefeel"
+
+
+def write_parquet(path: Path, frame, metadata: dict | None = None) -> None:
     """Write a frame without its index; only text columns are dictionary-encoded (ids repeat,
-    measured floats do not, and trying costs most of the write)."""
+    measured floats do not, and trying costs most of the write). ``metadata`` (JSON) travels in
+    the file's schema under :data:`PARQUET_METADATA_KEY`."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     table = pa.Table.from_pandas(frame, preserve_index=False)
+    if metadata is not None:
+        table = table.replace_schema_metadata({**(table.schema.metadata or {}), PARQUET_METADATA_KEY: json.dumps(metadata, sort_keys=True).encode()})
     text = [f.name for f in table.schema if pa.types.is_string(f.type) or pa.types.is_large_string(f.type)]
     atomic_write(path, lambda tmp: pq.write_table(table, tmp, use_dictionary=text))
 

@@ -22,6 +22,7 @@ import numpy as np
 from foundation.files import atomic_write
 from models import audit, cost, domain
 from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import AGGREGATES, Aggregates
 
 FORMAT = "drivefeel-confidence-model"
 VERSION = 2
@@ -37,9 +38,10 @@ def _checksum(parameters: dict) -> str:
     return hashlib.sha256(json.dumps(parameters, sort_keys=True, allow_nan=False).encode()).hexdigest()
 
 
-def document(classifier, name: str, provenance: dict | None = None) -> dict:
+def document(classifier, name: str, provenance: dict | None = None, aggregates: Aggregates = Aggregates()) -> dict:
     """The export of a fitted classifier of :mod:`models.classifiers` (``name``: its CLASSIFIERS key),
-    with its training domain (in the parameters) and its monotonicity audit (:mod:`models.audit`)."""
+    with its features' definition (each index's aggregate over a manoeuvre, as its training rows
+    had them), its training domain (in the parameters) and its monotonicity audit (:mod:`models.audit`)."""
     parameters = classifier.parameters()
     if parameters["class_costs"] is None:
         raise ExportError(f"classes {parameters['classes']} have no confidence cost: the planner needs one per class")
@@ -49,7 +51,7 @@ def document(classifier, name: str, provenance: dict | None = None) -> dict:
         "format": FORMAT,
         "version": VERSION,
         "classifier": name,
-        "features": [{"name": n, "unit": FEATURE_UNITS[n]} for n in INDEX_COLUMNS],
+        "features": [{"name": n, "unit": FEATURE_UNITS[n], "aggregate": getattr(aggregates, n)} for n in INDEX_COLUMNS],
         "parameters": parameters,
         "checksum": _checksum(parameters),
         "audit": {"monotonicity": audit.monotonicity(cost.build(parameters), parameters)},
@@ -71,6 +73,7 @@ class ConfidenceModel:
     domain_function: Any
     classes: tuple[str, ...]
     features: tuple[str, ...]
+    aggregates: Aggregates
     classifier: str
     provenance: dict
 
@@ -123,8 +126,12 @@ def validate(doc: Any) -> dict:
         _fail("version", f"this drivefeel reads version {VERSION}, the document is version {doc.get('version')!r}")
     features = doc.get("features")
     expected = [{"name": n, "unit": u} for n, u in FEATURE_UNITS.items()]
-    if features != expected:
+    if not isinstance(features, list) or [{k: f.get(k) for k in ("name", "unit")} if isinstance(f, dict) else f for f in features] != expected:
         _fail("features", f"must be {', '.join(f'{n} [{u}]' for n, u in FEATURE_UNITS.items())} in this order, got {features!r}")
+    try:
+        Aggregates(**{f["name"]: f.get("aggregate") for f in features})
+    except (TypeError, ValueError) as error:
+        _fail("features", f"each needs its aggregate ({', '.join(AGGREGATES)}): {error}")
     p = doc.get("parameters")
     if not isinstance(p, dict):
         _fail("parameters", "must be an object")
@@ -189,7 +196,8 @@ def load(source: Path | dict) -> ConfidenceModel:
         except json.JSONDecodeError as error:
             raise ExportError(f"{source}: not JSON: {error}") from None
     parameters = validate(doc)
-    return ConfidenceModel(cost.build(parameters), _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), doc.get("classifier", ""), doc.get("provenance") or {})
+    aggregates = Aggregates(**{f["name"]: f["aggregate"] for f in doc["features"]})
+    return ConfidenceModel(cost.build(parameters), _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {})
 
 
 def _domain_function(parameters: dict):

@@ -22,11 +22,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from foundation.files import sha256
+from foundation.files import read_parquet_metadata, sha256
 from foundation.tracking import ensure_experiment, quiet_mlflow
 from models import baselines, evaluation, export
 from models.settings import ModelSettings
 from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import Aggregates
 
 EXPORT_FILE = "confidence-model.json"
 MODEL_CODE = Path(__file__).with_name("mlflow_model.py")
@@ -56,6 +57,10 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
     except OSError as error:
         raise TrainingError(f"{path}: {error.strerror or error}; run `drivefeel ingest` first") from None
     table = pd.read_parquet(path)
+    try:
+        table.attrs["aggregates"] = Aggregates(**read_parquet_metadata(path)["aggregates"])
+    except (KeyError, TypeError, ValueError):
+        raise TrainingError(f"{path}: no feature definition (how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
     missing = [c for c in ("driver_id", "label", *INDEX_COLUMNS) if c not in table]
     if missing:
         raise TrainingError(f"{path}: columns {', '.join(missing)} missing: not a drivefeel runs.parquet")
@@ -152,7 +157,7 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
                 path = Path(scratch) / classifier / EXPORT_FILE
                 path.parent.mkdir()
                 run_id = mlflow.active_run().info.run_id
-                doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash})
+                doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}, aggregates=table.attrs["aggregates"])
                 export.write(path, doc)
                 monotonicity = doc["audit"]["monotonicity"]
                 mlflow.log_metrics({"monotone_sweeps": monotonicity["monotone"], "rewarding_sweeps": monotonicity["rewarding"], "audit_sweeps": monotonicity["sweeps"]})

@@ -74,7 +74,7 @@ def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.
     columns = ["session_id", "run_id", *INDEX_COLUMNS]
     indices = [run_indices(pd.read_parquet(store.samples(sid), columns=columns), settings.aggregates) for sid in with_runs]
     table = runs_table(sessions, questionnaire, pd.concat(indices, ignore_index=True) if indices else pd.DataFrame(columns=columns), settings, hash_)
-    write_parquet(store.runs, table)
+    write_parquet(store.runs, table, metadata={"aggregates": asdict(settings.aggregates)})  # the features' definition, for training
     manifest["dataset"] = {"key": key, "config_hash": hash_, "config": {"dataset": asdict(settings), "derivatives": asdict(derivatives)}}
     write_json(store.manifest, manifest)
     return table

@@ -7,9 +7,13 @@ classes, the planner evaluation's per-point counts, the report's figures and the
 from __future__ import annotations
 
 LABELS = ("good", "normal", "poor")
+#: A point of a path whose features lie outside the classifier's training domain: it gets no label.
+OUT_OF_DOMAIN = "out_of_domain"
+#: What a point of an executed path is counted as: one of the labels, or out of the domain.
+POINT_CATEGORIES = (*LABELS, OUT_OF_DOMAIN)
 
-#: Each label's colour (hex RGB), for the report's figures and the recordings alike.
-LABEL_COLOURS = {"good": "#2ca02c", "normal": "#ffbf00", "poor": "#d62728"}
+#: Each category's colour (hex RGB), for the report's figures and the recordings alike.
+LABEL_COLOURS = {"good": "#2ca02c", "normal": "#ffbf00", "poor": "#d62728", OUT_OF_DOMAIN: "#9e9e9e"}
 
 
 def label_rgb(label: str) -> tuple[int, int, int]:

@@ -160,24 +160,37 @@ def _blocks(samples: pd.DataFrame) -> np.ndarray:
     return np.flatnonzero(change)
 
 
-def _aggregate(values: np.ndarray, starts: np.ndarray, how: str) -> np.ndarray:
-    """``how`` over each block of ``values`` beginning at ``starts``."""
-    counts = np.diff(np.append(starts, len(values)))
+def running(values, how: str) -> np.ndarray:
+    """``how`` over the first k samples, for every k: the aggregate of a manoeuvre so far.
+
+    The one definition of an aggregate: a run's index is the last value (:func:`aggregate`), a
+    point of a path is judged on the value at that point (the manoeuvre up to it).
+    """
+    values = np.asarray(values, dtype=float)
+    counts = np.arange(1, len(values) + 1)
     if how == "mean":
-        return np.add.reduceat(values, starts) / counts
+        return np.cumsum(values) / counts
     if how == "rms":
-        return np.sqrt(np.add.reduceat(values**2, starts) / counts)
+        return np.sqrt(np.cumsum(values**2) / counts)
     if how == "peak_abs":
-        return np.maximum.reduceat(np.abs(values), starts)
-    blocks = np.split(values, starts[1:])
-    if how == "median":
-        return np.array([np.median(b) for b in blocks])
-    return np.array([np.percentile(np.abs(b), 95) for b in blocks])
+        return np.maximum.accumulate(np.abs(values))
+    expanding = pd.Series(np.abs(values) if how == "p95_abs" else values).expanding()
+    return (expanding.quantile(0.95) if how == "p95_abs" else expanding.median()).to_numpy()
+
+
+def _aggregate(values: np.ndarray, starts: np.ndarray, how: str) -> np.ndarray:
+    """``how`` over each block of ``values`` beginning at ``starts``: each block's last running value."""
+    return np.array([running(block, how)[-1] for block in np.split(values, starts[1:])])
 
 
 def aggregate(values, how: str) -> float:
     """One run-level number from one run's per-sample values."""
-    return float(_aggregate(np.asarray(values, dtype=float), np.array([0]), how)[0])
+    return float(running(values, how)[-1])
+
+
+def running_indices(indices: pd.DataFrame, aggregates: Aggregates) -> pd.DataFrame:
+    """The five indices of the manoeuvre so far at every row of one run's per-sample ``indices``."""
+    return pd.DataFrame({name: running(indices[name].to_numpy(dtype=float), getattr(aggregates, name)) for name in INDEX_COLUMNS}, index=indices.index)
 
 
 def run_indices(samples: pd.DataFrame, aggregates: Aggregates) -> pd.DataFrame:

@@ -49,6 +49,7 @@ from drivefeel.experiments import figures
 from drivefeel.experiments.closedloop import LoopResult, run_closed_loop
 from drivefeel.experiments.figures import label_counts
 from drivefeel.experiments.judges import judge_metrics
+from drivefeel.experiments.passengers import Passengers, passenger_verdict
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
 from drivefeel.experiments.variations import judged_figures, paired_table, variations
 from foundation.catalog import EvaluationFolder
@@ -56,9 +57,9 @@ from foundation.files import atomic_write, json_ready, write_json, write_parquet
 from foundation.tracking import ensure_experiment, quiet_mlflow
 from planner.scenario import Scenario, load_bundled
 from planner.settings import PlannerConfig
-from schemas.labels import LABELS
+from schemas.labels import OUT_OF_DOMAIN, POINT_CATEGORIES
 from schemas.signals import INDEX_COLUMNS
-from vehicle.indices import DerivativeFilter, derivative
+from vehicle.indices import DerivativeFilter, derivative, running_indices
 from vehicle.params import VehicleParams
 
 #: The MLflow experiment of the planner evaluations.
@@ -98,8 +99,14 @@ def path_indices(log: pd.DataFrame) -> pd.DataFrame:
 
 
 def path_labels(log: pd.DataFrame, model) -> np.ndarray:
-    """The champion's class at every point of an executed path."""
-    return model.predict(path_indices(log).to_numpy())
+    """The champion's class at every point of an executed path, judged as its training runs were:
+    on the manoeuvre up to that point (each index aggregated as the export says, e.g. the peak
+    |a_y| so far and the mean speed so far). A point whose manoeuvre so far lies outside the
+    training domain is :data:`~schemas.labels.OUT_OF_DOMAIN`, not a label."""
+    features = running_indices(path_indices(log), model.aggregates).to_numpy()
+    labels = model.predict(features).astype(object)
+    labels[~model.in_domain(features)] = OUT_OF_DOMAIN
+    return labels.astype(str)
 
 
 def styled(scenario: Scenario, config: PlannerConfig) -> Scenario:
@@ -117,28 +124,33 @@ def _metrics(summary: dict) -> dict:
     return {key: summary[key] for key in RUN_METRICS} | judge_metrics(summary)
 
 
-def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress) -> dict[str, pd.DataFrame]:
+def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress, passengers: Passengers | None) -> dict[str, pd.DataFrame]:
     """Table 3 over variations (:mod:`drivefeel.experiments.variations`): A and B on the same
-    variations of every speed scenario and the double obstacle; the paired judges and the
-    per-point counts summed over the variations."""
+    variations of every speed scenario and the double obstacle; the paired judges, the per-point
+    counts summed over the variations and, given simulated passengers, their verdict."""
     plant = dataclasses.replace(loop, plant=dataclasses.replace(loop.plant, model=settings.variation_plant))
-    paired, counts = [], []
+    paired, counts, rated = [], [], []
     for k, name in enumerate(dict.fromkeys((*settings.speed_scenarios, settings.double_scenario))):
         if progress:
             progress(f"{name}: {settings.variations} variations, A and B")
-        figures = {"A": [], "B": []}
-        totals = {"A": dict.fromkeys(LABELS, 0), "B": dict.fromkeys(LABELS, 0)}
+        figures, loops = {"A": [], "B": []}, {"A": [], "B": []}
+        totals = {"A": dict.fromkeys(POINT_CATEGORIES, 0), "B": dict.fromkeys(POINT_CATEGORIES, 0)}
         for scenario in variations(load(name), settings.variations, settings.variation_seed + k, settings.obstacle_shift_m, settings.obstacle_offset_m, settings.speed_delta_kmh):
             for planner, confidence in (("A", None), ("B", model)):
                 weights = scenario.weights if confidence is not None else dataclasses.replace(scenario.weights, R=0.0)
                 result = run_closed_loop(dataclasses.replace(scenario, weights=weights), vehicle, confidence, plant)
                 labels = path_labels(result.log, model)
                 figures[planner].append(judged_figures(result.summary, labels))
+                loops[planner].append(result)
                 for label, count in label_counts(labels).items():
                     totals[planner][label] += count
         paired.append(paired_table(name, figures["A"], figures["B"], settings.interval_confidence, settings.interval_bootstrap, settings.variation_seed + k))
         counts += [{"scenario": name, "planner": planner, "variations": settings.variations, **totals[planner]} for planner in ("A", "B")]
-    return {"table3": pd.concat(paired, ignore_index=True), "table3_points": pd.DataFrame(counts)}
+        if passengers is not None:
+            verdict = passenger_verdict(loops["A"], loops["B"], passengers, seed=settings.variation_seed + k, confidence=settings.interval_confidence, bootstrap=settings.interval_bootstrap)
+            rated.append({"scenario": name, "passengers": len(passengers.drivers), "variations": settings.variations, **{f"{key}{part}": verdict[key][field] for key in ("mean_a", "mean_b", "mean_difference") for part, field in (("", "mean"), ("_low", "low"), ("_high", "high"))}, "prefer_b_share": verdict["prefer_b_share"]["share"], "prefer_b_low": verdict["prefer_b_share"]["exact_low"], "prefer_b_high": verdict["prefer_b_share"]["exact_high"], "simulated": True})
+    found = {"table3": pd.concat(paired, ignore_index=True), "table3_points": pd.DataFrame(counts)}
+    return found | ({"passengers": pd.DataFrame(rated)} if rated else {})
 
 
 def run_paper_suite(
@@ -148,9 +160,12 @@ def run_paper_suite(
     loop: LoopSettings = LoopSettings(),
     planner_config: PlannerConfig = PlannerConfig(),
     progress=None,
+    passengers: Passengers | None = None,
 ) -> SuiteResult:
     """Run the paper's suite (see the module) with closed loops ``loop`` and the weights of
-    ``planner_config``; ``progress(name)`` is told each run as it starts."""
+    ``planner_config``; ``progress(name)`` is told each run as it starts. ``passengers``
+    (simulated drivers of a simulated session, :mod:`drivefeel.experiments.passengers`) rate A
+    and B on Table 3's variations."""
     scenarios: dict[str, Scenario] = {}
     loops: dict[str, LoopSettings] = {}
 
@@ -201,7 +216,7 @@ def run_paper_suite(
         loops.setdefault(name, loop)
         runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
     labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
-    varied = _table3(vehicle, model, settings, loop, load, progress) if model is not None and settings.variations else {}
+    varied = _table3(vehicle, model, settings, loop, load, progress, passengers) if model is not None and settings.variations else {}
 
     tables = {"judges": pd.DataFrame([{"run": name, "scenario": scenarios[name].name, "R": scenarios[name].weights.R if name not in planner_a and model is not None else 0.0, "collision": runs[name].summary["collision"], "left_road": runs[name].summary["left_road"], **judge_metrics(runs[name].summary)} for name in runs])}
     if model is not None:
@@ -294,9 +309,19 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
             "",
             _markdown(table3),
             "",
-            "Points of every variation's path by the champion's label (the model the planner optimised: not a judge of B).",
+            "Points of every variation's path by the champion's label, each judged on the manoeuvre up to it as the training runs were; `out_of_domain` counts the points whose manoeuvre so far lies outside the training domain (the model the planner optimised: not a judge of B).",
             "",
             _markdown(result.tables["table3_points"]),
+            "",
+        ]
+    if "passengers" in result.tables:
+        lines += [
+            "## SIMULATED passengers",
+            "",
+            "The simulated drivers of the simulated session (their own tolerances and the questionnaire rater that made the demo's answers, many draws of mood and noise) rate every variation A and B drove: the expected AHP score of each (1-10),"
+            " the paired difference B - A with a bootstrap interval over passengers and variations, and the share of passengers whose expected score is higher for B (exact interval). They are a simulation, not people; they feel peaks, dwell, late onset and near misses, not a weave after the obstacle.",
+            "",
+            _markdown(result.tables["passengers"]),
             "",
         ]
     if "ab" in result.tables:
@@ -355,6 +380,8 @@ def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int
             prefix, step = f"{row['run']}.", 0
         elif kind == "table3":
             prefix, step = f"{row['scenario']}.{row['judge']}.", 0
+        elif kind == "passengers":
+            prefix, step = f"{row['scenario']}.", 0
         elif kind == "table3_points":
             prefix, step = f"{row['scenario']}.{row['planner']}.", 0
         elif kind == "dynamics":
@@ -390,6 +417,7 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
         "dynamics": [b_name],
         "table3": [],  # the variations' loops are summarised, not kept
         "table3_points": [],
+        "passengers": [],
     }
     with mlflow.start_run(run_name="paper suite") as parent:
         mlflow.log_params(common)

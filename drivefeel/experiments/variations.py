@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from planner.scenario import Scenario
+from schemas.labels import OUT_OF_DOMAIN
 from schemas.units import KMH
 
 #: The figures compared, with the better direction: -1 lower is better, +1 higher is better,
@@ -35,6 +36,7 @@ JUDGED = {
     "manoeuvre_onset_m": 0,
     "good_share": +1,
     "poor_share": -1,
+    "out_of_domain_share": 0,
 }
 
 
@@ -70,7 +72,7 @@ def judged_figures(summary: dict, labels: np.ndarray | None) -> dict:
         "manoeuvre_onset_m": judges["manoeuvre_onset_m"],
     }
     if labels is not None and len(labels):
-        figures |= {"good_share": float(np.mean(labels == "good")), "poor_share": float(np.mean(labels == "poor"))}
+        figures |= {"good_share": float(np.mean(labels == "good")), "poor_share": float(np.mean(labels == "poor")), "out_of_domain_share": float(np.mean(labels == OUT_OF_DOMAIN))}
     return {k: (np.nan if v is None else float(v)) for k, v in figures.items()}
 
 

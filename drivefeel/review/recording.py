@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from foundation.files import atomic_write
-from schemas.labels import LABELS, label_rgb
+from schemas.labels import POINT_CATEGORIES, label_rgb
 
 #: The application id of every drivefeel recording.
 APPLICATION_ID = "drivefeel"
@@ -25,7 +25,7 @@ TIMELINE = "time"
 
 
 #: Label colours (RGB bytes), from :data:`schemas.labels.LABEL_COLOURS`.
-LABEL_RGB = {label: label_rgb(label) for label in LABELS}
+LABEL_RGB = {label: label_rgb(label) for label in POINT_CATEGORIES}
 
 
 class ReviewError(ValueError):
