@@ -22,11 +22,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from foundation.files import sha256
+from foundation.files import read_parquet_metadata, sha256
 from foundation.tracking import ensure_experiment, quiet_mlflow
-from models import evaluation, export
+from models import baselines, evaluation, export
 from models.settings import ModelSettings
 from schemas.signals import INDEX_COLUMNS
+from vehicle.indices import Aggregates
 
 EXPORT_FILE = "confidence-model.json"
 MODEL_CODE = Path(__file__).with_name("mlflow_model.py")
@@ -56,6 +57,10 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
     except OSError as error:
         raise TrainingError(f"{path}: {error.strerror or error}; run `drivefeel ingest` first") from None
     table = pd.read_parquet(path)
+    try:
+        table.attrs["aggregates"] = Aggregates(**read_parquet_metadata(path)["aggregates"])
+    except (KeyError, TypeError, ValueError):
+        raise TrainingError(f"{path}: no feature definition (how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
     missing = [c for c in ("driver_id", "label", *INDEX_COLUMNS) if c not in table]
     if missing:
         raise TrainingError(f"{path}: columns {', '.join(missing)} missing: not a drivefeel runs.parquet")
@@ -66,13 +71,15 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
 
 
 def cross_validate(table: pd.DataFrame, settings: ModelSettings):
-    """Out-of-fold predictions, scores, the comparison table and the champion, on the same folds."""
+    """Out-of-fold predictions, scores and the comparison table (with the trivial baselines of
+    :mod:`models.baselines`), all on the same folds."""
     X = table[list(INDEX_COLUMNS)].to_numpy(dtype=float)
     y = table["label"].astype(str).to_numpy()
     fold_sets = evaluation.folds(table, settings.cv)
     oof = {name: evaluation.out_of_fold(factory, X, y, fold_sets) for name, factory in settings.factories().items()}
     scores = {name: evaluation.score_predictions(y, predictions, settings.cv) for name, predictions in oof.items()}
-    comparison = evaluation.compare(scores, oof, y, settings.cv)
+    trivial = {name: baselines.out_of_fold(name, table, fold_sets) for name in baselines.BASELINES}
+    comparison = evaluation.compare(scores, oof, y, settings.cv, baselines={name: (evaluation.score_predictions(y, p, settings.cv), p) for name, p in trivial.items()})
     return fold_sets, scores, comparison
 
 
@@ -150,7 +157,11 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
                 path = Path(scratch) / classifier / EXPORT_FILE
                 path.parent.mkdir()
                 run_id = mlflow.active_run().info.run_id
-                export.write(path, export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}))
+                doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}, aggregates=table.attrs["aggregates"])
+                export.write(path, doc)
+                monotonicity = doc["audit"]["monotonicity"]
+                mlflow.log_metrics({"monotone_sweeps": monotonicity["monotone"], "rewarding_sweeps": monotonicity["rewarding"], "audit_sweeps": monotonicity["sweeps"]})
+                mlflow.log_dict(monotonicity, "monotonicity.json")
                 mlflow.log_artifact(str(path), "export")
                 signature = infer_signature(X.head(2), np.array(["good", "poor"]))
                 info = mlflow.pyfunc.log_model(

@@ -48,14 +48,18 @@ import pandas as pd
 from drivefeel.experiments import figures
 from drivefeel.experiments.closedloop import LoopResult, run_closed_loop
 from drivefeel.experiments.figures import label_counts
+from drivefeel.experiments.judges import judge_metrics
+from drivefeel.experiments.passengers import Passengers, passenger_verdict
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
+from drivefeel.experiments.variations import judged_figures, paired_table, variations
 from foundation.catalog import EvaluationFolder
 from foundation.files import atomic_write, json_ready, write_json, write_parquet
 from foundation.tracking import ensure_experiment, quiet_mlflow
 from planner.scenario import Scenario, load_bundled
 from planner.settings import PlannerConfig
+from schemas.labels import OUT_OF_DOMAIN, POINT_CATEGORIES
 from schemas.signals import INDEX_COLUMNS
-from vehicle.indices import DerivativeFilter, derivative
+from vehicle.indices import DerivativeFilter, derivative, running_indices
 from vehicle.params import VehicleParams
 
 #: The MLflow experiment of the planner evaluations.
@@ -95,8 +99,14 @@ def path_indices(log: pd.DataFrame) -> pd.DataFrame:
 
 
 def path_labels(log: pd.DataFrame, model) -> np.ndarray:
-    """The champion's class at every point of an executed path."""
-    return model.predict(path_indices(log).to_numpy())
+    """The champion's class at every point of an executed path, judged as its training runs were:
+    on the manoeuvre up to that point (each index aggregated as the export says, e.g. the peak
+    |a_y| so far and the mean speed so far). A point whose manoeuvre so far lies outside the
+    training domain is :data:`~schemas.labels.OUT_OF_DOMAIN`, not a label."""
+    features = running_indices(path_indices(log), model.aggregates).to_numpy()
+    labels = model.predict(features).astype(object)
+    labels[~model.in_domain(features)] = OUT_OF_DOMAIN
+    return labels.astype(str)
 
 
 def styled(scenario: Scenario, config: PlannerConfig) -> Scenario:
@@ -111,7 +121,36 @@ def _with_S(scenario: Scenario, S: float) -> Scenario:
 
 
 def _metrics(summary: dict) -> dict:
-    return {key: summary[key] for key in RUN_METRICS}
+    return {key: summary[key] for key in RUN_METRICS} | judge_metrics(summary)
+
+
+def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress, passengers: Passengers | None) -> dict[str, pd.DataFrame]:
+    """Table 3 over variations (:mod:`drivefeel.experiments.variations`): A and B on the same
+    variations of every speed scenario and the double obstacle; the paired judges, the per-point
+    counts summed over the variations and, given simulated passengers, their verdict."""
+    plant = dataclasses.replace(loop, plant=dataclasses.replace(loop.plant, model=settings.variation_plant))
+    paired, counts, rated = [], [], []
+    for k, name in enumerate(dict.fromkeys((*settings.speed_scenarios, settings.double_scenario))):
+        if progress:
+            progress(f"{name}: {settings.variations} variations, A and B")
+        figures, loops = {"A": [], "B": []}, {"A": [], "B": []}
+        totals = {"A": dict.fromkeys(POINT_CATEGORIES, 0), "B": dict.fromkeys(POINT_CATEGORIES, 0)}
+        for scenario in variations(load(name), settings.variations, settings.variation_seed + k, settings.obstacle_shift_m, settings.obstacle_offset_m, settings.speed_delta_kmh):
+            for planner, confidence in (("A", None), ("B", model)):
+                weights = scenario.weights if confidence is not None else dataclasses.replace(scenario.weights, R=0.0)
+                result = run_closed_loop(dataclasses.replace(scenario, weights=weights), vehicle, confidence, plant)
+                labels = path_labels(result.log, model)
+                figures[planner].append(judged_figures(result.summary, labels))
+                loops[planner].append(result)
+                for label, count in label_counts(labels).items():
+                    totals[planner][label] += count
+        paired.append(paired_table(name, figures["A"], figures["B"], settings.interval_confidence, settings.interval_bootstrap, settings.variation_seed + k))
+        counts += [{"scenario": name, "planner": planner, "variations": settings.variations, **totals[planner]} for planner in ("A", "B")]
+        if passengers is not None:
+            verdict = passenger_verdict(loops["A"], loops["B"], passengers, seed=settings.variation_seed + k, confidence=settings.interval_confidence, bootstrap=settings.interval_bootstrap)
+            rated.append({"scenario": name, "passengers": len(passengers.drivers), "variations": settings.variations, **{f"{key}{part}": verdict[key][field] for key in ("mean_a", "mean_b", "mean_difference") for part, field in (("", "mean"), ("_low", "low"), ("_high", "high"))}, "prefer_b_share": verdict["prefer_b_share"]["share"], "prefer_b_low": verdict["prefer_b_share"]["exact_low"], "prefer_b_high": verdict["prefer_b_share"]["exact_high"], "simulated": True})
+    found = {"table3": pd.concat(paired, ignore_index=True), "table3_points": pd.DataFrame(counts)}
+    return found | ({"passengers": pd.DataFrame(rated)} if rated else {})
 
 
 def run_paper_suite(
@@ -121,9 +160,12 @@ def run_paper_suite(
     loop: LoopSettings = LoopSettings(),
     planner_config: PlannerConfig = PlannerConfig(),
     progress=None,
+    passengers: Passengers | None = None,
 ) -> SuiteResult:
     """Run the paper's suite (see the module) with closed loops ``loop`` and the weights of
-    ``planner_config``; ``progress(name)`` is told each run as it starts."""
+    ``planner_config``; ``progress(name)`` is told each run as it starts. ``passengers``
+    (simulated drivers of a simulated session, :mod:`drivefeel.experiments.passengers`) rate A
+    and B on Table 3's variations."""
     scenarios: dict[str, Scenario] = {}
     loops: dict[str, LoopSettings] = {}
 
@@ -165,6 +207,8 @@ def run_paper_suite(
             scenarios.setdefault(b_run, scenarios[f"A_{name}"])
             pairs.append((name, f"A_{name}", b_run))
     planner_a = {a for _, a, _ in pairs}
+    for a in planner_a:  # planner A runs without the confidence term: its record says R = 0
+        scenarios[a] = dataclasses.replace(scenarios[a], weights=dataclasses.replace(scenarios[a].weights, R=0.0))
     runs = {}
     for name, scenario in scenarios.items():
         if progress:
@@ -172,8 +216,9 @@ def run_paper_suite(
         loops.setdefault(name, loop)
         runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
     labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
+    varied = _table3(vehicle, model, settings, loop, load, progress, passengers) if model is not None and settings.variations else {}
 
-    tables = {}
+    tables = {"judges": pd.DataFrame([{"run": name, "scenario": scenarios[name].name, "R": scenarios[name].weights.R if name not in planner_a and model is not None else 0.0, "collision": runs[name].summary["collision"], "left_road": runs[name].summary["left_road"], **judge_metrics(runs[name].summary)} for name in runs])}
     if model is not None:
         rows = []
         for scenario_name, a, b in pairs:
@@ -186,8 +231,9 @@ def run_paper_suite(
     for name in settings.speed_scenarios:
         s = runs[run_of_speed(name)].summary
         larger = max(v for v in (s["psychological_last_point_m"], s["physical_last_point_m"]) if v is not None)
-        speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["steering_onset_m"] is not None and s["steering_onset_m"] >= larger})
+        speed_rows.append({"scenario": name, "speed_kmh": load_bundled(name).ego.speed_mps * 3.6, **_metrics(s), "onset_at_or_before_larger_point": s["judges"]["manoeuvre_onset_m"] is not None and s["judges"]["manoeuvre_onset_m"] >= larger})
     tables["speeds"] = pd.DataFrame(speed_rows)
+    tables |= varied
     dynamics = runs[b_name].log
     planner = loop.planner
     limits = {"max_sideslip_rad": planner.max_sideslip_rad, "max_lateral_acceleration_mps2": planner.max_lateral_acceleration_mps2, "max_yaw_rate_radps": planner.max_yaw_rate_radps, "max_steer_rad": vehicle.max_steer_rad}
@@ -229,7 +275,8 @@ def _markdown(table: pd.DataFrame, digits: int = 2) -> str:
 
 
 def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenance: dict) -> str:
-    """The readable report: the five results' tables, and links to their figures."""
+    """The readable report: the independent judges of every run first, then the five results'
+    tables, and links to their figures."""
     lines = ["# drivefeel planner evaluation: the paper suite", ""]
     model = provenance.get("model")
     lines.append(f"Model: {model['source']} ({model.get('classifier', '')}, export sha256 {model.get('sha256', '')[:12]})." if model else "No confidence model: every run is planner A (R = 0).")
@@ -237,6 +284,46 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
     overrides = result.planner.overrides()
     lines.append(f"Driving style: {result.planner.style}" + (f" (weights {', '.join(f'{k} = {v:g}' for k, v in overrides.items())} in every run; the sweep sets S)." if overrides else " (each scenario's own weights)."))
     lines.append("")
+    judged = result.tables["judges"]
+    passed = int(judged["comfortable"].sum())
+    lines += [
+        "## Independent judges",
+        "",
+        f"Judges that no planner optimises (`drivefeel/experiments/judges.py`): nuPlan's six comfort checks with its thresholds and filters ({passed} of {len(judged)} runs comfortable;"
+        " `comfort_failed` names the checks a run failed), settling within 0.2 m of the lane centre with |a_y| < 0.5 m/s² (`settling_s`, from the run's start),"
+        " RMS a_y over the last 3 s, crossings of the lane centre after the return (a weave), and the onset of the avoidance manoeuvre (`manoeuvre_onset_m`, which a steering wiggle cannot set).",
+        "",
+        _markdown(judged),
+        "",
+    ]
+    if "table3" in result.tables:
+        table3 = result.tables["table3"]
+        verdicts = table3[table3["verdict"].isin(["B better", "B worse"])]
+        lines += [
+            "## Table 3 over scenario variations: B against A, judge by judge",
+            "",
+            f"A and B drove the same {result.settings.variations} variations of each scenario (obstacles moved by up to ±{result.settings.obstacle_shift_m:g} m along and ±{result.settings.obstacle_offset_m:g} m across the road,"
+            f" the speed by up to ±{result.settings.speed_delta_kmh:g} km/h; {result.settings.variation_plant} plant). `mean_diff` is the mean of the paired differences B - A with its"
+            f" {100 * result.settings.interval_confidence:g} % bootstrap interval; a verdict stands only where the interval excludes zero ({len(verdicts)} of {len(table3)}: "
+            + (", ".join(f"{r.scenario} {r.judge} {r.verdict}" for r in verdicts.itertuples()) or "none") + "). `n` counts the pairs where both runs have a value (a run that never settles has no settling time).",
+            "",
+            _markdown(table3),
+            "",
+            "Points of every variation's path by the champion's label, each judged on the manoeuvre up to it as the training runs were; `out_of_domain` counts the points whose manoeuvre so far lies outside the training domain (the model the planner optimised: not a judge of B).",
+            "",
+            _markdown(result.tables["table3_points"]),
+            "",
+        ]
+    if "passengers" in result.tables:
+        lines += [
+            "## SIMULATED passengers",
+            "",
+            "The simulated drivers of the simulated session (their own tolerances and the questionnaire rater that made the demo's answers, many draws of mood and noise) rate every variation A and B drove: the expected AHP score of each (1-10),"
+            " the paired difference B - A with a bootstrap interval over passengers and variations, and the share of passengers whose expected score is higher for B (exact interval). They are a simulation, not people; they feel peaks, dwell, late onset and near misses, not a weave after the obstacle.",
+            "",
+            _markdown(result.tables["passengers"]),
+            "",
+        ]
     if "ab" in result.tables:
         lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), ""]
         lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
@@ -289,8 +376,14 @@ def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int
     per horizon with S as the step for the sweep, with the speed (km/h) as the step for the speeds."""
     metrics = []
     for row in table.to_dict(orient="records"):
-        if kind == "ab":
+        if kind in ("ab", "judges"):
             prefix, step = f"{row['run']}.", 0
+        elif kind == "table3":
+            prefix, step = f"{row['scenario']}.{row['judge']}.", 0
+        elif kind == "passengers":
+            prefix, step = f"{row['scenario']}.", 0
+        elif kind == "table3_points":
+            prefix, step = f"{row['scenario']}.{row['planner']}.", 0
         elif kind == "dynamics":
             prefix, step = f"{row.pop('quantity')}.", 0
         elif kind == "s_sweep":
@@ -320,7 +413,11 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
         "s_sweep": list(dict.fromkeys(result.tables["s_sweep"]["run"])),
         "double_obstacle": ["double_obstacle"],
         "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
+        "judges": list(result.runs),
         "dynamics": [b_name],
+        "table3": [],  # the variations' loops are summarised, not kept
+        "table3_points": [],
+        "passengers": [],
     }
     with mlflow.start_run(run_name="paper suite") as parent:
         mlflow.log_params(common)
