@@ -57,16 +57,16 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
     except OSError as error:
         raise TrainingError(f"{path}: {error.strerror or error}; run `drivefeel ingest` first") from None
     table = pd.read_parquet(path)
-    try:
-        table.attrs["aggregates"] = Aggregates(**read_parquet_metadata(path)["aggregates"])
-    except (KeyError, TypeError, ValueError):
-        raise TrainingError(f"{path}: no feature definition (how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
     missing = [c for c in ("driver_id", "label", *INDEX_COLUMNS) if c not in table]
     if missing:
         raise TrainingError(f"{path}: columns {', '.join(missing)} missing: not a drivefeel runs.parquet")
     table = table.dropna(subset=["label", *INDEX_COLUMNS]).reset_index(drop=True)
     if table["label"].nunique() < 2:
         raise TrainingError(f"{path}: {len(table)} labelled runs with {table['label'].nunique()} label(s); training needs at least two")
+    try:
+        table.attrs["aggregates"] = Aggregates(**read_parquet_metadata(path)["aggregates"])
+    except (KeyError, TypeError, ValueError):
+        raise TrainingError(f"{path}: no feature definition (how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
     return table, hashlib.sha256(data).hexdigest()
 
 

@@ -35,7 +35,6 @@ for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 from pipeline.ingest import ingest  # noqa: E402  (numpy, after the thread settings)
 from tests import support  # noqa: E402
 
-
 #: The longest test files (a minute or so each on two cores, then half a minute), run first:
 #: pytest-xdist (``--dist loadfile --no-loadscope-reorder``, see the Makefile) hands out whole files
 #: in collection order, and a long file left for the end keeps one worker busy while the other

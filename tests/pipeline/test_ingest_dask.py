@@ -11,10 +11,10 @@ import sys
 import pandas as pd
 import pytest
 
+from fieldsim import closedform
 from foundation.cluster import dask_client
 from foundation.files import LOCK
 from pipeline.ingest import ingest
-from fieldsim import closedform
 from tests.support import DEMO_RAW
 
 

@@ -16,8 +16,8 @@ import pandas as pd
 import pytest
 from asammdf import MDF, Signal
 
-from pipeline.ingest import ingest
 from fieldsim.closedform import questionnaire, session_document, write_session
+from pipeline.ingest import ingest
 from tests.support import SHARED_DATA
 
 REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"

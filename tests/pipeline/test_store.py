@@ -14,10 +14,10 @@ import pandas as pd
 import pytest
 
 import pipeline.ingest
+from fieldsim import closedform
 from foundation.files import LOCK
 from pipeline.settings import IngestSettings
 from schemas.runlog import RunLogRules
-from fieldsim import closedform
 
 DRIVEFEEL = [sys.executable, "-m", "drivefeel.cli"]
 

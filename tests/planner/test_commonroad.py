@@ -23,8 +23,8 @@ from planner.commonroad import (
     summary,
 )
 from planner.scenario import ScenarioError, Weights, load_bundled
-from vehicle.footprint import clearance_m, footprints, road_margin_m
 from tests.support import COMMONROAD
+from vehicle.footprint import clearance_m, footprints, road_margin_m
 from vehicle.params import vehicle
 
 COMMONROAD_DIR = COMMONROAD

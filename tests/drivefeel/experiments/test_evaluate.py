@@ -34,11 +34,12 @@ from models.training import ModelSettings, export_model, train
 from planner.scenario import load_bundled
 from planner.settings import DRIVING_STYLES, PlannerConfig
 from tests.support import mlflow_copy, mlflow_state_restored, run_tiny_suite
+from vehicle.indices import run_indices, running_indices
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
 
 CAR = vehicle()
-SMALL = SuiteSettings(sweep_S=(30.0, 50.0, 80.0), speed_scenarios=("single_obstacle_30kmh", "single_obstacle_60kmh"))
+SMALL = SuiteSettings(sweep_S=(30.0, 50.0, 80.0), speed_scenarios=("single_obstacle_30kmh", "single_obstacle_60kmh"), variations=1)
 FAST = LoopSettings(plant=PlantSettings(model="st"))
 
 
@@ -56,7 +57,7 @@ def test_the_ab_table_counts_every_point_of_each_path(suite):
     ab = suite.tables["ab"]
     assert list(zip(ab["scenario"], ab["run"])) == [("single_obstacle_30kmh", "A"), ("single_obstacle_30kmh", "B"), ("single_obstacle_60kmh", "A_single_obstacle_60kmh"), ("single_obstacle_60kmh", "single_obstacle_60kmh")]
     for row in ab.itertuples():
-        assert row.good + row.normal + row.poor == row.points == len(suite.runs[row.run].log) == len(suite.labels[row.run])
+        assert row.good + row.normal + row.poor + row.out_of_domain == row.points == len(suite.runs[row.run].log) == len(suite.labels[row.run])
     assert not ab["collision"].any()
 
 
@@ -66,11 +67,17 @@ def test_planner_a_has_no_confidence_term_and_b_has_it(suite):
         assert not np.allclose(suite.runs[a].log["y_m"], suite.runs[b].log["y_m"], atol=1e-3)
 
 
-def test_the_champion_labels_the_points_from_their_per_sample_indices(suite, champion):
-    log = suite.runs["A"].log
+def test_the_champion_labels_each_point_on_the_manoeuvre_so_far_as_its_training_runs(suite, champion):
+    """A point is judged on the indices aggregated over the path up to it, as the export's features
+    say (mean speed, peaks so far); outside the training domain it is out_of_domain."""
+    log = suite.runs["B"].log
     X = path_indices(log)
     assert list(X.columns) == list(export.INDEX_COLUMNS) and np.isfinite(X.to_numpy()).all()
-    expected = np.asarray(champion.classes)[np.argmin(champion.evaluate(X.to_numpy())[0], axis=1)]
+    so_far = running_indices(X, champion.aggregates)
+    assert so_far.iloc[-1].to_dict() == pytest.approx(run_indices(X.assign(session_id="s", run_id="r"), champion.aggregates)[list(export.INDEX_COLUMNS)].iloc[0].to_dict())
+    assert (np.diff(so_far["ay_mps2"]) >= 0).all() and so_far["ay_mps2"].iloc[-1] == pytest.approx(X["ay_mps2"].abs().max())
+    predicted = np.asarray(champion.classes)[np.argmin(champion.evaluate(so_far.to_numpy())[0], axis=1)]
+    expected = np.where(champion.in_domain(so_far.to_numpy()), predicted, "out_of_domain")
     assert np.array_equal(path_labels(log, champion), expected)
 
 
@@ -135,7 +142,7 @@ def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, 
     children = client.search_runs([experiment.experiment_id], f"tags.mlflow.parentRunId = '{parent}'")
     assert {r.info.run_name for r in children} == set(suite.tables)
     ab = next(r for r in children if r.info.run_name == "ab")
-    assert ab.data.metrics["A.good"] + ab.data.metrics["A.normal"] + ab.data.metrics["A.poor"] == len(suite.runs["A"].log)
+    assert ab.data.metrics["A.good"] + ab.data.metrics["A.normal"] + ab.data.metrics["A.poor"] + ab.data.metrics["A.out_of_domain"] == len(suite.runs["A"].log)
     assert ab.data.params["model_sha256"] == "1" * 64 and ab.data.params["data_sha256"] == "fixture"
     assert ab.data.params["B.scenario"] == "single_obstacle_30kmh"
     sweep = next(r for r in children if r.info.run_name == "s_sweep")
@@ -204,11 +211,13 @@ def demo_champion(tmp_path_factory, demo_store, mlflow_template):
         yield export_model("models:/drivefeel-confidence@champion", root / "champion.json", uri)
 
 
-def test_with_the_demo_champion_planner_b_has_no_fewer_good_and_no_more_poor_points(demo_champion):
-    """The paper's claim, on the bundled 30 km/h scenario and the default (multi-body) plant. Here
-    the demo champion labels every point of both paths good (see the note), so it holds with
-    equality."""
+def test_with_the_demo_champion_neither_planner_has_a_poor_point_at_30_kmh(demo_champion):
+    """The paper's Table 3 at 30 km/h on the default (multi-body) plant, each point judged on the
+    manoeuvre so far as the training runs were. Neither path has a normal or a poor point; the
+    paper's "B has more good points" does not hold here (measured: A 389 good of 651, B 335; the
+    rest lie below every training run's peaks, out of the domain), so it is not asserted."""
     scenario = load_bundled("single_obstacle_30kmh")
     a = label_counts(path_labels(run_closed_loop(scenario, CAR).log, demo_champion))
     b = label_counts(path_labels(run_closed_loop(scenario, CAR, demo_champion).log, demo_champion))
-    assert b["good"] >= a["good"] and b["poor"] <= a["poor"], (a, b)
+    for counts in (a, b):
+        assert counts["poor"] == counts["normal"] == 0 and counts["good"] > 0 and counts["out_of_domain"] > 0, (a, b)
