@@ -19,6 +19,7 @@ import pandas as pd
 from planner.scenario import Scenario
 from schemas.labels import OUT_OF_DOMAIN
 from schemas.units import KMH
+from vehicle.steering_point import PSYCHOLOGICAL_LAST_POINT_TO_STEER_M
 
 #: The figures compared, with the better direction: -1 lower is better, +1 higher is better,
 #: 0 neither (reported, never judged).
@@ -43,13 +44,14 @@ JUDGED = {
 def variations(scenario: Scenario, count: int, seed: int, obstacle_shift_m: float, obstacle_offset_m: float, speed_delta_kmh: float) -> list[Scenario]:
     """``count`` variations of ``scenario``: each obstacle moved along and across the road and the
     ego's speed changed, each by a uniform draw within the given reach (all obstacles move together,
-    so a double obstacle keeps its spacing)."""
+    so a double obstacle keeps its spacing). The speed stays within the paper's 10-80 km/h, where
+    the psychological last point to steer is known (the 10 km/h scenario varies upwards only)."""
     rng = np.random.default_rng(seed)
     found = []
     for i in range(count):
         along, across, dv = rng.uniform(-1, 1, size=3) * (obstacle_shift_m, obstacle_offset_m, speed_delta_kmh * KMH)
         obstacles = tuple(dataclasses.replace(o, x_m=o.x_m + along, y_m=o.y_m + across) for o in scenario.obstacles)
-        ego = dataclasses.replace(scenario.ego, speed_mps=scenario.ego.speed_mps + dv)
+        ego = dataclasses.replace(scenario.ego, speed_mps=float(np.clip(scenario.ego.speed_mps + dv, min(PSYCHOLOGICAL_LAST_POINT_TO_STEER_M), max(PSYCHOLOGICAL_LAST_POINT_TO_STEER_M))))
         found.append(dataclasses.replace(scenario, obstacles=obstacles, ego=ego, name=scenario.name))
     return found
 

@@ -54,3 +54,9 @@ def test_a_verdict_stands_only_where_the_interval_excludes_zero_in_the_judged_di
     assert table.loc["manoeuvre_onset_m", "verdict"] == "-"
     assert table.loc["comfortable", ["n", "missing_b", "verdict"]].tolist() == [15, 5, "B better"]
     assert table.loc["good_share", "n"] == 0 and table.loc["good_share", "verdict"] == "-"  # not given at all
+
+
+def test_varied_speeds_stay_where_the_last_point_to_steer_is_known():
+    for name, low, high in (("single_obstacle_10kmh", 10.0, 13.0), ("single_obstacle_80kmh", 77.0, 80.0)):
+        speeds = [v.ego.speed_mps / KMH for v in variations.variations(load_bundled(name), 40, seed=3, obstacle_shift_m=10.0, obstacle_offset_m=0.3, speed_delta_kmh=3.0)]
+        assert low - 1e-9 <= min(speeds) and max(speeds) <= high + 1e-9 and max(speeds) - min(speeds) > 1.0
