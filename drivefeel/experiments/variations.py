@@ -39,6 +39,8 @@ JUDGED = {
     "poor_share": -1,
     "out_of_domain_share": 0,
 }
+#: Fewer pairs than this give no verdict: a percentile bootstrap over two or three pairs says nothing.
+MIN_PAIRS = 5
 
 
 def variations(scenario: Scenario, count: int, seed: int, obstacle_shift_m: float, obstacle_offset_m: float, speed_delta_kmh: float) -> list[Scenario]:
@@ -99,7 +101,7 @@ def paired_table(scenario: str, a: list[dict], b: list[dict], confidence: float,
             row |= {"mean_a": float(va[both].mean()), "mean_b": float(vb[both].mean()), "mean_diff": float(diff.mean()), "diff_low": float(low), "diff_high": float(high)}
             better = direction * low > 0 if direction > 0 else direction * high > 0
             worse = direction * high < 0 if direction > 0 else direction * low < 0
-            row["verdict"] = "-" if direction == 0 else "B better" if better else "B worse" if worse else "no difference shown"
+            row["verdict"] = "-" if direction == 0 else f"too few pairs (< {MIN_PAIRS})" if len(diff) < MIN_PAIRS else "B better" if better else "B worse" if worse else "no difference shown"
         else:
             row |= {"mean_a": np.nan, "mean_b": np.nan, "mean_diff": np.nan, "diff_low": np.nan, "diff_high": np.nan, "verdict": "-"}
         rows.append(row)

@@ -60,3 +60,10 @@ def test_varied_speeds_stay_where_the_last_point_to_steer_is_known():
     for name, low, high in (("single_obstacle_10kmh", 10.0, 13.0), ("single_obstacle_80kmh", 77.0, 80.0)):
         speeds = [v.ego.speed_mps / KMH for v in variations.variations(load_bundled(name), 40, seed=3, obstacle_shift_m=10.0, obstacle_offset_m=0.3, speed_delta_kmh=3.0)]
         assert low - 1e-9 <= min(speeds) and max(speeds) <= high + 1e-9 and max(speeds) - min(speeds) > 1.0
+
+
+def test_too_few_pairs_give_no_verdict():
+    a = _figures({"rms_ay_last_3s_mps2": [1.0, 1.1, 0.9]})
+    b = _figures({"rms_ay_last_3s_mps2": [3.0, 3.1, 2.9]})
+    row = variations.paired_table("s", a, b, confidence=0.95, bootstrap=500, seed=0).set_index("judge").loc["rms_ay_last_3s_mps2"]
+    assert row["n"] == 3 and row["mean_diff"] == pytest.approx(2.0) and row["verdict"].startswith("too few pairs")
