@@ -14,32 +14,34 @@ from __future__ import annotations
 
 import numpy as np
 
-from models import cost
-from schemas.signals import INDEX_COLUMNS
+from models import cost, envelope
+from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
 from schemas.units import KMH
 
-LATERAL = ("ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3", "yaw_acc_radps2")
 SPEEDS_KMH = (30.0, 60.0, 80.0)
 POINTS = 101
 #: A fall smaller than this is numerical noise, not a reward.
 TOLERANCE = 1e-9
 
 
-def monotonicity(function, parameters: dict) -> dict:
+def monotonicity(function, parameters: dict, cost_of=None, reach_factor: float = 1.0) -> dict:
     """The audit of the cost of ``function`` (``models.cost.build(parameters)``): one entry per
     sweep, and the counts ``sweeps``, ``monotone`` (non-decreasing in the magnitude) and
-    ``rewarding`` (somewhere below straight driving at that speed)."""
+    ``rewarding`` (somewhere below straight driving at that speed). ``cost_of(X)`` gives the
+    costs at rows ``X`` (default: the classifier's cost); each sweep reaches ``reach_factor``
+    times the domain's largest magnitude."""
     domain = parameters["domain"]
+    cost_of = cost_of or (lambda X: cost.evaluate(function, X)[2])
     details = []
     for speed_kmh in SPEEDS_KMH:
-        for index in LATERAL:
+        for index in LATERAL_INDICES:
             column = INDEX_COLUMNS.index(index)
-            reach = max(abs(domain["low"][column]), abs(domain["high"][column]))
+            reach = reach_factor * max(abs(domain["low"][column]), abs(domain["high"][column]))
             for sign in (1.0, -1.0):
                 X = np.zeros((POINTS, len(INDEX_COLUMNS)))
                 X[:, INDEX_COLUMNS.index("vx_mps")] = speed_kmh * KMH
                 X[:, column] = sign * np.linspace(0.0, reach, POINTS)
-                costs = cost.evaluate(function, X)[2]
+                costs = cost_of(X)
                 details.append(
                     {
                         "speed_kmh": speed_kmh,
@@ -53,3 +55,19 @@ def monotonicity(function, parameters: dict) -> dict:
                     }
                 )
     return {"sweeps": len(details), "monotone": sum(d["monotone"] for d in details), "rewarding": sum(d["rewarding"] for d in details), "details": details}
+
+
+#: The planner cost's sweeps go this far beyond the domain, where its conservative part acts.
+PLANNER_REACH = 1.5
+
+
+def both(parameters: dict, planner_cost: dict) -> dict:
+    """The audits of the classifier's own cost (``monotonicity``) and of the planner's cost built
+    from it (``planner_monotonicity``, out to :data:`PLANNER_REACH` times the domain)."""
+    function = cost.build(parameters)
+    planner, _ = envelope.build(parameters, planner_cost, function)
+
+    def planner_costs(X):
+        return np.array(planner.map(len(X))(X.T)).ravel()
+
+    return {"monotonicity": monotonicity(function, parameters), "planner_monotonicity": monotonicity(function, parameters, planner_costs, PLANNER_REACH)}

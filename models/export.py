@@ -1,9 +1,12 @@
 """The planner export: a fitted classifier as a versioned JSON document, and its one loader.
 
 The document is plain data: the classifier's parameters (scaler, centres, covariances as
-precision matrices, templates, priors, loss matrix, temperature, class costs), the feature order
-with units, and a SHA-256 checksum of the parameters. :func:`load` rebuilds the CasADi confidence
-function from the document alone: no MLflow, no pickle, no scikit-learn. It refuses a document of
+precision matrices, templates, priors, loss matrix, temperature, class costs, training domain),
+the feature order with units and aggregates, how the planner's cost is made of the classifier's
+(``planner_cost``, :mod:`models.envelope`), the monotonicity audits of both, and a SHA-256
+checksum of the parameters and the planner cost's description. :func:`load` rebuilds the CasADi
+confidence function and the planner's cost from the document alone: no MLflow, no pickle, no
+scikit-learn. It refuses a document of
 another format or version, of the wrong shape, or whose parameters do not match their checksum
 (an edited or truncated file), naming the field.
 """
@@ -20,12 +23,12 @@ from typing import Any
 import numpy as np
 
 from foundation.files import atomic_write
-from models import audit, cost, domain
+from models import audit, cost, domain, envelope
 from schemas.signals import INDEX_COLUMNS
 from vehicle.indices import AGGREGATES, Aggregates
 
 FORMAT = "drivefeel-confidence-model"
-VERSION = 2
+VERSION = 3
 #: The features the planner feeds in, in this order, in these units.
 FEATURE_UNITS = {"vx_mps": "m/s", "ay_mps2": "m/s^2", "yaw_rate_radps": "rad/s", "lateral_jerk_mps3": "m/s^3", "yaw_acc_radps2": "rad/s^2"}
 
@@ -34,15 +37,18 @@ class ExportError(ValueError):
     """A document that is not a valid drivefeel confidence-model export."""
 
 
-def _checksum(parameters: dict) -> str:
-    return hashlib.sha256(json.dumps(parameters, sort_keys=True, allow_nan=False).encode()).hexdigest()
+def _checksum(parameters: dict, planner_cost: dict) -> str:
+    return hashlib.sha256(json.dumps({"parameters": parameters, "planner_cost": planner_cost}, sort_keys=True, allow_nan=False).encode()).hexdigest()
 
 
-def document(classifier, name: str, provenance: dict | None = None, aggregates: Aggregates = Aggregates()) -> dict:
+def document(classifier, name: str, provenance: dict | None = None, aggregates: Aggregates = Aggregates(), planner_cost: dict | None = None) -> dict:
     """The export of a fitted classifier of :mod:`models.classifiers` (``name``: its CLASSIFIERS key),
     with its features' definition (each index's aggregate over a manoeuvre, as its training rows
-    had them), its training domain (in the parameters) and its monotonicity audit (:mod:`models.audit`)."""
+    had them), its training domain (in the parameters), the planner cost's description
+    (:func:`models.envelope.spec`) and the monotonicity audits (:mod:`models.audit`) of the
+    classifier's cost and of the planner's."""
     parameters = classifier.parameters()
+    planner_cost = planner_cost or envelope.spec()
     if parameters["class_costs"] is None:
         raise ExportError(f"classes {parameters['classes']} have no confidence cost: the planner needs one per class")
     if classifier.n_features_in_ != len(INDEX_COLUMNS):
@@ -53,8 +59,9 @@ def document(classifier, name: str, provenance: dict | None = None, aggregates: 
         "classifier": name,
         "features": [{"name": n, "unit": FEATURE_UNITS[n], "aggregate": getattr(aggregates, n)} for n in INDEX_COLUMNS],
         "parameters": parameters,
-        "checksum": _checksum(parameters),
-        "audit": {"monotonicity": audit.monotonicity(cost.build(parameters), parameters)},
+        "planner_cost": planner_cost,
+        "checksum": _checksum(parameters, planner_cost),
+        "audit": audit.both(parameters, planner_cost),
         "provenance": provenance or {},
     }
 
@@ -67,15 +74,36 @@ def write(path: Path, doc: dict) -> None:
 
 @dataclass(frozen=True)
 class ConfidenceModel:
-    """A loaded export: the CasADi function ``x -> (scores, probabilities, cost)`` and what it means."""
+    """A loaded export: the CasADi function ``x -> (scores, probabilities, cost)``, the planner's
+    cost (``planner_function``, of a manoeuvre's features) and what they mean."""
 
     function: Any
+    planner_function: Any
     domain_function: Any
     classes: tuple[str, ...]
     features: tuple[str, ...]
     aggregates: Aggregates
     classifier: str
     provenance: dict
+    parameters: dict
+    planner_spec: dict
+    planner_points: np.ndarray
+
+    def planner_cost(self, features):
+        """The planner's cost of ``features`` (a CasADi column or expression): the same formula as
+        ``planner_function``, built on the caller's symbols (the planner's SX, its speed a number)."""
+        return envelope.expression(self.parameters, self.planner_spec, self.planner_points, features)
+
+    @property
+    def peak_scale(self) -> list[float]:
+        """Each lateral index's largest training magnitude (the domain's reach), in peak order."""
+        domain = self.parameters["domain"]
+        return [max(abs(domain["low"][j]), abs(domain["high"][j]), 1e-9) for j, name in enumerate(INDEX_COLUMNS) if name != "vx_mps"]
+
+    def planner_costs(self, X) -> np.ndarray:
+        """The planner's cost at the rows of ``X`` (manoeuvre features, SI)."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        return np.array(self.planner_function.map(len(X))(X.T)).ravel() if len(X) else np.zeros(0)
 
     def evaluate(self, X):
         """Scores, probabilities (n x classes) and costs (n) at the rows of ``X`` (raw indices, SI)."""
@@ -135,7 +163,14 @@ def validate(doc: Any) -> dict:
     p = doc.get("parameters")
     if not isinstance(p, dict):
         _fail("parameters", "must be an object")
-    if doc.get("checksum") != _checksum(p):
+    planner_cost = doc.get("planner_cost")
+    if not isinstance(planner_cost, dict) or planner_cost.get("method") != envelope.METHOD:
+        _fail("planner_cost", f"must describe the planner's cost with method {envelope.METHOD!r}, got {planner_cost!r}")
+    try:
+        envelope.spec(planner_cost.get("speed_points"), planner_cost.get("index_points"))
+    except (TypeError, ValueError) as error:
+        _fail("planner_cost", f"speed_points and index_points must be integers >= 2: {error}")
+    if doc.get("checksum") != _checksum(p, planner_cost):
         _fail("checksum", "does not match the parameters: the file was edited or damaged")
     kind = p.get("kind")
     if kind not in cost.KINDS:
@@ -197,7 +232,9 @@ def load(source: Path | dict) -> ConfidenceModel:
             raise ExportError(f"{source}: not JSON: {error}") from None
     parameters = validate(doc)
     aggregates = Aggregates(**{f["name"]: f["aggregate"] for f in doc["features"]})
-    return ConfidenceModel(cost.build(parameters), _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {})
+    function = cost.build(parameters)
+    planner_function, points = envelope.build(parameters, doc["planner_cost"], function)
+    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, parameters, doc["planner_cost"], points)
 
 
 def _domain_function(parameters: dict):

@@ -159,9 +159,10 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
                 run_id = mlflow.active_run().info.run_id
                 doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}, aggregates=table.attrs["aggregates"])
                 export.write(path, doc)
-                monotonicity = doc["audit"]["monotonicity"]
+                monotonicity, planner = doc["audit"]["monotonicity"], doc["audit"]["planner_monotonicity"]
                 mlflow.log_metrics({"monotone_sweeps": monotonicity["monotone"], "rewarding_sweeps": monotonicity["rewarding"], "audit_sweeps": monotonicity["sweeps"]})
-                mlflow.log_dict(monotonicity, "monotonicity.json")
+                mlflow.log_metrics({"planner_monotone_sweeps": planner["monotone"], "planner_rewarding_sweeps": planner["rewarding"]})
+                mlflow.log_dict(doc["audit"], "monotonicity.json")
                 mlflow.log_artifact(str(path), "export")
                 signature = infer_signature(X.head(2), np.array(["good", "poor"]))
                 info = mlflow.pyfunc.log_model(

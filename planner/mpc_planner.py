@@ -38,7 +38,7 @@ solution.
 Solvers: the NLP is laid out stage by stage (see :meth:`PathPlanner._build`), which lets fatrop,
 an interior-point method that factorises the KKT system by a Riccati recursion over the stages,
 solve it 2-4 times faster than IPOPT's general sparse factorisation, to the same plan (closed
-runs agree to 3e-7 m). fatrop drops Hessian entries that couple two stages; the one such term is
+runs agree to 1.4e-4 m in position, 2.2e-4 m/s in lateral velocity on the long horizon). fatrop drops Hessian entries that couple two stages; the one such term is
 the confidence cost at the last point (it reads the last input), so with a confidence model its
 Newton steps there are inexact, while its gradients, and so the optimum, are exact. The NLP's
 functions can be compiled to C (:mod:`planner.codegen`), which the planner does when
@@ -53,7 +53,7 @@ from __future__ import annotations
 import os
 import subprocess
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import casadi
 import numpy as np
@@ -61,6 +61,7 @@ import numpy as np
 from planner import codegen, fields, prediction
 from planner.scenario import Scenario
 from planner.settings import PlannerSettings
+from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
 from vehicle.params import VehicleParams
 from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 
@@ -68,7 +69,12 @@ from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 #: (an exact L-infinity penalty). fatrop counts slacks as controls, and its work grows with their
 #: number: with one slack per constraint (8 a stage with two obstacles) its compiled median solve
 #: was 3.0 ms at 30 and 60 km/h, with these three 2.4-2.5 ms, for the same paths to the millimetre.
-SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance")
+SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance", "comfort")
+#: The lateral indices whose peaks over the manoeuvre the confidence term reads (an epigraph).
+PEAK_INDICES = LATERAL_INDICES
+#: The epigraph's tightening: this much confidence cost per peak the size of the model's
+#: ``peak_scale`` (the training domain's largest), a thousandth of the class costs' range.
+TIGHTENING = 1e-3
 
 
 
@@ -76,7 +82,9 @@ SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance")
 
 @dataclass
 class Plan:
-    """One solve: the predicted states (N+1 x 6), inputs (N), outputs and the solver's report."""
+    """One solve: the predicted states (N+1 x 6), inputs (N), outputs and the solver's report; the
+    largest comfort slack, and with a confidence model the epigraph's peaks of :data:`PEAK_INDICES`
+    at the last stage (what the confidence term rated)."""
 
     states: np.ndarray
     inputs: np.ndarray
@@ -85,6 +93,8 @@ class Plan:
     iterations: int
     solve_time_s: float
     cost: float
+    comfort_excess_mps2: float = 0.0
+    peaks: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 class PathPlanner:
@@ -108,7 +118,14 @@ class PathPlanner:
     def __init__(self, scenario: Scenario, vehicle: VehicleParams, confidence=None, settings: PlannerSettings = PlannerSettings()):
         self.scenario, self.vehicle, self.settings = scenario, vehicle, settings
         self.speed_mps = scenario.ego.speed_mps
-        self.dt_s = max(settings.dt_s, settings.min_horizon_m / (settings.horizon_steps * self.speed_mps))
+        self.step_times_s = settings.step_times_s(self.speed_mps)
+        self.times_s = np.concatenate([[0.0], np.cumsum(self.step_times_s)])  # of the N + 1 predicted points
+        self.horizon_m = float(self.times_s[-1] * self.speed_mps)
+        self.uses_confidence = confidence is not None and scenario.weights.R > 0
+        if self.uses_confidence:
+            wrong = {name: getattr(confidence.aggregates, name) for name in PEAK_INDICES if getattr(confidence.aggregates, name) != "peak_abs"}
+            if wrong:
+                raise ValueError(f"the planner reads a manoeuvre's lateral indices as peaks (peak_abs); the confidence model aggregates {', '.join(f'{k} as {v}' for k, v in wrong.items())}")
         lane = scenario.road.lanes[scenario.ego.lane]
         self.lane_y_m = float(lane.centre_xy_m[0][1])
         self.right_edge_y_m = float(scenario.road.right_edge_xy_m[0][1])
@@ -153,31 +170,49 @@ class PathPlanner:
         constraints and the MX graph calls it N + 1 times, so the generated C stays small (the
         flat SX graph took 87-144 s of gcc against 3-6 s); the interpreted solver expands the
         graph back to SX, which CasADi's virtual machine runs 5-10 times faster than MX.
+
+        With a confidence model, each stage's state also carries the manoeuvre's peaks of the four
+        lateral indices (an epigraph): ``peak_{k+1} = peak_k``, ``|index_k| <= peak_k`` at every
+        stage and ``peak_0 >=`` the executed past's peaks (a parameter), so ``peak_N`` is the
+        peak of the whole manoeuvre, past and predicted, where the cost increases in it (the
+        planner cost is non-decreasing in every peak, :mod:`models.envelope`; where it is flat,
+        the peak may float above without changing the cost). The cost reads it at the last stage
+        only, and every constraint stays within its stage, as fatrop needs.
         """
         s, v, w = self.settings, self.vehicle, self.scenario.weights
         n = s.horizon_steps
         n_obstacles = len(self.scenario.obstacles)
         n_slack = len(SLACK_GROUPS)
-        step = prediction.discrete(v, self.dt_s, self.speed_mps, s.prediction)
+        n_peaks = len(PEAK_INDICES) if self.uses_confidence else 0
+        n_x = 6 + n_peaks
+        dts = np.asarray(self.step_times_s)
+        steps = {dt: prediction.discrete(v, dt, self.speed_mps, s.prediction) for dt in sorted(set(dts.tolist()))}
         out = prediction.outputs(v)
-        use_confidence = confidence is not None and w.R > 0
+        stage_weights = dts / dts.mean()  # the stage costs as an integral over time, 1 on a uniform horizon
+        comfort = s.comfort
 
         # one stage: its share of the cost and its path constraints, with their bounds
-        xk, uk, sk = casadi.SX.sym("x", 6), casadi.SX.sym("u", 1), casadi.SX.sym("slack", n_slack)
-        onset_k, approach_k, beside_k = casadi.SX.sym("onset"), casadi.SX.sym("approach"), casadi.SX.sym("beside", n_obstacles)
-        indices, sideslip = out(xk, uk, self.speed_mps)
+        xk, uk, sk = casadi.SX.sym("x", n_x), casadi.SX.sym("u", 1), casadi.SX.sym("slack", n_slack)
+        onset_k, approach_k, beside_k, seen = casadi.SX.sym("onset"), casadi.SX.sym("approach"), casadi.SX.sym("beside", n_obstacles), casadi.SX.sym("seen", n_obstacles)
+        weight_k = casadi.SX.sym("weight")
+        indices, sideslip = out(xk[:6], uk, self.speed_mps)
         px, py, psi = xk[0], xk[1], xk[2]
         j_track = (py - self.lane_y_m) ** 2 + s.heading_weight * psi**2 + s.steer_rate_weight * uk**2
-        j_scene = fields.scene_field(list(self.scenario.obstacles), self.right_edge_y_m, self.left_edge_y_m, v.length_m, v.width_m, w.S, w.L, s.fields)(px, py)  # S J_obstacle + L J_road
-        j_confidence = w.R * confidence.function(indices)[2] if use_confidence else 0
-        penalty = s.slack_weight * (casadi.sum1(sk) + casadi.sumsqr(sk))
+        obstacle_field = sum((seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(self.scenario.obstacles)), casadi.SX(0))
+        j_scene = w.S * obstacle_field + w.L * fields.road_potential(py, self.right_edge_y_m, self.left_edge_y_m, v.width_m, s.fields)
+        penalty = s.slack_weight * (casadi.sum1(sk[:3]) + casadi.sumsqr(sk[:3])) + comfort.slack_weight * (sk[3] + sk[3] ** 2)
         g, lbg, ubg = [], [], []
-        # the vehicle-state slack is in m/s^2 of lateral acceleration, scaled to each limit
-        for value, bound in ((indices[1], s.max_lateral_acceleration_mps2), (sideslip, s.max_sideslip_rad), (indices[2], s.max_yaw_rate_radps)):
-            sl = sk[0] * bound / s.max_lateral_acceleration_mps2
-            g += [value - sl, value + sl]
-            lbg += [-casadi.inf, -bound]
-            ubg += [bound, casadi.inf]
+        # the slacks of the vehicle state and of comfort are in m/s^2 of lateral acceleration, scaled to each limit
+        tiers = (
+            (0, s.max_lateral_acceleration_mps2, ((indices[1], s.max_lateral_acceleration_mps2), (sideslip, s.max_sideslip_rad), (indices[2], s.max_yaw_rate_radps))),
+            (3, comfort.lateral_acceleration_mps2, ((indices[1], comfort.lateral_acceleration_mps2), (indices[2], comfort.yaw_rate_radps), (indices[3], comfort.lateral_jerk_mps3), (indices[4], comfort.yaw_acceleration_radps2))),
+        )
+        for group, unit, limits in tiers:
+            for value, bound in limits:
+                sl = sk[group] * bound / unit
+                g += [value - sl, value + sl]
+                lbg += [-casadi.inf, -bound]
+                ubg += [bound, casadi.inf]
         # the footprint's half-width across the road, its corners included: w/2 + L/2 |psi|, at
         # least the true w/2 cos psi + L/2 |sin psi|; |psi| as two linear rows per edge
         for corner in (v.length_m / 2 * psi, -v.length_m / 2 * psi):
@@ -190,47 +225,73 @@ class PathPlanner:
         g.append(approach_k * (self.side * psi + s.approach_heading_tolerance_rad) + sk[2])
         lbg += [0.0] * (n_obstacles + 2)
         ubg += [casadi.inf] * (n_obstacles + 2)
-        cost = w.Q * j_track + j_scene + j_confidence + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k], [cost, casadi.vertcat(*g)])
+        if n_peaks:  # the epigraph of the manoeuvre's peaks
+            lateral = casadi.vertcat(*[indices[INDEX_COLUMNS.index(name)] for name in PEAK_INDICES])
+            g += [xk[6:] - lateral, xk[6:] + lateral]
+            lbg += [0.0] * (2 * n_peaks)
+            ubg += [casadi.inf] * (2 * n_peaks)
+        cost = weight_k * (w.Q * j_track + j_scene) + penalty
+        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k, seen, weight_k], [cost, casadi.vertcat(*g)])
+        if n_peaks:
+            # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
+            # R weighs it on the scale of the other terms, which are sums over the points
+            peaks_N = casadi.SX.sym("peaks", n_peaks)
+            features = casadi.vertcat(*[self.speed_mps if name == "vx_mps" else peaks_N[PEAK_INDICES.index(name)] for name in INDEX_COLUMNS])
+            # plus a thousandth of a class cost per domain-high peak: where the cost is flat (below
+            # the gentlest training run) it holds the epigraph at the true peak, which otherwise
+            # floats free there and left fatrop without curvature (status 1, then plans off the road)
+            tight = TIGHTENING * casadi.sum1(peaks_N / casadi.DM(confidence.peak_scale))
+            confidence_term = casadi.Function("planner_confidence", [peaks_N], [w.R * (n + 1) * (confidence.planner_cost(features) + tight)])
 
         # the horizon: stage k < N holds (x_k, u_k, slack_k), stage N holds (x_N, slack_N)
-        width = 6 + 1 + n_slack
-        n_z = n * width + 6 + n_slack
+        width = n_x + 1 + n_slack
+        n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + 2 * (n + 1) + n_obstacles * (n + 1))
-        x0, onset_mask, approach = p[:6], p[6 : 7 + n], p[7 + n : 8 + 2 * n]
-        beside = casadi.reshape(p[8 + 2 * n :], n_obstacles, n + 1)
-        self._x_index = np.array([k * width + np.arange(6) for k in range(n + 1)]).T  # (6, N+1) rows of z
-        self._u_index = (np.arange(n) * width + 6)[None, :]  # (1, N)
-        slack_index = [k * width + 7 + np.arange(n_slack) for k in range(n)] + [n * width + 6 + np.arange(n_slack)]
+        p = casadi.MX.sym("p", 6 + n_peaks + 2 * (n + 1) + n_obstacles * (n + 1) + n_obstacles)
+        x0, past = p[:6], p[6 : 6 + n_peaks]
+        rest = p[6 + n_peaks :]
+        onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
+        beside = casadi.reshape(rest[2 * n + 2 : 2 * n + 2 + n_obstacles * (n + 1)], n_obstacles, n + 1)
+        visible = rest[2 * n + 2 + n_obstacles * (n + 1) :]
+        self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
+        self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
+        self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
         X = [z[self._x_index[:, k]] for k in range(n + 1)]
         U = [z[int(self._u_index[0, k])] for k in range(n)]
-        S = [z[index] for index in slack_index]
+        S = [z[self._slack_index[:, k]] for k in range(n + 1)]
         objective, constraints, lower, upper = 0, [], [], []
         for k in range(n + 1):
             if k < n:
-                constraints.append(X[k + 1] - step(X[k], U[k]))
-                lower += [0.0] * 6
-                upper += [0.0] * 6
+                following = steps[float(dts[k])](X[k][:6], U[k])
+                constraints.append(X[k + 1] - (casadi.vertcat(following, X[k][6:]) if n_peaks else following))
+                lower += [0.0] * n_x
+                upper += [0.0] * n_x
             if k == 0:
-                constraints.append(X[0] - x0)
+                constraints.append(X[0][:6] - x0)
                 lower += [0.0] * 6
                 upper += [0.0] * 6
+                if n_peaks:
+                    constraints.append(X[0][6:] - past)
+                    lower += [0.0] * n_peaks
+                    upper += [casadi.inf] * n_peaks
             # the last point has no input of its own: its steering rate (in J_track and in the
-            # lateral jerk that J_confidence sees) is taken as zero. Reusing u_{N-1} there tied
-            # two stages together, which fatrop's stage structure cannot hold: with a confidence
-            # model it hit its iteration limit on the first solve.
-            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k])
+            # lateral jerk) is taken as zero. Reusing u_{N-1} there tied two stages together,
+            # which fatrop's stage structure cannot hold: with a confidence model it hit its
+            # iteration limit on the first solve.
+            weight = float(stage_weights[min(k, n - 1)])
+            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight)
             objective += cost_k
             constraints.append(g_k)
             lower += lbg
             upper += ubg
+        if n_peaks:
+            objective += confidence_term(X[n][6:])
         self._n_z = n_z
         self._lbg, self._ubg = np.array(lower, float), np.array(upper, float)
         lbx, ubx = np.full(n_z, -np.inf), np.full(n_z, np.inf)
         lbx[self._x_index[5]], ubx[self._x_index[5]] = -v.max_steer_rad, v.max_steer_rad
         lbx[self._u_index[0]], ubx[self._u_index[0]] = -v.max_steer_rate_radps, v.max_steer_rate_radps
-        lbx[np.concatenate(slack_index)] = 0.0
+        lbx[self._slack_index.ravel()] = 0.0
         self._lbx, self._ubx = lbx, ubx
         nlp = {"x": z, "p": p, "f": objective, "g": casadi.vertcat(*constraints)}
         self._solver, self.backend, self.backend_reason, self.compile_time_s = self._create_solver(nlp)
@@ -279,9 +340,9 @@ class PathPlanner:
         mask = np.zeros(n + 1)
         if self.side * (state[1] - self.lane_y_m) > 0.1:  # already moving over: onset is behind us
             return mask
-        front = state[0] + self.vehicle.length_m / 2 + self.speed_mps * self.dt_s * np.arange(n + 1)
-        for o in self.scenario.obstacles:
-            if not self.in_the_way(o):
+        front = state[0] + self.vehicle.length_m / 2 + self.speed_mps * self.times_s
+        for o, seen in zip(self.scenario.obstacles, self._visible(state)):
+            if not self.in_the_way(o) or not seen:
                 continue
             near_face = o.x_m - o.length_m / 2
             offset = lateral_offset_needed_m(o.y_m, o.width_m, self.lane_y_m, self.vehicle.width_m, s.limits.clearance_m)
@@ -291,12 +352,17 @@ class PathPlanner:
                 mask[due[0]] = 1.0
         return mask
 
+    def _visible(self, state: np.ndarray) -> np.ndarray:
+        """1 for each obstacle within the perception range (its near face from the car's front), or beside or behind the car."""
+        front = state[0] + self.vehicle.length_m / 2
+        return np.array([o.x_m - o.length_m / 2 - front <= self.settings.perception_range_m for o in self.scenario.obstacles], float)
+
     def _beside(self, predicted_x_m: np.ndarray) -> np.ndarray:
         """1 where a predicted point's position along the road lies beside an obstacle (obstacles x points)."""
         rows = [np.abs(predicted_x_m - o.x_m) <= self._half_extents(o)[0] for o in self.scenario.obstacles]
         return np.array(rows, float).reshape(len(rows), predicted_x_m.size)
 
-    def _approach(self, predicted_x_m: np.ndarray) -> np.ndarray:
+    def _approach(self, predicted_x_m: np.ndarray, visible: np.ndarray) -> np.ndarray:
         """1 at the predicted points (after the first) still short of an obstacle in the ego's lane.
 
         There the heading must not turn to the closed side. Without this, the straight path is a
@@ -304,49 +370,58 @@ class PathPlanner:
         meet the onset constraint with a wiggle (away, then back at the last point to steer).
         """
         mask = np.zeros(predicted_x_m.size)
-        for o in self.scenario.obstacles:
-            if self.in_the_way(o):
+        for o, seen in zip(self.scenario.obstacles, visible):
+            if self.in_the_way(o) and seen:
                 mask = np.maximum(mask, predicted_x_m < o.x_m - self._half_extents(o)[0])
         mask[0] = 0.0
         return mask
 
     def _initial_guess(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Straight ahead at speed, drifting towards the passing side's lane: the side decided, seeded."""
-        n, dt = self.settings.horizon_steps, self.dt_s
+        n = self.settings.horizon_steps
         X = np.zeros((6, n + 1))
-        X[0] = state[0] + self.speed_mps * dt * np.arange(n + 1)
+        X[0] = state[0] + self.speed_mps * self.times_s
         target = self.lane_y_m + self.side * self.scenario.road.lanes[self.scenario.ego.lane].width_m
-        in_the_way = any(self.in_the_way(o) for o in self.scenario.obstacles)
+        in_the_way = any(self.in_the_way(o) and seen for o, seen in zip(self.scenario.obstacles, self._visible(state)))
         X[1] = np.linspace(state[1], target if in_the_way else state[1], n + 1)
         return X, np.zeros((1, n))
 
     def _shifted(self, X: np.ndarray, U: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The warm start: a solution moved on by one replanning period, its end held (x at speed)."""
-        n, dt, shift = self.settings.horizon_steps, self.dt_s, self.settings.replan_period_s
-        t_states, t_inputs = dt * np.arange(n + 1), dt * np.arange(n)
+        shift = self.settings.replan_period_s
+        t_states, t_inputs = self.times_s, self.times_s[:-1]
         X_next = np.array([np.interp(t_states + shift, t_states, row) for row in X])
         X_next[0] += self.speed_mps * np.maximum(t_states + shift - t_states[-1], 0.0)
         U_next = np.array([np.interp(t_inputs + shift, t_inputs, row) for row in U])
         return X_next, U_next
 
-    def plan(self, state: np.ndarray) -> Plan:
+    def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None) -> Plan:
         """Solve from ``state`` (the prediction model's six states); never raises on a solver failure.
 
-        A failed solve (the solver's report, an exception from it, or a non-finite solution)
-        returns ``success=False`` and keeps the previous warm start. A non-finite ``state`` is
-        refused before the solver sees it: fatrop does not fail on NaN data, it loops.
+        ``past_peaks``: the executed manoeuvre's peaks of :data:`PEAK_INDICES` so far (zeros if
+        not given), from which the confidence term's epigraph starts. A failed solve (the
+        solver's report, an exception from it, or a non-finite solution) returns
+        ``success=False`` and keeps the previous warm start. A non-finite ``state`` is refused
+        before the solver sees it: fatrop does not fail on NaN data, it loops.
         """
         state = np.asarray(state, float)
+        n_peaks = self._x_index.shape[0] - 6
+        past = np.zeros(n_peaks) if past_peaks is None or not n_peaks else np.abs(np.asarray(past_peaks, float))
         if self._guess is None:
             X, U = self._initial_guess(state)
         else:
             X, U = self._guess
-        if not np.isfinite(state).all():
-            return Plan(X.T, U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
+        if not np.isfinite(state).all() or not np.isfinite(past).all():
+            return Plan(X[:6].T, U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
+        if n_peaks:  # the epigraph's start: at least the past's peaks
+            peaks = np.maximum(X[6:, 0], past) if len(X) > 6 else past
+            X = np.vstack([X[:6], np.repeat(peaks[:, None], X.shape[1], axis=1)])
         z0 = np.zeros(self._n_z)
         z0[self._x_index], z0[self._u_index] = X, U
         predicted_x = X[0] - X[0, 0] + state[0]  # the warm start's progress, from where the car is now
-        p = np.concatenate([state, self._onset_mask(state), self._approach(predicted_x), self._beside(predicted_x).ravel(order="F")])
+        visible = self._visible(state)
+        beside = self._beside(predicted_x) * visible[:, None]
+        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), beside.ravel(order="F"), visible])
         arguments = {"x0": z0, "p": p, "lbx": self._lbx, "ubx": self._ubx, "lbg": self._lbg, "ubg": self._ubg}
         if self._multipliers is not None:
             arguments["lam_g0"] = self._multipliers
@@ -354,7 +429,7 @@ class PathPlanner:
         try:
             result = self._solver(**arguments)
         except RuntimeError as error:
-            return Plan(X.T, U.ravel(), False, f"solver error: {error}", 0, time.perf_counter() - start, float("nan"))
+            return Plan(X[:6].T, U.ravel(), False, f"solver error: {error}", 0, time.perf_counter() - start, float("nan"))
         elapsed = time.perf_counter() - start
         stats = self._solver.stats()
         z = np.array(result["x"]).ravel()
@@ -363,4 +438,5 @@ class PathPlanner:
         if success:
             self._guess = self._shifted(X, U)
             self._multipliers = np.array(result["lam_g"]).ravel()
-        return Plan(X.T, U.ravel(), success, str(stats["return_status"]), int(stats.get("iter_count", 0)), elapsed, float(result["f"]))
+        comfort = float(z[self._slack_index[SLACK_GROUPS.index("comfort")]].max())
+        return Plan(X[:6].T, U.ravel(), success, str(stats["return_status"]), int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())

@@ -22,7 +22,18 @@ jerk is the time derivative of ``a_y`` along the dynamics, ``d(a_y)/dx . x'``. T
 exactly, so it needs no finite differences. ``a_y`` does not depend on the input, so this
 derivative has no input-rate term. The steering rate enters it through ``delta' = u``.
 
-Discretisation: classic RK4. The steering rate is held over each step. The lateral modes stiffen
+Discretisation (:func:`discrete`, what the planner uses): exact for the linear part and a
+quadrature for the rest. At a held speed the heading, the lateral velocity, the yaw rate and the
+steering angle form a linear system driven by the steering rate, held over each step, so their
+step is the matrix exponential of that system (exact at any step length, stable at any speed);
+the position integrates ``x'`` and ``y'`` along them by composite Simpson's rule, the lateral
+states at each node again from the matrix exponential, with nodes at most
+``quadrature_step_s`` apart. It replaced RK4 substeps when the horizon grew coarse steps (0.25 s
+at 60 km/h, 0.4 s at 10 km/h): RK4 needed up to 23 substeps per step there, each four
+evaluations of the model.
+
+:func:`rk4` remains for reference (the tests compare the two). The steering rate is held over
+each step. The lateral modes stiffen
 as the speed falls, because their eigenvalues go as ``(Cf + Cr) / (m v)`` and
 ``(lf^2 Cf + lr^2 Cr) / (Iz v)``. At 10 km/h the larger one is 78 1/s (``bmw_320i``) or 103 1/s
 (``c_class_hatchback``), so one RK4 step of 0.1 s would be unstable below 28 or 36 km/h. Each step
@@ -141,12 +152,48 @@ def rk4(vehicle: VehicleParams, dt_s: float, n_substeps: int) -> casadi.Function
     return casadi.Function("prediction_rk4", [x, u, v], [x_next], ["x", "u", "speed_mps"], ["x_next"])
 
 
+#: The states of the linear part (heading, lateral velocity, yaw rate, steering angle), by index.
+LINEAR = (2, 3, 4, 5)
+
+
+def linear_part(vehicle: VehicleParams, speed_mps: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(A, B)`` of the linear part at ``speed_mps``: ``d(LINEAR)/dt = A LINEAR + B u``, exact
+    (the model is linear in these states at a held speed; the Jacobian is taken at the origin)."""
+    x, u, v, xdot, _, _ = _expressions(vehicle)
+    rows = casadi.vertcat(*[xdot[i] for i in LINEAR])
+    jac = casadi.Function("linear_part", [x, u, v], [casadi.jacobian(rows, x)[:, list(LINEAR)], casadi.jacobian(rows, u)])
+    a, b = jac(casadi.DM.zeros(len(STATES)), casadi.DM.zeros(len(INPUTS)), speed_mps)
+    return np.array(a), np.array(b)
+
+
 def discrete(vehicle: VehicleParams, dt_s: float, speed_mps: float, settings: PredictionSettings = PredictionSettings()) -> casadi.Function:
-    """``(x, u) -> x_next`` at a speed fixed when it is built, with substeps chosen for that speed."""
-    step = rk4(vehicle, dt_s, substeps(vehicle, dt_s, speed_mps, settings))
+    """``(x, u) -> x_next`` at a speed fixed when it is built: the linear part by its matrix
+    exponential, the position by Simpson's rule (see the module)."""
+    import scipy.linalg
+
+    if not speed_mps > 0:
+        raise ValueError(f"the prediction model needs a positive speed, got {speed_mps}")
+    a, b = linear_part(vehicle, speed_mps)
+    n = len(LINEAR)
+    augmented = np.zeros((n + 1, n + 1))
+    augmented[:n, :n], augmented[:n, n:] = a, b
+    panels = max(1, math.ceil(dt_s / settings.quadrature_step_s - 1e-9))
+    nodes = np.linspace(0.0, dt_s, 2 * panels + 1)
+    weights = np.ones(nodes.size)
+    weights[1:-1:2], weights[2:-1:2] = 4.0, 2.0
+    weights *= (nodes[1] - nodes[0]) / 3
     x = casadi.SX.sym("x", len(STATES))
     u = casadi.SX.sym("u", len(INPUTS))
-    return casadi.Function("prediction_discrete", [x, u], [step(x, u, speed_mps)], ["x", "u"], ["x_next"])
+    start = casadi.vertcat(*[x[i] for i in LINEAR], u)
+    px, py = x[0], x[1]
+    for tau, weight in zip(nodes, weights):
+        heading_and_vy = casadi.mtimes(casadi.DM(scipy.linalg.expm(augmented * tau)[:2, :]), start)  # LINEAR's first two
+        psi, vy = heading_and_vy[0], heading_and_vy[1]
+        px += weight * (speed_mps * casadi.cos(psi) - vy * casadi.sin(psi))
+        py += weight * (speed_mps * casadi.sin(psi) + vy * casadi.cos(psi))
+    after = casadi.mtimes(casadi.DM(scipy.linalg.expm(augmented * dt_s)[:n, :]), start)
+    x_next = casadi.vertcat(px, py, after)
+    return casadi.Function("prediction_discrete", [x, u], [x_next], ["x", "u"], ["x_next"])
 
 
 def discrete_parametric(vehicle: VehicleParams, dt_s: float, min_speed_mps: float, settings: PredictionSettings = PredictionSettings()) -> casadi.Function:

@@ -84,12 +84,41 @@ class PredictionSettings:
     Attributes
     ----------
     stability_fraction : float
-        Fraction of RK4's stability bound allowed for ``h |lambda|`` of the stiffest mode. Below 1
-        the discretisation has a margin, and it also keeps the damping of the fast modes close to
-        the exact damping.
+        Fraction of RK4's stability bound allowed for ``h |lambda|`` of the stiffest mode (RK4
+        substeps, the reference discretisation). Below 1 the discretisation has a margin, and it
+        also keeps the damping of the fast modes close to the exact damping.
+    quadrature_step_s : float
+        Largest spacing of Simpson's nodes for the position in :func:`planner.prediction.discrete`
+        (0.05 s: 5 nodes per 0.1 s step).
     """
 
     stability_fraction: float = 0.5
+    quadrature_step_s: float = 0.05
+
+
+@dataclass(frozen=True)
+class ComfortLimits:
+    """The comfort tier of the planner's state limits: soft, beneath the vehicle's.
+
+    The defaults are nuPlan's ``ego_is_comfortable`` thresholds (nuplan-devkit,
+    ``nuplan/planning/metrics/evaluation_metrics/common/ego_*``; the planner's prediction model
+    holds its speed, so the longitudinal ones do not apply): lateral acceleration 4.89 m/s², jerk
+    8.37 m/s³ (here the lateral jerk), yaw rate 0.95 rad/s and yaw acceleration 1.93 rad/s². A
+    plan may go beyond them where the road and the obstacles leave no gentler way, at
+    ``slack_weight`` per unit (linear and quadratic, in m/s² of lateral acceleration, each limit
+    scaled to it), a tenth of the vehicle limits' weight, so the vehicle's limits give way last.
+    The closed loop's summary counts the plans that used more than comfort.
+    """
+
+    lateral_acceleration_mps2: float = 4.89
+    lateral_jerk_mps3: float = 8.37
+    yaw_rate_radps: float = 0.95
+    yaw_acceleration_radps2: float = 1.93
+    slack_weight: float = 1e2
+
+    def __post_init__(self):
+        if min(self.lateral_acceleration_mps2, self.lateral_jerk_mps3, self.yaw_rate_radps, self.yaw_acceleration_radps2) <= 0 or self.slack_weight < 0:
+            raise ValueError("the comfort limits must be > 0 and their slack weight >= 0")
 
 
 @dataclass(frozen=True)
@@ -98,14 +127,24 @@ class PlannerSettings:
 
     Attributes
     ----------
-    horizon_steps, dt_s : int, float
-        N = 30 steps of at least 0.1 s: 3 s ahead, 67 m at 80 km/h, which sees the obstacle
-        before the last point to steer at every test speed.
+    horizon_steps, dt_s, fine_steps : int, float, int
+        N = 30 steps; the first ``fine_steps`` (10) are ``dt_s`` (0.1 s) long, where the tracker
+        follows the plan and the manoeuvre is shaped; the rest share what is left of the
+        horizon's time, never shorter than ``dt_s`` (a uniform horizon when that is all it needs).
+    perception_range_m : float
+        How far ahead the planner sees (100 m): an obstacle whose near face is farther than this
+        from the car's front is not in its problem (no field, no keep-out, no last point to
+        steer). The horizon reaches this distance at speed (see ``max_horizon_s``): at 80 and
+        60 km/h it spans 4.5 and 6 s (coarse steps of 0.18 and 0.25 s).
+    max_horizon_s : float
+        The horizon's longest time (6 s): below 60 km/h it ends short of the perception range
+        (50 m at 30 km/h, 25 m, the minimum, at 10 km/h in 9 s), where 100 m would take 12 and
+        36 s of coarse steps, and the coarse steps made solves slow (12 s at 30 km/h: 35 ms
+        median with RK4 substeps).
     min_horizon_m : float
-        The steps lengthen at low speed so that the horizon spans at least this distance: at
-        10 km/h, 3 s are 8.3 m, shorter than the space kept out beside an obstacle, and a plan
-        that never saw the whole manoeuvre swerved to 0.7 rad of heading. 25 m gives 0.32 s
-        steps at 10 km/h and leaves 30 km/h and above at 0.1 s.
+        The horizon spans at least this distance: at 10 km/h, 3 s are 8.3 m, shorter than the
+        space kept out beside an obstacle, and a plan that never saw the whole manoeuvre swerved
+        to 0.7 rad of heading.
     replan_period_s : float
         Time between two solves, by which the warm start is shifted.
     heading_weight, steer_rate_weight : float
@@ -114,7 +153,9 @@ class PlannerSettings:
         With 1 instead, the cost made lane changes late and abrupt: 0.53 rad of heading at
         10 km/h, which the car overshot off the road in closed loop.
     max_lateral_acceleration_mps2, max_sideslip_rad, max_yaw_rate_radps : float
-        Vehicle-state limits (soft).
+        Vehicle-state limits (soft, heavy: ``slack_weight``).
+    comfort : ComfortLimits
+        The comfort tier beneath them (soft, lighter).
     slack_weight : float
         Penalty per unit of slack on a soft constraint, linear and quadratic.
     onset_steer_rad : float
@@ -167,6 +208,9 @@ class PlannerSettings:
 
     horizon_steps: int = 30
     dt_s: float = 0.1
+    fine_steps: int = 10
+    perception_range_m: float = 100.0
+    max_horizon_s: float = 6.0
     min_horizon_m: float = 25.0
     replan_period_s: float = 0.1
     heading_weight: float = 25.0
@@ -174,6 +218,7 @@ class PlannerSettings:
     max_lateral_acceleration_mps2: float = 8.0
     max_sideslip_rad: float = 0.1
     max_yaw_rate_radps: float = 0.8
+    comfort: ComfortLimits = ComfortLimits()
     slack_weight: float = 1e3
     onset_steer_rad: float = 0.005
     approach_heading_tolerance_rad: float = 0.01
@@ -191,6 +236,17 @@ class PlannerSettings:
     def __post_init__(self):
         if self.solver not in PLANNER_SOLVERS:
             raise ValueError(f"solver must be one of {PLANNER_SOLVERS}, got {self.solver!r}")
+        if not (1 <= self.fine_steps <= self.horizon_steps) or not (self.dt_s > 0 and self.perception_range_m > 0 and self.max_horizon_s > 0):
+            raise ValueError("fine_steps must be in [1, horizon_steps]; dt_s, perception_range_m and max_horizon_s must be > 0")
+
+    def step_times_s(self, speed_mps: float):
+        """The horizon's step lengths at ``speed_mps`` (``horizon_steps`` of them; see above)."""
+        distance = max(self.min_horizon_m, self.perception_range_m)
+        total = max(min(distance / speed_mps, self.max_horizon_s), self.min_horizon_m / speed_mps, self.horizon_steps * self.dt_s)
+        coarse = self.horizon_steps - self.fine_steps
+        fine_dt = self.dt_s if coarse else total / self.horizon_steps
+        coarse_dt = (total - self.fine_steps * fine_dt) / coarse if coarse else fine_dt
+        return (fine_dt,) * self.fine_steps + (max(coarse_dt, fine_dt),) * coarse
 
 
 @dataclass(frozen=True)

@@ -37,3 +37,5 @@ REQUIRED_SIGNALS: tuple[str, ...] = tuple(s.name for s in SIGNALS.values() if s.
 #: acceleration), in the order the classifiers take them. The per-sample columns of the store's
 #: samples and the run-level columns of ``runs.parquet`` carry these names.
 INDEX_COLUMNS = ("vx_mps", "ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3", "yaw_acc_radps2")
+#: The four lateral indices: a manoeuvre's peaks of them are what the confidence cost must never reward.
+LATERAL_INDICES = INDEX_COLUMNS[1:]

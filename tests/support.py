@@ -141,7 +141,7 @@ def tiny_suite_settings():
     """The paper suite cut down to A, B and the double obstacle: one S, one horizon, one speed."""
     from drivefeel.experiments.settings import SuiteSettings
 
-    return SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), variations=0)
+    return SuiteSettings(sweep_S=(50.0,), sweep_horizon_s=(6.0,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), variations=0)
 
 
 def run_tiny_suite(champion):

@@ -41,7 +41,7 @@ from drivefeel.experiments.settings import LoopSettings
 from foundation.catalog import LoopRunFolder
 from foundation.files import write_json, write_parquet
 from planner.commonroad import read_commonroad
-from planner.mpc_planner import PathPlanner, Plan
+from planner.mpc_planner import PEAK_INDICES, PathPlanner, Plan
 from planner.mpc_tracker import PathTracker, ReferencePath
 from planner.scenario import (
     Scenario,
@@ -50,8 +50,9 @@ from planner.scenario import (
     load_bundled,
     load_scenario,
 )
+from schemas.signals import INDEX_COLUMNS
 from vehicle import footprint
-from vehicle.indices import DerivativeFilter, derivative
+from vehicle.indices import DerivativeFilter, aggregate, derivative
 from vehicle.params import VehicleParams
 from vehicle.plant import Plant
 from vehicle.steering_point import (
@@ -64,6 +65,8 @@ from vehicle.steering_point import (
 HORIZON_STATES = ("x_m", "y_m", "psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
 #: Loop modes, in the log's ``mode`` column.
 PLAN, SHIFTED_PLAN, LANE_KEEPING_BRAKE = "plan", "shifted_plan", "lane_keeping_brake"
+#: A plan whose comfort slack exceeds this (m/s² of lateral acceleration) used more than comfort.
+COMFORT_TOLERANCE_MPS2 = 1e-3
 #: How a run ended, the summary's ``status``.
 COMPLETED, STOPPED = "completed", "stopped"
 
@@ -117,6 +120,27 @@ def plan_reference(states: np.ndarray, speed_mps: float) -> ReferencePath:
     reaches 0.2 rad, and a tracker told the yaw angle was the tangent steered the wrong way.
     """
     return _reference(states[:, 0], states[:, 1], np.unwrap(states[:, 2] + np.arctan2(states[:, 3], speed_mps)))
+
+
+def path_indices(log: pd.DataFrame) -> pd.DataFrame:
+    """The five indices at every point of an executed path, per sample as at ingestion: the two
+    derivatives from the ingestion's differentiator (a log without ``lateral_jerk_mps3`` gets it
+    the same way)."""
+    t = log["t_s"].to_numpy()
+    frame = log[["vx_mps", "ay_mps2", "yaw_rate_radps"]].copy()
+    frame["lateral_jerk_mps3"] = log["lateral_jerk_mps3"] if "lateral_jerk_mps3" in log else _derivative(t, log["ay_mps2"].to_numpy())
+    frame["yaw_acc_radps2"] = _derivative(t, log["yaw_rate_radps"].to_numpy())
+    return frame[list(INDEX_COLUMNS)]
+
+
+def _derivative(t_s: np.ndarray, values: np.ndarray) -> np.ndarray:
+    return derivative(t_s, values, DerivativeFilter()) if len(values) > 3 else np.zeros(len(values))
+
+
+def executed_peaks(rows: list[dict], names, aggregates) -> np.ndarray:
+    """The executed manoeuvre's aggregates (peaks) of ``names`` so far, as the training rows define them."""
+    indices = path_indices(pd.DataFrame(rows, columns=["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]))
+    return np.array([aggregate(indices[name].to_numpy(), getattr(aggregates, name)) for name in names])
 
 
 class _Safety:
@@ -205,10 +229,11 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
         planned: Plan | None = None
         if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE:
             state = np.array([m["x_m"], m["y_m"], m["psi_rad"], m["vy_mps"], m["yaw_rate_radps"], m["steer_rad"]])
-            planned = planner.plan(state)
+            past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates) if planner.uses_confidence else None
+            planned = planner.plan(state, past)
             reason = "" if planned.success else f"solver: {planned.status}"
             reason = reason or safety.unsafe(planned.states)
-            horizons.append(_horizon_rows(n_plans, m["t_s"], planner.dt_s, planned, accepted=not reason))
+            horizons.append(_horizon_rows(n_plans, m["t_s"], planner.times_s, planned, accepted=not reason))
             n_plans += 1
             if not reason:
                 reference, mode = plan_reference(planned.states, speed), PLAN
@@ -235,6 +260,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
                 "plan_status": planned.status if planned else None,
                 "plan_iterations": planned.iterations if planned else np.nan,
                 "plan_solve_s": planned.solve_time_s if planned else np.nan,
+                "plan_comfort_excess_mps2": planned.comfort_excess_mps2 if planned and not reason else np.nan,
                 "tracker_status": out.status,
                 "tracker_solve_s": out.solve_time_s,
             }
@@ -245,17 +271,17 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
         if k < steps:
             plant.advance(out.steer_cmd_rad, dt, acceleration_mps2=-deceleration if mode == LANE_KEEPING_BRAKE else None)
     log = pd.DataFrame(rows)
-    log["lateral_jerk_mps3"] = derivative(log["t_s"].to_numpy(), log["ay_mps2"].to_numpy(), DerivativeFilter()) if len(log) > 3 else 0.0
+    log["lateral_jerk_mps3"] = _derivative(log["t_s"].to_numpy(), log["ay_mps2"].to_numpy())
     horizon_frame = _horizon_frame(horizons)
     fallback_frame = pd.DataFrame(fallbacks, columns=["t_s", "fallback", "status", "reason"])
     summary = summarise(scenario, vehicle, log, fallback_frame, planner, settings, status)
     return LoopResult(log, horizon_frame, fallback_frame, summary)
 
 
-def _horizon_rows(index: int, t_s: float, dt_s: float, plan: Plan, accepted: bool) -> np.ndarray:
+def _horizon_rows(index: int, t_s: float, times_s: np.ndarray, plan: Plan, accepted: bool) -> np.ndarray:
     """One plan's rows of the horizons table (numbers; the frame is built once, at the end)."""
     k = np.arange(len(plan.states))
-    return np.column_stack([np.full(k.size, index), np.full(k.size, t_s), k, t_s + dt_s * k, plan.states, np.append(plan.inputs, np.nan), np.full(k.size, accepted)])
+    return np.column_stack([np.full(k.size, index), np.full(k.size, t_s), k, t_s + times_s, plan.states, np.append(plan.inputs, np.nan), np.full(k.size, accepted)])
 
 
 def _horizon_frame(rows: list[np.ndarray]) -> pd.DataFrame:
@@ -323,7 +349,9 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         **onset,
         "back_in_lane_s": back_s,
         "final_lateral_offset_m": float(lane.lateral_offset_m(log["x_m"].iloc[-1], log["y_m"].iloc[-1])),
-        "horizon_m": float(settings.planner.horizon_steps * planner.dt_s * speed),
+        "horizon_m": planner.horizon_m,
+        "plans_beyond_comfort": int((log["plan_comfort_excess_mps2"] > COMFORT_TOLERANCE_MPS2).sum()),
+        "max_plan_comfort_excess_mps2": float(np.nan_to_num(log["plan_comfort_excess_mps2"].max(), nan=0.0)),
         "planner_solves": int(len(solves)),
         "planner_solve_median_ms": float(np.median(solves)) if len(solves) else None,
         "planner_solve_p95_ms": float(np.percentile(solves, 95)) if len(solves) else None,

@@ -62,9 +62,10 @@ class SuiteSettings:
         field tests' normal and poor runs, which the 30 km/h paths do not.
     sweep_S : tuple of float
         The obstacle-field weights of the sweep: the paper's 30 to 80.
-    sweep_horizon_steps : tuple of int
-        The planner horizons (steps) the sweep runs each S with: the planner's default 30
-        (25 m at 30 km/h) and 50 (42 m, beyond where the largest S starts steering).
+    sweep_horizon_s : tuple of float
+        The horizons' longest times (``[loop.planner] max_horizon_s``) the sweep runs each S
+        with: 3 s (25 m at 30 km/h, the planner's horizon before it had a perception range) and
+        the default 6 s (50 m, beyond where the largest S starts steering).
     double_scenario : str
         The two cross-distributed obstacles (S = 20 in the scenario file).
     speed_scenarios : tuple of str
@@ -88,7 +89,7 @@ class SuiteSettings:
     ab_scenario: str = "single_obstacle_30kmh"
     ab_extra_scenarios: tuple[str, ...] = ("single_obstacle_60kmh",)
     sweep_S: tuple[float, ...] = (30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
-    sweep_horizon_steps: tuple[int, ...] = (30, 50)
+    sweep_horizon_s: tuple[float, ...] = (3.0, 6.0)
     double_scenario: str = "double_obstacle_30kmh"
     speed_scenarios: tuple[str, ...] = ("single_obstacle_10kmh", "single_obstacle_30kmh", "single_obstacle_60kmh", "single_obstacle_80kmh")
     variations: int = 20

@@ -6,15 +6,15 @@ paper's five results:
 ``ab``
     The same scenario with planner A (R = 0, no confidence term) and planner B (the champion's
     cost in the planner's objective). The champion then classifies every point of each executed
-    path from its per-sample indices (:func:`path_labels`), which gives the good / normal / poor
+    path on the manoeuvre up to it (:func:`path_labels`), which gives the good / normal / poor
     counts of the paper's Table 3, beside each planner's clearance, peak |a_y|, peak |lateral
     jerk|, steering onset and time back in the lane; on the 30 km/h scenario and at 60 km/h.
 ``s_sweep``
     The obstacle-field weight S swept at 30 km/h (the paper's Figure 10): steering onset and
-    clearance per S, with the planner's own horizon and with a longer one. The planner's default
-    3 s reach only 25 m at 30 km/h, and there every S starts steering within about a metre of
-    where the obstacle comes into the horizon, so the horizon, not S, sets the onset; the longer
-    horizon shows what S does when the horizon does not decide.
+    clearance per S, with a 3 s horizon and with the planner's default 6 s. A 3 s horizon reaches
+    only 25 m at 30 km/h, and there every S starts steering within about a metre of where the
+    obstacle comes into the horizon, so the horizon, not S, sets the onset; the longer horizon
+    shows what S does when the horizon does not decide.
 ``double_obstacle``
     The two cross-distributed obstacles at S = 20 and 30 km/h (Figure 11).
 ``speeds``
@@ -46,7 +46,7 @@ import numpy as np
 import pandas as pd
 
 from drivefeel.experiments import figures
-from drivefeel.experiments.closedloop import LoopResult, run_closed_loop
+from drivefeel.experiments.closedloop import LoopResult, path_indices, run_closed_loop
 from drivefeel.experiments.figures import label_counts
 from drivefeel.experiments.judges import judge_metrics
 from drivefeel.experiments.passengers import Passengers, passenger_verdict
@@ -58,8 +58,7 @@ from foundation.tracking import ensure_experiment, quiet_mlflow
 from planner.scenario import Scenario, load_bundled
 from planner.settings import PlannerConfig
 from schemas.labels import OUT_OF_DOMAIN, POINT_CATEGORIES
-from schemas.signals import INDEX_COLUMNS
-from vehicle.indices import DerivativeFilter, derivative, running_indices
+from vehicle.indices import running_indices
 from vehicle.params import VehicleParams
 
 #: The MLflow experiment of the planner evaluations.
@@ -84,18 +83,6 @@ class SuiteResult:
     loop: LoopSettings
     planner: PlannerConfig
     model_classes: tuple[str, ...] | None
-
-
-def path_indices(log: pd.DataFrame) -> pd.DataFrame:
-    """The five indices at every point of an executed path, per sample as at ingestion.
-
-    The lateral jerk is the log's own (the ingestion differentiator); the yaw acceleration comes
-    from the same differentiator applied to the yaw rate.
-    """
-    t = log["t_s"].to_numpy()
-    frame = log[["vx_mps", "ay_mps2", "yaw_rate_radps", "lateral_jerk_mps3"]].copy()
-    frame["yaw_acc_radps2"] = derivative(t, log["yaw_rate_radps"].to_numpy(), DerivativeFilter())
-    return frame[list(INDEX_COLUMNS)]
 
 
 def path_labels(log: pd.DataFrame, model) -> np.ndarray:
@@ -179,20 +166,20 @@ def run_paper_suite(
         scenarios["A"] = base
         pairs.append((settings.ab_scenario, "A", "B"))
     scenarios[b_name] = base
-    own_steps = loop.planner.horizon_steps
+    own_horizon_s = loop.planner.max_horizon_s
 
-    def run_of_S(S: float, steps: int) -> str:
-        if steps == own_steps:
+    def run_of_S(S: float, horizon_s: float) -> str:
+        if horizon_s == own_horizon_s:
             return b_name if S == base.weights.S else f"S{S:g}"
-        return f"S{S:g}_N{steps}"
+        return f"S{S:g}_H{horizon_s:g}"
 
-    for steps in settings.sweep_horizon_steps:
+    for horizon_s in settings.sweep_horizon_s:
         for S in settings.sweep_S:
-            name = run_of_S(S, steps)
+            name = run_of_S(S, horizon_s)
             if name != b_name:
                 scenarios[name] = _with_S(base, S)
-                if steps != own_steps:
-                    loops[name] = dataclasses.replace(loop, planner=dataclasses.replace(loop.planner, horizon_steps=steps))
+                if horizon_s != own_horizon_s:
+                    loops[name] = dataclasses.replace(loop, planner=dataclasses.replace(loop.planner, max_horizon_s=horizon_s))
     scenarios["double_obstacle"] = load(settings.double_scenario)
     def run_of_speed(name: str) -> str:
         return b_name if name == settings.ab_scenario else name
@@ -225,7 +212,7 @@ def run_paper_suite(
             for run, title in ((a, "A (R = 0)"), (b, f"B (R = {scenarios[b].weights.R:g}, {model.classifier or 'champion'})")):
                 rows.append({"scenario": scenario_name, "planner": title, "run": run, **label_counts(labels[run]), "points": len(labels[run]), **_metrics(runs[run].summary)})
         tables["ab"] = pd.DataFrame(rows)
-    tables["s_sweep"] = pd.DataFrame([{"S": S, "horizon_steps": steps, "run": run_of_S(S, steps), **_metrics(runs[run_of_S(S, steps)].summary)} for steps in settings.sweep_horizon_steps for S in settings.sweep_S])
+    tables["s_sweep"] = pd.DataFrame([{"S": S, "horizon_s": h, "run": run_of_S(S, h), **_metrics(runs[run_of_S(S, h)].summary)} for h in settings.sweep_horizon_s for S in settings.sweep_S])
     tables["double_obstacle"] = pd.DataFrame([{"run": "double_obstacle", "S": scenarios["double_obstacle"].weights.S, **_metrics(runs["double_obstacle"].summary)}])
     speed_rows = []
     for name in settings.speed_scenarios:
@@ -249,7 +236,7 @@ def summary_document(result: SuiteResult, provenance: dict) -> dict:
             "suite": "paper",
             "tables": {name: table.to_dict(orient="records") for name, table in result.tables.items()},
             "runs": {name: {k: v for k, v in run.summary.items() if k != "settings"} for name, run in result.runs.items()},
-            "scenarios": {name: {"scenario": s.name, "weights": dataclasses.asdict(s.weights), "horizon_steps": result.loops[name].planner.horizon_steps} for name, s in result.scenarios.items()},
+            "scenarios": {name: {"scenario": s.name, "weights": dataclasses.asdict(s.weights), "horizon_steps": result.loops[name].planner.horizon_steps, "max_horizon_s": result.loops[name].planner.max_horizon_s} for name, s in result.scenarios.items()},
             "settings": {"suite": dataclasses.asdict(result.settings), "loop": dataclasses.asdict(result.loop), "planner": dataclasses.asdict(result.planner)},
             "provenance": provenance,
         }
@@ -325,10 +312,10 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
             "",
         ]
     if "ab" in result.tables:
-        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion from its per-sample indices.", "", _markdown(result.tables["ab"]), ""]
+        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion on the manoeuvre up to it (as its training runs were aggregated); `out_of_domain` where that lies outside the training domain.", "", _markdown(result.tables["ab"]), ""]
         lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
-    lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", "Each S with the planner's own horizon and with a longer one. Compare the onset with `horizon_m`, how far ahead the planner looks: an onset just inside it was set by the horizon, not by S.", "", _markdown(result.tables["s_sweep"]), ""]
-    lines += [f"![paths per S, horizon {key.removeprefix('s_sweep:N')} steps]({path})" for key, path in figure_paths.items() if key.startswith("s_sweep:")] + [""]
+    lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", "Each S with horizons of up to each of `horizon_s` (the suite's `sweep_horizon_s`). Compare the onset with `horizon_m`, how far ahead the planner looks: an onset just inside it was set by the horizon, not by S.", "", _markdown(result.tables["s_sweep"]), ""]
+    lines += [f"![paths per S, horizon up to {key.removeprefix('s_sweep:H')} s]({path})" for key, path in figure_paths.items() if key.startswith("s_sweep:")] + [""]
     lines += ["## Two cross-distributed obstacles, S = 20, 30 km/h (Figure 11)", "", _markdown(result.tables["double_obstacle"]), "", f"![double obstacle]({figure_paths['double_obstacle']})", ""]
     lines += ["## Four speeds against both last points to steer", "", _markdown(result.tables["speeds"]), ""]
     lines += ["## Dynamics of the 30 km/h run (Figure 9)", "", _markdown(result.tables["dynamics"], 3), "", f"![dynamics]({figure_paths['dynamics']})", ""]
@@ -355,9 +342,9 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
             key, file = ("ab", "ab_paths.png") if i == 0 else (f"ab:{scenario}", f"ab_paths_{scenario}.png")
             names[key] = figures.confidence_paths({t: result.runs[r].log for t, r in panels.items()}, {t: result.labels[r] for t, r in panels.items()}, result.scenarios[a], figure_dir / file)
     sweep = result.tables["s_sweep"]
-    for steps, rows in sweep.groupby("horizon_steps", sort=False):
+    for horizon_s, rows in sweep.groupby("horizon_s", sort=False):
         sweep_runs = {f"S = {row.S:g}": result.runs[row.run].log for row in rows.itertuples()}
-        names[f"s_sweep:N{steps}"] = figures.paths(sweep_runs, result.scenarios[b_name], figure_dir / f"s_sweep_paths_N{steps}.png", f"Paths for each obstacle-field weight S, 30 km/h, horizon {steps} steps ({rows['horizon_m'].iloc[0]:.0f} m)")
+        names[f"s_sweep:H{horizon_s:g}"] = figures.paths(sweep_runs, result.scenarios[b_name], figure_dir / f"s_sweep_paths_H{horizon_s:g}.png", f"Paths for each obstacle-field weight S, 30 km/h, horizon up to {horizon_s:g} s ({rows['horizon_m'].iloc[0]:.0f} m)")
     names["double_obstacle"] = figures.paths({"S = 20": result.runs["double_obstacle"].log}, result.scenarios["double_obstacle"], figure_dir / "double_obstacle_path.png", "Two cross-distributed obstacles, 30 km/h")
     limits = {row.quantity: row.limit for row in result.tables["dynamics"].itertuples()}
     names["dynamics"] = figures.dynamics(result.runs[b_name].log, limits, figure_dir / "dynamics_30kmh.png")
@@ -387,7 +374,7 @@ def _table_metrics(kind: str, table: pd.DataFrame) -> list[tuple[str, float, int
         elif kind == "dynamics":
             prefix, step = f"{row.pop('quantity')}.", 0
         elif kind == "s_sweep":
-            prefix, step = f"N{row['horizon_steps']}.", int(round(row["S"]))
+            prefix, step = f"H{row['horizon_s']:g}.", int(round(row["S"]))
         else:
             prefix, step = "", int(round(row.get("S", row.get("speed_kmh", 0))))
         for key, value in row.items():
@@ -431,7 +418,7 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
                 mlflow.log_params({**common, "evaluation": kind, "runs": ",".join(runs)})
                 mlflow.log_params({f"{name}.scenario": result.scenarios[name].name for name in runs})
                 mlflow.log_params({f"{name}.weights": json.dumps(dataclasses.asdict(result.scenarios[name].weights)) for name in runs})
-                mlflow.log_params({f"{name}.horizon_steps": result.loops[name].planner.horizon_steps for name in runs})
+                mlflow.log_params({f"{name}.max_horizon_s": result.loops[name].planner.max_horizon_s for name in runs})
                 for key, value, step in _table_metrics(kind, table):
                     mlflow.log_metric(key, value, step=step)
                 for name in runs:

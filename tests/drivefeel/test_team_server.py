@@ -276,7 +276,7 @@ def test_evaluation_logs_to_the_server(server, default_training, tmp_path, in_pr
     model, provenance = load_confidence_model(reference, tmp_path / "champion.json", server.uri)
     client = server.client()
     assert provenance["version"] == client.get_model_version_by_alias(DEFAULT.registered_model, DEFAULT.alias).version
-    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_steps=(30,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), variations=0)
+    tiny = SuiteSettings(sweep_S=(50.0,), sweep_horizon_s=(6.0,), ab_extra_scenarios=(), speed_scenarios=("single_obstacle_30kmh",), variations=0)
     car = vehicle()
     result = run_paper_suite(car, model, tiny, LoopSettings(plant=PlantSettings(model="st")))
     info = {"suite": "paper", "vehicle": car.name, "model": provenance}

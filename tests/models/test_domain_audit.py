@@ -9,7 +9,7 @@ import pytest
 
 from models import audit, export
 from models.classifiers import CLASSIFIERS
-from schemas.signals import INDEX_COLUMNS
+from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
 
 
 def _data(n: int = 90, seed: int = 0):
@@ -35,7 +35,7 @@ def test_an_export_without_its_domain_is_refused_naming_the_field():
     X, y = _data()
     doc = export.document(CLASSIFIERS["euclidean_centre"]().fit(X, y), "euclidean_centre")
     del doc["parameters"]["domain"]
-    doc["checksum"] = export._checksum(doc["parameters"])
+    doc["checksum"] = export._checksum(doc["parameters"], doc["planner_cost"])
     with pytest.raises(export.ExportError, match=r"parameters\.domain"):
         export.load(doc)
     old = json.loads(json.dumps(doc)) | {"version": 1}
@@ -48,7 +48,7 @@ def test_the_audit_finds_a_cost_that_rewards_motion_and_passes_one_that_does_not
     fitted = CLASSIFIERS["minimum_risk_bayes"]().fit(X, y)
     doc = export.document(fitted, "minimum_risk_bayes")
     found = doc["audit"]["monotonicity"]
-    assert found["sweeps"] == len(audit.SPEEDS_KMH) * len(audit.LATERAL) * 2 == len(found["details"])
+    assert found["sweeps"] == len(audit.SPEEDS_KMH) * len(LATERAL_INDICES) * 2 == len(found["details"])
     assert found == audit.monotonicity(export.load(doc).function, doc["parameters"])  # the document records what the function does
     import casadi
 

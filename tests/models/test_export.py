@@ -62,7 +62,7 @@ def test_shape_errors_name_the_field(tmp_path):
 
     def resealed(change):
         broken = tamper(doc, change)
-        broken["checksum"] = export._checksum(broken["parameters"])  # a consistent but wrong document
+        broken["checksum"] = export._checksum(broken["parameters"], broken["planner_cost"])  # a consistent but wrong document
         return broken
 
     for field, change in {

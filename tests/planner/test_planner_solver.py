@@ -21,7 +21,7 @@ STEPS = 60
 
 def receding_horizon(planner: PathPlanner, steps: int = STEPS) -> tuple[np.ndarray, list]:
     """Replan every step from the predicted state, applying each plan's first input."""
-    step = prediction.discrete(CAR, planner.dt_s, planner.speed_mps)
+    step = prediction.discrete(CAR, planner.step_times_s[0], planner.speed_mps)
     x = np.array([SCENARIO.ego.x_m, SCENARIO.ego.y_m, SCENARIO.ego.psi_rad, 0.0, 0.0, 0.0])
     states, plans = [x], []
     for _ in range(steps):
@@ -57,12 +57,14 @@ def compiled(cache):
 
 
 def assert_same_plans(result, reference) -> None:
-    """Same closed trajectory to 1 mm / 0.1 mrad, every solve successful, with iterations and time reported."""
+    """Same closed trajectory to 0.5 mm / 0.5 mrad, 0.5 mm/s and 0.5 mrad/s (measured 1.4e-4 m and
+    2.2e-4 m/s on the long horizon with its coarse steps; 3e-7 on the old 3 s one), every solve
+    successful, with iterations and time reported."""
     states, plans = result
     assert all(p.success for p in plans), {p.status for p in plans}
     assert all(p.iterations > 0 and p.solve_time_s > 0 and np.isfinite(p.cost) for p in plans)
-    np.testing.assert_allclose(states, reference[0], atol=1e-4, rtol=0)
-    np.testing.assert_allclose(plans[0].states, reference[1][0].states, atol=1e-4, rtol=0)
+    np.testing.assert_allclose(states, reference[0], atol=5e-4, rtol=0)
+    np.testing.assert_allclose(plans[0].states, reference[1][0].states, atol=5e-4, rtol=0)
 
 
 def test_interpreted_fatrop_plans_as_ipopt(reference):

@@ -76,11 +76,11 @@ def test_steady_yaw_rate_gain_is_the_linear_bicycles(preset, speed_kmh):
     car, speed = vehicle(preset), speed_kmh * KMH
     steer = 0.01
     trajectory = simulate(discrete(car, DT_S, speed), state(steer_rad=steer), np.zeros(100))
-    # An equilibrium of the model is a fixed point of RK4, so a converged state carries no
-    # discretisation error. In 10 s the slowest mode (|lambda| > 9.7 1/s at 80 km/h) has decayed
-    # by e^-97. Measured: within 2.3e-16 relative at every speed; 1e-9 allowed.
+    # An equilibrium of the model is a fixed point of its exact linear step, so a converged state
+    # carries no discretisation error. In 10 s the slowest mode (|lambda| > 9.7 1/s at 80 km/h)
+    # has decayed by e^-97; 1e-9 allowed.
     assert trajectory[YAW_RATE, -1] / trajectory[STEER, -1] == pytest.approx(car.yaw_rate_gain_1ps(speed), rel=1e-9)
-    assert trajectory[STEER, -1] == steer
+    assert trajectory[STEER, -1] == pytest.approx(steer, abs=1e-15)
 
 
 # --------------------------------------------------------------------------- against the plant
@@ -195,12 +195,31 @@ def test_step_steer_at_10_kmh_converges_with_substeps_and_diverges_with_one_rk4_
     assert np.abs(single[YAW_RATE, -1]) > 1e6 * abs(steady)
 
 
-def test_parametric_model_at_its_lowest_speed_is_the_fixed_speed_model():
+def test_parametric_model_at_its_lowest_speed_is_rk4_with_that_speed_s_substeps():
     car, speed = vehicle(), 10 * KMH
     x, u = state(vy_mps=0.1, yaw_rate_radps=0.2, steer_rad=0.03, psi_rad=0.4), casadi.DM(0.1)
-    fixed = discrete(car, DT_S, speed)(x, u)
+    fixed = rk4(car, DT_S, substeps(car, DT_S, speed))(x, u, speed)
     parametric = discrete_parametric(car, DT_S, speed)(x, u, speed)
     assert np.array(parametric) == pytest.approx(np.array(fixed), rel=1e-12, abs=1e-15)
+
+
+@pytest.mark.parametrize("speed_kmh", [10, 30, 60, 80])
+@pytest.mark.parametrize("dt_s", [0.1, 0.25, 0.55])
+def test_the_exact_linear_step_agrees_with_fine_rk4_and_needs_no_substeps(speed_kmh, dt_s):
+    # the planner's coarse steps (0.25 s at 60 km/h, 0.4-0.55 s below): RK4 needed up to 31
+    # substeps there; the matrix exponential is exact for the lateral states and Simpson's rule
+    # with nodes 0.05 s apart integrates the position. Measured against RK4 with 400 substeps:
+    # 3.4e-4 m at 10 km/h (the fast lateral transient of these inconsistent states), 2e-5 m at
+    # 30 km/h, 6e-6 m above; the lateral states agree to 1e-9.
+    car, speed = vehicle(), speed_kmh * KMH
+    exact, reference = discrete(car, dt_s, speed), rk4(car, dt_s, 400)
+    rng = np.random.default_rng(speed_kmh)
+    for _ in range(10):
+        x = np.array([0.0, 0.0, rng.normal(0, 0.1), rng.normal(0, 0.3), rng.normal(0, 0.2), rng.normal(0, 0.03)])
+        u = rng.normal(0, 0.1)
+        ours, theirs = np.array(exact(x, u)).ravel(), np.array(reference(x, u, speed)).ravel()
+        assert np.abs(ours[:2] - theirs[:2]).max() < 1e-3
+        assert np.abs(ours[2:] - theirs[2:]).max() < 1e-9
 
 
 # --------------------------------------------------------------------------- outputs

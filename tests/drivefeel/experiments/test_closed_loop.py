@@ -21,13 +21,17 @@ from drivefeel.cli import main
 from drivefeel.experiments.closedloop import (
     LANE_KEEPING_BRAKE,
     STOPPED,
+    executed_peaks,
     format_summary,
     resolve_scenario,
     run_closed_loop,
 )
 from drivefeel.experiments.settings import LoopSettings
+from foundation.catalog import Store
 from models import export
 from models.classifiers import CLASSIFIERS
+from planner import prediction
+from planner.mpc_planner import PEAK_INDICES, PathPlanner
 from planner.scenario import (
     ScenarioError,
     StaticObstacle,
@@ -35,7 +39,9 @@ from planner.scenario import (
     bundled,
     load_bundled,
 )
+from planner.settings import PlannerSettings
 from tests.support import COMMONROAD, labelled_indices
+from vehicle.indices import Aggregates
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
 
@@ -197,3 +203,45 @@ def test_simulate_command_refuses_bad_input_with_a_message(tmp_path):
     refused = runner.invoke(main, ["simulate", "single_obstacle_30kmh", "--model", str(bad_model), "--out", str(tmp_path)])
     assert refused.exit_code == 2 and "model.json" in refused.output
     assert not (tmp_path / "single_obstacle_30kmh").exists()
+
+
+# --------------------------------------------------------------------------- one definition of the model's input
+
+
+def test_the_planner_side_aggregate_of_a_recorded_run_at_its_end_is_the_run_s_training_row(demo_store):
+    """What the closed loop hands the planner as the executed past (:func:`executed_peaks`), taken
+    over a whole recorded run, is that run's row of runs.parquet: the same aggregates, the same
+    differentiator. The epigraph carries these peaks exactly (no smooth maximum), so the only
+    difference allowed is rounding."""
+    runs = pd.read_parquet(demo_store.runs)
+    samples = pd.read_parquet(Store(demo_store.path).samples_dir)
+    for (session, run_id), run in list(samples.groupby(["session_id", "run_id"], sort=False))[::7]:
+        row = runs[(runs["session_id"] == session) & (runs["run_id"] == run_id)].iloc[0]
+        rows = run[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].to_dict("records")
+        peaks = executed_peaks(rows, PEAK_INDICES, Aggregates())
+        assert peaks == pytest.approx(row[list(PEAK_INDICES)].to_numpy(dtype=float), rel=1e-9, abs=1e-12), (session, run_id)
+
+
+def test_the_epigraph_carries_the_manoeuvre_s_peak_from_the_executed_past_through_the_horizon(fixture_champion):
+    scenario = load_bundled("single_obstacle_60kmh")
+    planner = PathPlanner(scenario, CAR, fixture_champion, PlannerSettings())
+    assert planner.uses_confidence
+    state = np.array([scenario.ego.x_m, scenario.ego.y_m, 0.0, 0.0, 0.0, 0.0])
+    out = prediction.outputs(CAR)
+    for past in (np.zeros(4), np.array([3.0, 0.3, 6.0, 1.0])):
+        plan = planner.plan(state, past)
+        assert plan.success, plan.status
+        inputs = np.append(plan.inputs, 0.0)
+        predicted = np.array([np.array(out(x, u, planner.speed_mps)[0]).ravel()[1:] for x, u in zip(plan.states, inputs)])
+        peak_of_manoeuvre = np.maximum(past, np.abs(predicted).max(axis=0))
+        # the constraints hold it at or above the manoeuvre's peak, the cost (tightened where the
+        # envelope is flat) at it: the planner rates the peak itself, within the solver's tolerance
+        assert plan.peaks == pytest.approx(peak_of_manoeuvre, abs=1e-4), (plan.peaks, peak_of_manoeuvre)
+
+
+def test_planner_a_has_no_epigraph_and_a_model_aggregating_a_lateral_index_otherwise_is_refused(fixture_champion):
+    scenario = load_bundled("single_obstacle_30kmh")
+    assert not PathPlanner(dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, R=0.0)), CAR, fixture_champion).uses_confidence
+    rms = dataclasses.replace(fixture_champion, aggregates=Aggregates(ay_mps2="rms"))
+    with pytest.raises(ValueError, match="ay_mps2 as rms"):
+        PathPlanner(scenario, CAR, rms)

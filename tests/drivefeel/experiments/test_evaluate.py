@@ -14,13 +14,12 @@ import pytest
 from click.testing import CliRunner
 
 from drivefeel.cli import main
-from drivefeel.experiments.closedloop import run_closed_loop
+from drivefeel.experiments.closedloop import path_indices, run_closed_loop
 from drivefeel.experiments.figures import label_counts
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
 from drivefeel.experiments.suite import (
     EXPERIMENT,
     log_to_mlflow,
-    path_indices,
     path_labels,
     run_paper_suite,
     styled,
@@ -33,6 +32,7 @@ from models import export
 from models.training import ModelSettings, export_model, train
 from planner.scenario import load_bundled
 from planner.settings import DRIVING_STYLES, PlannerConfig
+from schemas.signals import INDEX_COLUMNS
 from tests.support import mlflow_copy, mlflow_state_restored, run_tiny_suite
 from vehicle.indices import run_indices, running_indices
 from vehicle.params import vehicle
@@ -83,20 +83,22 @@ def test_the_champion_labels_each_point_on_the_manoeuvre_so_far_as_its_training_
 
 def test_the_sweep_runs_each_S_and_horizon_once_and_reuses_planner_b_for_the_scenarios_own(suite):
     sweep = suite.tables["s_sweep"]
-    assert list(zip(sweep["horizon_steps"], sweep["S"])) == [(n, S) for n in (30, 50) for S in SMALL.sweep_S]
-    assert sweep.loc[(sweep["S"] == 50.0) & (sweep["horizon_steps"] == 30), "run"].item() == "B"
+    assert list(zip(sweep["horizon_s"], sweep["S"])) == [(h, S) for h in (3.0, 6.0) for S in SMALL.sweep_S]
+    assert sweep.loc[(sweep["S"] == 50.0) & (sweep["horizon_s"] == 6.0), "run"].item() == "B"
     assert sweep["run"].is_unique
     for row in sweep.itertuples():
-        assert suite.scenarios[row.run].weights.S == row.S and suite.loops[row.run].planner.horizon_steps == row.horizon_steps
-    assert sweep.loc[sweep["horizon_steps"] == 50, "horizon_m"].to_numpy() == pytest.approx(50 / 30 * sweep.loc[sweep["horizon_steps"] == 30, "horizon_m"].to_numpy())
+        assert suite.scenarios[row.run].weights.S == row.S and suite.loops[row.run].planner.max_horizon_s == row.horizon_s
+    assert sweep.loc[sweep["horizon_s"] == 6.0, "horizon_m"].to_numpy() == pytest.approx(2 * sweep.loc[sweep["horizon_s"] == 3.0, "horizon_m"].to_numpy())
 
 
 def test_onset_is_non_decreasing_in_S_where_the_horizon_does_not_decide_it(suite):
-    """The paper's Figure 10: a larger S steers earlier. With the planner's own horizon (25 m at
-    30 km/h) every S steers once the obstacle comes into the horizon, just inside it."""
+    """The paper's Figure 10: a larger S steers earlier. With a 3 s horizon (25 m at 30 km/h) every
+    S steers once the obstacle comes into the horizon, just inside it; with the default 6 s
+    (50 m) the onset and the clearance grow with S."""
     sweep = suite.tables["s_sweep"]
-    assert (sweep["steering_onset_m"] <= sweep["horizon_m"]).all()
-    long = sweep[sweep["horizon_steps"] == 50]
+    short = sweep[sweep["horizon_s"] == 3.0]
+    assert (short["steering_onset_m"] <= short["horizon_m"]).all()
+    long = sweep[sweep["horizon_s"] == 6.0]
     assert long["steering_onset_m"].is_monotonic_increasing, long[["S", "steering_onset_m"]]
     assert long["min_clearance_m"].is_monotonic_increasing, long[["S", "min_clearance_m"]]
 
@@ -120,7 +122,7 @@ def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(sui
     report = first["report"].read_text()
     for heading in ("Table 3", "Figure 10", "Figure 11", "Figure 9", "last points to steer"):
         assert heading in report
-    for key in ("figure:ab", "figure:ab:single_obstacle_60kmh", "figure:s_sweep:N30", "figure:s_sweep:N50", "figure:double_obstacle", "figure:dynamics"):
+    for key in ("figure:ab", "figure:ab:single_obstacle_60kmh", "figure:s_sweep:H3", "figure:s_sweep:H6", "figure:double_obstacle", "figure:dynamics"):
         assert first[key].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and first[key].name in report
     pd.testing.assert_frame_equal(pd.read_parquet(first["log:B"]), suite.runs["B"].log.assign(label=suite.labels["B"]))
     pd.testing.assert_frame_equal(pd.read_parquet(first["horizons:S80"]), suite.runs["S80"].horizons)
@@ -146,11 +148,11 @@ def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, 
     assert ab.data.params["model_sha256"] == "1" * 64 and ab.data.params["data_sha256"] == "fixture"
     assert ab.data.params["B.scenario"] == "single_obstacle_30kmh"
     sweep = next(r for r in children if r.info.run_name == "s_sweep")
-    for steps in SMALL.sweep_horizon_steps:
-        onsets = client.get_metric_history(sweep.info.run_id, f"N{steps}.steering_onset_m")
+    for horizon_s in SMALL.sweep_horizon_s:
+        onsets = client.get_metric_history(sweep.info.run_id, f"H{horizon_s:g}.steering_onset_m")
         assert sorted(m.step for m in onsets) == [30, 50, 80]
-    assert sweep.data.params["S80_N50.horizon_steps"] == "50"
-    assert {f.path for f in client.list_artifacts(sweep.info.run_id, "figures")} == {"figures/s_sweep_paths_N30.png", "figures/s_sweep_paths_N50.png"}
+    assert sweep.data.params["S80_H3.max_horizon_s"] == "3.0"
+    assert {f.path for f in client.list_artifacts(sweep.info.run_id, "figures")} == {"figures/s_sweep_paths_H3.png", "figures/s_sweep_paths_H6.png"}
     logged = {f.path for f in client.list_artifacts(ab.info.run_id, "logs")}
     assert logged == {"logs/A.parquet", "logs/B.parquet", "logs/A_single_obstacle_60kmh.parquet", "logs/single_obstacle_60kmh.parquet"}
     assert ab.data.metrics["A_single_obstacle_60kmh.points"] == len(suite.runs["A_single_obstacle_60kmh"].log)
@@ -213,11 +215,17 @@ def demo_champion(tmp_path_factory, demo_store, mlflow_template):
 
 def test_with_the_demo_champion_neither_planner_has_a_poor_point_at_30_kmh(demo_champion):
     """The paper's Table 3 at 30 km/h on the default (multi-body) plant, each point judged on the
-    manoeuvre so far as the training runs were. Neither path has a normal or a poor point; the
-    paper's "B has more good points" does not hold here (measured: A 389 good of 651, B 335; the
-    rest lie below every training run's peaks, out of the domain), so it is not asserted."""
+    manoeuvre so far as the training runs were. Neither path has a normal or a poor point. Planner
+    B's whole path lies out of the domain: its manoeuvre is gentler than every training run
+    (measured: peak lateral jerk 1.7 m/s³ against the gentlest run's 2.5), so the champion cannot
+    rate it, and the paper's "B has more good points" cannot be judged by it (measured: A 346 good
+    of 651, the rest out of the domain; B 0 good, 651 out of the domain)."""
     scenario = load_bundled("single_obstacle_30kmh")
-    a = label_counts(path_labels(run_closed_loop(scenario, CAR).log, demo_champion))
-    b = label_counts(path_labels(run_closed_loop(scenario, CAR, demo_champion).log, demo_champion))
+    a_log, b_log = run_closed_loop(scenario, CAR).log, run_closed_loop(scenario, CAR, demo_champion).log
+    a, b = (label_counts(path_labels(log, demo_champion)) for log in (a_log, b_log))
     for counts in (a, b):
-        assert counts["poor"] == counts["normal"] == 0 and counts["good"] > 0 and counts["out_of_domain"] > 0, (a, b)
+        assert counts["poor"] == counts["normal"] == 0, (a, b)
+    assert a["good"] > 0 and b["out_of_domain"] == len(b_log)
+    peaks = path_indices(b_log).abs().max()
+    low = dict(zip(INDEX_COLUMNS, demo_champion.parameters["domain"]["low"]))
+    assert any(peaks[name] < low[name] for name in INDEX_COLUMNS if name != "vx_mps")  # gentler than any run, not stranger
