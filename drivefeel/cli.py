@@ -169,33 +169,52 @@ def ahp_command(ctx: click.Context, matrix_file: Path, as_json: bool, cr_limit: 
 @main.command()
 @store_option
 @click.option("--data", "data_path", default=None, type=click.Path(dir_okay=False, path_type=Path), help="The labelled dataset (default: the store's runs.parquet).")
+@click.option("--raw", "raw_dir", default="data/raw", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="The raw folder the store was ingested from: its simulated sessions' simulation.json give Table 2 the ceiling rows of the simulator's truth.")
 @tracking_option
 @click.pass_context
-def train(ctx: click.Context, store_dir: Path, data_path: Path | None, tracking_uri: str | None) -> None:
+def train(ctx: click.Context, store_dir: Path, data_path: Path | None, raw_dir: Path, tracking_uri: str | None) -> None:
     """Cross-validate the four classifiers, log them to MLflow, register the champion.
 
     Folds are grouped by driver by default ([models.cv] scheme = group | stratified | loo).
-    Prints the comparison table in the form of the paper's Table 2 and the champion.
+    Prints the comparison table in the form of the paper's Table 2 and the champion. Table 2
+    also has the trivial baselines; the classifiers on the five indices plus the candidates of
+    `drivefeel screen` named in [models] extra_features (none by default); and, when the store's
+    sessions are simulated, the ceiling from the simulator's truth (simulation.json in --raw).
+    None of these can be champion: the champion is a model of the five indices the planner feeds.
     """
-    settings = _settings(ctx).models
+    settings = _settings(ctx)
+    from models.ceiling import TruthError, locate
     from models.evaluation import format_confusion, format_table
     from models.training import TrainingError
     from models.training import train as run_training
+    from pipeline.screen import EXTRA_CANDIDATES, store_candidates
 
+    # The candidates' formulas are the screening stage's (pipeline.screen) and training may not
+    # import another stage: this composition root computes them and hands training the values.
+    extras = settings.models.extra_features
+    unknown = [name for name in extras if name not in EXTRA_CANDIDATES]
+    if unknown:
+        raise click.UsageError(f"models.extra_features: unknown candidate(s) {', '.join(unknown)}; known: {', '.join(EXTRA_CANDIDATES)}")
     uri = resolve_tracking_uri(tracking_uri)
     try:
-        result = run_training(data_path or Store(store_dir).runs, settings, uri)
-    except TrainingError as error:
+        candidates = store_candidates(store_dir, settings.ingest.derivatives, settings.dataset.aggregates) if extras else None
+        truth = locate(Store(store_dir), raw_dir)
+        result = run_training(data_path or Store(store_dir).runs, settings.models, uri, candidates=candidates, truth=truth)
+    except (TrainingError, TruthError, FileNotFoundError) as error:
         raise click.UsageError(str(error)) from None
     click.echo(format_table(result.table))
+    if extras:
+        click.echo(f"candidates (models.extra_features): {', '.join(extras)}")
+    if result.ceiling_note:
+        click.echo(f"simulator truth: {result.ceiling_note}")
     if result.fold_note:
         click.echo(f"folds: {result.fold_note}")
     click.echo(f"champion: {result.reason}")
     click.echo(f"\n{result.champion}: out-of-fold confusion matrix (mean over repeats [95 % interval])")
     click.echo(format_confusion(result.champion_scores))
-    click.echo(f"registered {settings.registered_model} version {result.model_version} as @{settings.alias} ({uri}, run {result.parent_run_id})")
+    click.echo(f"registered {settings.models.registered_model} version {result.model_version} as @{settings.models.alias} ({uri}, run {result.parent_run_id})")
     if result.alias_version != result.model_version:
-        click.echo(f"@{settings.alias} is version {result.alias_version}: a training that overlapped this one registered it later")
+        click.echo(f"@{settings.models.alias} is version {result.alias_version}: a training that overlapped this one registered it later")
 
 
 @main.command("export")

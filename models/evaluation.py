@@ -145,14 +145,13 @@ def _metrics(confusion: np.ndarray) -> dict[str, np.ndarray]:
     }
 
 
-def score_predictions(y, oof: np.ndarray, cv: CrossValidation) -> Scores:
-    """Accuracy, balanced accuracy, macro F1, recall per class and the confusion matrix of the
-    out-of-fold predictions ``oof`` ``(repeats, n)`` against the labels ``y``.
+def _bootstrap(y, oof: np.ndarray, cv: CrossValidation) -> tuple[np.ndarray, dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """The classes, every metric of :func:`_metrics` on all runs, and the same on each of the
+    ``cv.bootstrap`` resamples (stacked along the first axis).
 
-    Each is the mean over the repeats of the metric of that repeat's predictions. Its interval
-    resamples the runs with replacement (``cv.bootstrap`` times, from ``cv.seed``), applies the
-    same resample to every repeat, and takes the percentiles of the per-resample means. The
-    classes are the sorted labels of ``y``.
+    The resamples depend only on ``cv.seed``, ``cv.bootstrap`` and the number of runs, so two
+    predictions of the same runs see the same resamples: their per-resample metrics are paired
+    (:func:`difference`).
     """
     y, oof = np.asarray(y), np.atleast_2d(np.asarray(oof))
     if oof.ndim != 2 or oof.shape[1] != len(y):
@@ -180,8 +179,21 @@ def score_predictions(y, oof: np.ndarray, cv: CrossValidation) -> Scores:
         size = min(block, cv.bootstrap - start)
         draws = rng.integers(0, n_runs, size=(size, n_runs)) + n_runs * np.arange(size)[:, None]
         resampled.append(metrics(np.bincount(draws.ravel(), minlength=size * n_runs).reshape(size, n_runs).astype(float)))
+    return classes, point, {name: np.concatenate([r[name] for r in resampled]) for name in point}
+
+
+def score_predictions(y, oof: np.ndarray, cv: CrossValidation) -> Scores:
+    """Accuracy, balanced accuracy, macro F1, recall per class and the confusion matrix of the
+    out-of-fold predictions ``oof`` ``(repeats, n)`` against the labels ``y``.
+
+    Each is the mean over the repeats of the metric of that repeat's predictions. Its interval
+    resamples the runs with replacement (``cv.bootstrap`` times, from ``cv.seed``), applies the
+    same resample to every repeat, and takes the percentiles of the per-resample means. The
+    classes are the sorted labels of ``y``.
+    """
+    classes, point, resampled = _bootstrap(y, oof, cv)
     tail = 100 * (1 - cv.confidence) / 2
-    low, high = ({name: np.nanpercentile(np.concatenate([r[name] for r in resampled]), q, axis=0) for name in point} for q in (tail, 100 - tail))
+    low, high = ({name: np.nanpercentile(values, q, axis=0) for name, values in resampled.items()} for q in (tail, 100 - tail))
 
     def estimate(name: str, *at: int) -> Estimate:
         return Estimate(float(point[name][at]), float(low[name][at]), float(high[name][at]))
@@ -195,6 +207,25 @@ def score_predictions(y, oof: np.ndarray, cv: CrossValidation) -> Scores:
         recall={c: estimate("recall", k) for k, c in enumerate(labels)},
         confusion={"matrix": point["confusion"], "low": low["confusion"], "high": high["confusion"]},
     )
+
+
+def _paired(delta: np.ndarray, point: float, cv: CrossValidation) -> Estimate:
+    tail = 100 * (1 - cv.confidence) / 2
+    low, high = np.nanpercentile(delta, [tail, 100 - tail])
+    return Estimate(float(point), float(low), float(high))
+
+
+def difference(y, oof_a: np.ndarray, oof_b: np.ndarray, cv: CrossValidation, metric: str = "balanced_accuracy") -> Estimate:
+    """``metric`` of ``oof_a`` minus that of ``oof_b`` (both ``(repeats, n)`` of the same runs),
+    with the percentile interval of the difference over the same resamples of the runs as
+    :func:`score_predictions` draws: a paired interval, far narrower than the two intervals
+    side by side when the two predict most runs alike. An interval above 0 says ``a`` is better
+    on these runs."""
+    if metric not in ("accuracy", "balanced_accuracy", "macro_f1"):
+        raise ValueError(f"metric must be accuracy, balanced_accuracy or macro_f1, not {metric!r}")
+    _, point_a, resampled_a = _bootstrap(y, oof_a, cv)
+    _, point_b, resampled_b = _bootstrap(y, oof_b, cv)
+    return _paired(resampled_a[metric] - resampled_b[metric], point_a[metric] - point_b[metric], cv)
 
 
 def modal_prediction(oof: np.ndarray) -> np.ndarray:
@@ -245,6 +276,27 @@ def _row(name: str, scores: Scores) -> dict:
     return row | {f"recall_{c}": estimate.point for c, estimate in scores.recall.items()}
 
 
+#: The kinds of row of a :func:`compare` table, in table order: the four classifiers of the five
+#: indices (the champion's candidates); the same classifiers given candidate indices beyond the
+#: five; the trivial baselines; the ceiling from a simulation's truth.
+KINDS = ("classifier", "extra", "baseline", "ceiling")
+#: What each kind's section of :func:`format_table` says; the classifiers' rows have no heading.
+SECTIONS = {
+    "extra": "the five indices + candidates of `drivefeel screen` (never champion: the planner feeds the five):",
+    "baseline": "baselines (never champion):",
+    "ceiling": "simulator truth (simulation only; never champion: the planner cannot know it):",
+}
+
+
+class Row(NamedTuple):
+    """A row beyond the four classifiers: its scores, its out-of-fold predictions ``(repeats, n)``
+    and the classifier of the five its difference is taken against (``None``: the best one)."""
+
+    scores: Scores
+    oof: np.ndarray
+    reference: str | None = None
+
+
 def compare(
     results: dict[str, Scores],
     oof: dict[str, np.ndarray],
@@ -252,29 +304,70 @@ def compare(
     cv: CrossValidation,
     simplicity: tuple[str, ...] = SIMPLICITY,
     baselines: dict[str, tuple[Scores, np.ndarray]] | None = None,
+    extras: dict[str, Row] | None = None,
+    ceilings: dict[str, Row] | None = None,
 ) -> pd.DataFrame:
     """The comparison table (the paper's Table 2): one row per classifier, simplest first, then
-    one per baseline (:mod:`models.baselines`: scores and out-of-fold predictions).
+    one per classifier with extra indices, per baseline (:mod:`models.baselines`: scores and
+    out-of-fold predictions) and per ceiling (:mod:`models.ceiling`), all on the same runs.
 
-    Columns: ``classifier``; ``accuracy``, ``balanced_accuracy``, ``macro_f1``, each with
-    ``_low`` and ``_high``; ``recall_<class>`` per class; ``mcnemar_p``, the exact McNemar test of
-    the classifier of highest balanced accuracy against this row on the per-run modal predictions
-    (NaN on its own row); ``baseline``, True on a baseline's row; ``champion``, True on the row
-    :func:`champion` picks (never a baseline).
+    Columns: ``classifier`` (the row's name); ``kind`` (one of :data:`KINDS`); ``accuracy``,
+    ``balanced_accuracy``, ``macro_f1``, each with ``_low`` and ``_high``; ``recall_<class>`` per
+    class; ``mcnemar_p``, the exact McNemar test of the classifier of highest balanced accuracy
+    against this row on the per-run modal predictions (NaN on its own row); ``reference`` and
+    ``delta_balanced_accuracy`` (with ``_low``, ``_high``), the row's balanced accuracy minus the
+    reference's with a paired bootstrap interval (:func:`difference`): the reference is the
+    classifier an extra row extends and, for every other row, the best classifier (NaN on its
+    own row); ``baseline``, True on a baseline's row; ``champion``, True on the row
+    :func:`champion` picks (always a classifier of the five).
     """
     if set(results) != set(oof):
         raise ValueError(f"results and oof must name the same classifiers, not {sorted(results)} and {sorted(oof)}")
     y = np.asarray(y)
-    baselines = baselines or {}
-    table = pd.DataFrame([_row(name, results[name]) for name in _simplicity_order(results, simplicity)])
+    others = {"extra": extras or {}, "baseline": {name: Row(*row) for name, row in (baselines or {}).items()}, "ceiling": ceilings or {}}
+    names = [name for rows in others.values() for name in rows]
+    clashes = sorted({n for n in names if names.count(n) > 1 or n in results})
+    if clashes:
+        raise ValueError(f"row names must be unique, not {', '.join(clashes)} twice")
+    for kind, rows in others.items():
+        unknown = sorted({row.reference for row in rows.values() if row.reference is not None} - set(results))
+        if unknown:
+            raise ValueError(f"{kind} rows refer to {', '.join(unknown)}, not a classifier of the table")
+    table = pd.DataFrame([_row(name, results[name]) for name in _simplicity_order(results, simplicity)]).assign(kind="classifier")
     best = _best(table)
-    table = pd.concat([table.assign(baseline=False), pd.DataFrame([_row(name, scores) for name, (scores, _) in baselines.items()]).assign(baseline=True)], ignore_index=True) if baselines else table.assign(baseline=False)
-    predictions = oof | {name: predicted for name, (_, predicted) in baselines.items()}
+    blocks = [table] + [pd.DataFrame([_row(name, row.scores) for name, row in rows.items()]).assign(kind=kind) for kind, rows in others.items() if rows]
+    table = pd.concat(blocks, ignore_index=True)
+    predictions = oof | {name: row.oof for rows in others.values() for name, row in rows.items()}
+    reference = {name: row.reference or best for rows in others.values() for name, row in rows.items()} | {name: best for name in results}
     correct = {name: modal_prediction(predictions[name]) == y for name in table["classifier"]}
     table["mcnemar_p"] = [math.nan if name == best else mcnemar(correct[best], correct[name])["p_value"] for name in table["classifier"]]
+    table["reference"] = [None if name == best else reference[name] for name in table["classifier"]]
+    balanced = {}  # each row's balanced accuracy on all runs and on every resample, computed once
+
+    def resampled(name: str) -> tuple[float, np.ndarray]:
+        if name not in balanced:
+            _, point, samples = _bootstrap(y, predictions[name], cv)
+            balanced[name] = (point["balanced_accuracy"], samples["balanced_accuracy"])
+        return balanced[name]
+
+    def delta(name: str) -> Estimate:
+        (point, samples), (reference_point, reference_samples) = resampled(name), resampled(reference[name])
+        return _paired(samples - reference_samples, point - reference_point, cv)
+
+    deltas = [Estimate(math.nan, math.nan, math.nan) if name == best else delta(name) for name in table["classifier"]]
+    table["delta_balanced_accuracy"], table["delta_balanced_accuracy_low"], table["delta_balanced_accuracy_high"] = (list(v) for v in zip(*deltas))
+    table["baseline"] = table["kind"] == "baseline"
     name, _ = champion(table, cv, simplicity)
     table["champion"] = table["classifier"] == name
     return table
+
+
+def _candidates(table: pd.DataFrame) -> pd.DataFrame:
+    """The rows that may be champion: the classifiers of the five (every row of a table without ``kind``
+    but its baselines)."""
+    if "kind" in table:
+        return table[table["kind"] == "classifier"]
+    return table[~table["baseline"].astype(bool)] if "baseline" in table else table
 
 
 def champion(table: pd.DataFrame, cv: CrossValidation, simplicity: tuple[str, ...] = SIMPLICITY) -> tuple[str, str]:
@@ -287,8 +380,7 @@ def champion(table: pd.DataFrame, cv: CrossValidation, simplicity: tuple[str, ..
     its balanced-accuracy interval above 1 / (number of classes). Without that guard a small data
     set, where McNemar has little power, would crown the simplest classifier however poor.
     """
-    if "baseline" in table:
-        table = table[~table["baseline"].astype(bool)]
+    table = _candidates(table)
     table = table.set_index("classifier").loc[_simplicity_order(table["classifier"], simplicity)].reset_index()
     best = _best(table)
     best_balanced = table.loc[table["classifier"] == best, "balanced_accuracy"].item()
@@ -314,29 +406,47 @@ def _percent(point: float, low: float, high: float) -> str:
     return f"{100 * point:5.1f} [{100 * low:5.1f}, {100 * high:5.1f}]"
 
 
+def _signed(point: float, low: float, high: float) -> str:
+    if pd.isna(point):
+        return "-"
+    return f"{100 * point:+5.1f} [{100 * low:+5.1f}, {100 * high:+5.1f}]"
+
+
 def format_table(table: pd.DataFrame) -> str:
     """The :func:`compare` table as plain text in the layout of the paper's Table 2, percentages
-    with their intervals, ``*`` marking the champion."""
+    with their intervals, ``*`` marking the champion; the rows beyond the four classifiers under
+    a heading per kind (:data:`SECTIONS`)."""
     recall_columns = [c for c in table.columns if c.startswith("recall_")]
     width = max(len("classifier"), *(len(n) for n in table["classifier"]))
     interval_width = len(_percent(0, 0, 0))
     headers = [f"{h:<{interval_width}}" for h in ("accuracy %", "balanced acc. %", "macro F1 %")]
     recall_headers = [f"recall {c.removeprefix('recall_')} %" for c in recall_columns]
-    lines = ["  ".join([f"  {'classifier':<{width}}", *headers, *recall_headers, "McNemar p"])]
-    for row in table.to_dict("records"):
-        if row.get("baseline") and not any(line.startswith("  baselines") for line in lines):
-            lines.append("  baselines (never champion):")
+    has_delta = "delta_balanced_accuracy" in table
+    delta_header = f"{'Δ bal. acc. pp':<{len(_signed(0, 0, 0))}}  vs"
+    lines = ["  ".join([f"  {'classifier':<{width}}", *headers, *recall_headers, "McNemar p", *([delta_header] if has_delta else [])])]
+    kinds = table["kind"] if "kind" in table else table.get("baseline", pd.Series(False, index=table.index)).map({True: "baseline", False: "classifier"})
+    shown = set()
+    for kind, row in zip(kinds, table.to_dict("records")):
+        if kind in SECTIONS and kind not in shown:
+            lines.append(f"  {SECTIONS[kind]}")
+            shown.add(kind)
         cells = [_percent(row[m], row[f"{m}_low"], row[f"{m}_high"]) for m in ("accuracy", "balanced_accuracy", "macro_f1")]
         cells += [f"{100 * row[c]:>{len(h)}.1f}" for c, h in zip(recall_columns, recall_headers)]
         cells.append(f"{'-' if pd.isna(row['mcnemar_p']) else format(row['mcnemar_p'], '.3f'):>9}")
+        if has_delta:
+            delta = _signed(row["delta_balanced_accuracy"], row["delta_balanced_accuracy_low"], row["delta_balanced_accuracy_high"])
+            reference = "" if pd.isna(row["reference"]) else row["reference"]
+            cells.append(f"{delta:<{len(_signed(0, 0, 0))}}  {reference}".rstrip())
         lines.append("  ".join([f"{'*' if row['champion'] else ' '} {row['classifier']:<{width}}", *cells]))
-    best = _best(table[~table["baseline"].astype(bool)] if "baseline" in table else table)
+    best = _best(_candidates(table))
     lines += [
         "",
         "Means over the repeats of out-of-fold predictions; [low, high]: percentile bootstrap interval over the runs.",
-        f"McNemar p: exact test of {best} (highest balanced accuracy) against each classifier, on per-run modal predictions.",
-        f"* champion: the simplest classifier not significantly worse than {best} and reliably above chance (see the reason).",
+        f"McNemar p: exact test of {best} (highest balanced accuracy) against each row, on per-run modal predictions.",
     ]
+    if has_delta:
+        lines.append("Δ bal. acc.: the row's balanced accuracy minus that of the classifier after 'vs' (the one an extra row extends, else the best), percentage points, paired bootstrap interval.")
+    lines.append(f"* champion: the simplest classifier of the five indices not significantly worse than {best} and reliably above chance (see the reason).")
     return "\n".join(lines)
 
 

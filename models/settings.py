@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from schemas.labels import LABELS
+from schemas.signals import INDEX_COLUMNS
 
 SCHEMES = ("group", "stratified", "loo")
 
@@ -76,6 +77,12 @@ class ModelSettings:
         Pseudo-count of the covariance shrinkage towards the identity (6 = features + 1).
     cv : CrossValidation
         The folds, repeats, bootstrap and the champion rule's significance.
+    extra_features : tuple of str
+        Candidate indices of ``drivefeel screen`` (``pipeline.screen.EXTRA_CANDIDATES``, e.g.
+        ``"ax_mps2_peak_abs"``) that join the five in extra rows of Table 2: every classifier is
+        also cross-validated on the five and these, on the same folds. Empty (default): the
+        paper's five only. The champion and its export stay five-index models whatever this
+        says, because the planner feeds the five (``drivefeel train`` checks the names).
     experiment, registered_model, alias : str
         MLflow names.
     """
@@ -86,6 +93,7 @@ class ModelSettings:
     covariance: str = "pooled"
     shrinkage_samples: float = 6.0
     cv: CrossValidation = field(default_factory=CrossValidation)
+    extra_features: tuple[str, ...] = ()
     experiment: str = "drivefeel-confidence"
     registered_model: str = "drivefeel-confidence"
     alias: str = "champion"
@@ -99,6 +107,12 @@ class ModelSettings:
             raise ValueError("loss must be a 3x3 matrix (decision x true class: good, normal, poor)")
         if self.covariance not in ("pooled", "per_class"):
             raise ValueError(f"covariance must be pooled or per_class, not {self.covariance!r}")
+        if not all(isinstance(name, str) and name for name in self.extra_features):
+            raise ValueError(f"extra_features must be names of candidate indices, got {list(self.extra_features)}")
+        repeated = sorted({name for name in self.extra_features if self.extra_features.count(name) > 1})
+        already = [name for name in self.extra_features if name in INDEX_COLUMNS]
+        if repeated or already:
+            raise ValueError(f"extra_features: {', '.join(repeated + already)} " + ("named twice" if repeated else "already one of the five indices"))
 
     def factories(self) -> dict:
         """A fresh estimator per classifier name, configured by these settings."""

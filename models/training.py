@@ -16,7 +16,7 @@ import dataclasses
 import hashlib
 import json
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +24,7 @@ import pandas as pd
 
 from foundation.files import read_parquet_metadata, sha256
 from foundation.tracking import ensure_experiment, quiet_mlflow
-from models import baselines, evaluation, export
+from models import baselines, ceiling, evaluation, export
 from models.settings import ModelSettings
 from schemas.signals import INDEX_COLUMNS
 from vehicle.indices import Aggregates
@@ -48,6 +48,8 @@ class TrainResult:
     fold_note: str
     champion_scores: evaluation.Scores
     alias_version: str  # where the alias ended: model_version, or a newer one an overlapping training registered
+    ceiling_note: str = ""  # why Table 2 has no ceiling rows (empty when it has them)
+    extra_features: tuple[str, ...] = field(default_factory=tuple)
 
 
 def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
@@ -70,17 +72,112 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
     return table, hashlib.sha256(data).hexdigest()
 
 
-def cross_validate(table: pd.DataFrame, settings: ModelSettings):
-    """Out-of-fold predictions, scores and the comparison table (with the trivial baselines of
-    :mod:`models.baselines`), all on the same folds."""
+def with_candidates(table: pd.DataFrame, candidates: pd.DataFrame | None, names: tuple[str, ...]) -> pd.DataFrame:
+    """``table`` with the candidate indices ``names`` of ``candidates`` (one row per ``session_id``,
+    ``run_id``, e.g. :func:`pipeline.screen.store_candidates`, joined by the composition root)
+    joined to its runs; every run needs a value of each."""
+    if not names:
+        return table
+    if candidates is None:
+        raise TrainingError(f"models.extra_features = {list(names)} needs the candidates' values of every run: none given")
+    if not {"session_id", "run_id"} <= set(table):
+        raise TrainingError("models.extra_features: the training table has no session_id and run_id to join the candidates on")
+    missing = [n for n in names if n not in candidates]
+    if missing:
+        raise TrainingError(f"models.extra_features: {', '.join(missing)} not among the candidates given ({', '.join(c for c in candidates if c not in ('session_id', 'run_id'))})")
+    keys = ["session_id", "run_id"]
+    values = candidates[[*keys, *names]].astype({"session_id": str, "run_id": str})
+    joined = table.drop(columns=[n for n in names if n in table]).astype({"session_id": str, "run_id": str}).merge(values, on=keys, how="left", validate="one_to_one")
+    incomplete = {n: int(joined[n].isna().sum()) for n in names if joined[n].isna().any()}
+    if incomplete:
+        raise TrainingError("models.extra_features: no value for " + ", ".join(f"{n} in {k} of {len(joined)} runs" for n, k in incomplete.items()) + " (a signal not logged, or runs without samples in the store)")
+    joined.attrs = table.attrs
+    return joined
+
+
+def extra_row_name(classifier: str, extra_features: tuple[str, ...]) -> str:
+    """The Table 2 row of ``classifier`` on the five and ``extra_features``: the names of up to two,
+    the number of more (the run's ``extra_features`` param names them)."""
+    if len(extra_features) <= 2:
+        return " + ".join([classifier, *extra_features])
+    return f"{classifier} + {len(extra_features)} candidates"
+
+
+class CrossValidated(tuple):
+    """What :func:`cross_validate` gives: ``(fold_sets, scores, comparison)`` (the folds, the four
+    classifiers' scores, Table 2), a tuple that also says why Table 2 has no ceiling rows
+    (``ceiling_note``, empty when it has) and holds the scores of every other row cross-validated
+    (``other_scores``), by the prefix of their MLflow metrics: ``baseline_<name>``,
+    ``extra_<classifier>``, ``ceiling_<ceiling>_<classifier>`` (all four classifiers of each
+    ceiling, not only the row's)."""
+
+    def __new__(cls, fold_sets: evaluation.FoldSets, scores: dict[str, evaluation.Scores], comparison: pd.DataFrame, ceiling_note: str, other_scores: dict[str, evaluation.Scores]):
+        made = super().__new__(cls, (fold_sets, scores, comparison))
+        made.ceiling_note, made.other_scores = ceiling_note, other_scores
+        return made
+
+    @property
+    def fold_sets(self) -> evaluation.FoldSets:
+        return self[0]
+
+    @property
+    def scores(self) -> dict[str, evaluation.Scores]:
+        return self[1]
+
+    @property
+    def comparison(self) -> pd.DataFrame:
+        return self[2]
+
+
+def _best_of(rows: dict[str, evaluation.Row]) -> str:
+    """The classifier of the highest balanced accuracy; of tied ones the simplest."""
+    ordered = sorted(rows, key=evaluation.SIMPLICITY.index)
+    return max(ordered, key=lambda name: rows[name].scores.balanced_accuracy.point)
+
+
+def cross_validate(table: pd.DataFrame, settings: ModelSettings, truth: ceiling.Truth | None = None) -> CrossValidated:
+    """Out-of-fold predictions, scores and the comparison table, all on the same folds: the four
+    classifiers on the five indices; with ``settings.extra_features`` (columns of ``table``, see
+    :func:`with_candidates`) each also on the five and those; the trivial baselines of
+    :mod:`models.baselines`; and with a simulation's ``truth`` the ceilings of :mod:`models.ceiling`."""
     X = table[list(INDEX_COLUMNS)].to_numpy(dtype=float)
     y = table["label"].astype(str).to_numpy()
-    fold_sets = evaluation.folds(table, settings.cv)
-    oof = {name: evaluation.out_of_fold(factory, X, y, fold_sets) for name, factory in settings.factories().items()}
-    scores = {name: evaluation.score_predictions(y, predictions, settings.cv) for name, predictions in oof.items()}
+    cv = settings.cv
+    fold_sets = evaluation.folds(table, cv)
+    factories = settings.factories()
+    oof = {name: evaluation.out_of_fold(factory, X, y, fold_sets) for name, factory in factories.items()}
+    scores = {name: evaluation.score_predictions(y, predictions, cv) for name, predictions in oof.items()}
+
+    def rows_on(features: np.ndarray) -> dict[str, evaluation.Row]:
+        predicted = {name: evaluation.out_of_fold(factory, features, y, fold_sets) for name, factory in factories.items()}
+        return {name: evaluation.Row(evaluation.score_predictions(y, p, cv), p, name) for name, p in predicted.items()}
+
+    others: dict[str, evaluation.Scores] = {}
+    extras = {}
+    if settings.extra_features:
+        missing = [n for n in settings.extra_features if n not in table]
+        if missing:
+            raise TrainingError(f"models.extra_features: {', '.join(missing)} not in the training table (see models.training.with_candidates)")
+        with_extra = rows_on(table[[*INDEX_COLUMNS, *settings.extra_features]].to_numpy(dtype=float))
+        extras = {extra_row_name(name, settings.extra_features): with_extra[name] for name in sorted(with_extra, key=evaluation.SIMPLICITY.index)}
+        others |= {f"extra_{name}": row.scores for name, row in with_extra.items()}
     trivial = {name: baselines.out_of_fold(name, table, fold_sets) for name in baselines.BASELINES}
-    comparison = evaluation.compare(scores, oof, y, settings.cv, baselines={name: (evaluation.score_predictions(y, p, settings.cv), p) for name, p in trivial.items()})
-    return fold_sets, scores, comparison
+    trivial_rows = {name: (evaluation.score_predictions(y, p, cv), p) for name, p in trivial.items()}
+    others |= {f"baseline_{name}": scores_ for name, (scores_, _) in trivial_rows.items()}
+    ceilings, note = {}, ""
+    if truth is None:
+        note = "no simulator truth given: no ceiling rows"
+    elif not truth:
+        note = truth.note
+    else:
+        matrices, note = ceiling.features(table, truth)
+        for kind, features in matrices.items():
+            rows = rows_on(features)
+            best = _best_of(rows)
+            ceilings[f"{kind} ({best})"] = evaluation.Row(rows[best].scores, rows[best].oof)
+            others |= {f"ceiling_{kind}_{name}": row.scores for name, row in rows.items()}
+    comparison = evaluation.compare(scores, oof, y, cv, baselines=trivial_rows, extras=extras, ceilings=ceilings)
+    return CrossValidated(fold_sets, scores, comparison, note, others)
 
 
 def _metrics(scores) -> dict[str, float]:
@@ -121,13 +218,29 @@ def crown(client, name: str, alias: str) -> str | None:
     return None if target is None else str(target)
 
 
-def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_uri: str | None = None) -> TrainResult:
-    """Cross-validate, log to MLflow, fit every classifier on all runs, register the champion."""
+def train(
+    data_path: Path,
+    settings: ModelSettings = ModelSettings(),
+    tracking_uri: str | None = None,
+    *,
+    candidates: pd.DataFrame | None = None,
+    truth: ceiling.Truth | None = None,
+) -> TrainResult:
+    """Cross-validate, log to MLflow, fit every classifier on all runs, register the champion.
+
+    ``candidates`` holds the values of ``settings.extra_features`` per run (see
+    :func:`with_candidates`); ``truth`` a simulation's truth for the ceiling rows
+    (:func:`models.ceiling.locate`). Neither changes the champion or its export: both are the
+    five indices' classifiers.
+    """
     mlflow = quiet_mlflow()
     from mlflow.models import infer_signature
 
     table, data_hash = read_dataset(data_path)
-    fold_sets, scores, comparison = cross_validate(table, settings)
+    table = with_candidates(table, candidates, settings.extra_features)
+    validated = cross_validate(table, settings, truth)
+    fold_sets, scores, comparison = validated
+    ceiling_note, other_scores = validated.ceiling_note, validated.other_scores
     name, reason = evaluation.champion(comparison, settings.cv)
     comparison["champion"] = comparison["classifier"] == name
     X = table[list(INDEX_COLUMNS)]
@@ -140,11 +253,14 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
     mlflow.set_experiment(experiment_id=experiment_id)
     config = json.loads(json.dumps(dataclasses.asdict(settings)))
     with mlflow.start_run(run_name="train", experiment_id=experiment_id) as parent, tempfile.TemporaryDirectory() as scratch:
-        mlflow.log_params({"data_path": str(data_path), "data_sha256": data_hash, "runs": len(table), "drivers": table["driver_id"].nunique(), "cv_scheme": settings.cv.scheme, "cv_folds": fold_sets.n_splits, "cv_repeats": len(fold_sets)})
+        mlflow.log_params({"data_path": str(data_path), "data_sha256": data_hash, "runs": len(table), "drivers": table["driver_id"].nunique(), "cv_scheme": settings.cv.scheme, "cv_folds": fold_sets.n_splits, "cv_repeats": len(fold_sets), "extra_features": ",".join(settings.extra_features) or "none"})
+        mlflow.log_metrics({f"{prefix}_{metric}": value for prefix, row_scores in other_scores.items() for metric, value in _metrics(row_scores).items()})
+        if truth is not None and truth:
+            mlflow.log_dict({session: str(path) for session, path in truth.sources.items()}, "simulator_truth.json")
         mlflow.log_dict(config, "config.json")
         mlflow.log_text(evaluation.format_table(comparison), "comparison.txt")
         mlflow.log_dict(json.loads(comparison.to_json(orient="records")), "comparison.json")
-        mlflow.set_tags({"champion": name, "champion_reason": reason})
+        mlflow.set_tags({"champion": name, "champion_reason": reason, "ceiling": ceiling_note or "simulator truth (simulation only): " + ", ".join(comparison.loc[comparison["kind"] == "ceiling", "classifier"])})
         model_uris = {}
         for classifier, factory in settings.factories().items():
             with mlflow.start_run(run_name=classifier, nested=True):
@@ -176,7 +292,7 @@ def train(data_path: Path, settings: ModelSettings = ModelSettings(), tracking_u
         version = mlflow.register_model(model_uris[name], settings.registered_model, tags={ALIAS_TAG: settings.alias})
         alias_version = crown(mlflow.MlflowClient(), settings.registered_model, settings.alias)
         mlflow.set_tag("champion_version", version.version)
-    return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name], alias_version)
+    return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name], alias_version, ceiling_note, tuple(settings.extra_features))
 
 
 def export_model(model_uri: str, out: Path, tracking_uri: str | None = None) -> export.ConfidenceModel:

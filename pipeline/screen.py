@@ -146,18 +146,24 @@ def screen(table: pd.DataFrame, candidate_columns: list[str], target: str = "sco
     return pd.concat(blocks, ignore_index=True).astype({"n": int})
 
 
+def store_candidates(store: Path, derivatives: DerivativeFilter, aggregates: Aggregates) -> pd.DataFrame:
+    """Every candidate (:data:`CANDIDATES`) of every run in the processed ``store``'s samples, one
+    row per ``(session_id, run_id)`` (:func:`candidates` of each session's samples): what
+    ``drivefeel screen`` ranks, and what ``drivefeel train`` joins to the runs for
+    ``[models] extra_features``."""
+    paths = sorted(Store(store).samples_dir.glob("*.parquet"))
+    if not paths:
+        raise FileNotFoundError(f"{Store(store).samples_dir} holds no samples: run `drivefeel ingest` first")
+    return pd.concat([candidates(pd.read_parquet(path), derivatives, aggregates) for path in paths], ignore_index=True).astype({"session_id": str, "run_id": str})
+
+
 def screen_store(store: Path, derivatives: DerivativeFilter, aggregates: Aggregates, bootstrap: int = 1000, seed: int = 0) -> pd.DataFrame:
     """Screen the candidates of every run in the processed ``store`` against its score."""
-    store = Store(store)
-    runs_path = store.runs
+    runs_path = Store(store).runs
     if not runs_path.exists():
         raise FileNotFoundError(f"{runs_path} does not exist: run `drivefeel ingest` first to build the labelled runs")
     runs = pd.read_parquet(runs_path, columns=[*KEYS, "test", "score"]).astype({"session_id": str, "run_id": str})
-    table = pd.concat(
-        [candidates(pd.read_parquet(path), derivatives, aggregates) for path in sorted(store.samples_dir.glob("*.parquet"))],
-        ignore_index=True,
-    ).astype({"session_id": str, "run_id": str})
-    table = table.merge(runs, on=KEYS, how="inner", validate="one_to_one")
+    table = store_candidates(store, derivatives, aggregates).merge(runs, on=KEYS, how="inner", validate="one_to_one")
     return screen(table, list(CANDIDATES), bootstrap=bootstrap, seed=seed)
 
 

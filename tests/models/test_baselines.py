@@ -40,7 +40,7 @@ def test_the_test_and_speed_baseline_learns_a_rule_the_plan_decides():
 def test_baselines_stand_in_the_table_but_never_win():
     """On noise indices the classifiers learn nothing; the rule baseline is perfect, yet the champion is a classifier."""
     table = _table()
-    _, _, comparison = cross_validate(table, ModelSettings(cv=CrossValidation(repeats=2, bootstrap=100)))
+    comparison = cross_validate(table, ModelSettings(cv=CrossValidation(repeats=2, bootstrap=100))).comparison
     rows = comparison.set_index("classifier")
     assert list(comparison.loc[comparison["baseline"], "classifier"]) == list(baselines.BASELINES)
     assert rows.loc["test_and_speed", "balanced_accuracy"] == pytest.approx(1.0)
