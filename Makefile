@@ -22,7 +22,7 @@ demo: $(STAMP)
 	$(VENV)/bin/drivefeel ingest data/raw --store data/processed
 	$(VENV)/bin/drivefeel train --store data/processed
 	$(VENV)/bin/drivefeel export --store data/processed
-	$(VENV)/bin/drivefeel --set suite.variations=3 evaluate --model data/processed/confidence-model.json --passengers data/raw/sim2026-obstacle
+	$(VENV)/bin/drivefeel --set suite.variations=2 evaluate --plant st --model data/processed/confidence-model.json --passengers data/raw/sim2026-obstacle
 	$(VENV)/bin/drivefeel view session sim2026-obstacle --store data/processed --save data/processed/recordings/session-sim2026-obstacle.rrd
 	$(VENV)/bin/drivefeel view model --store data/processed --save data/processed/recordings/classifier.rrd
 	@echo

@@ -134,6 +134,7 @@ def select(table: pd.DataFrame, settings: training.ModelSettings):
 def check_selection(outcome, table: pd.DataFrame, repeats: int) -> str:
     """Raise unless the selection covered every run in each repeat and compared four classifiers."""
     fold_sets, comparison, name = outcome
+    comparison = comparison[comparison["kind"] == "classifier"]  # the baselines, extras and ceilings are rows too
     metrics = comparison[["accuracy", "balanced_accuracy", "macro_f1"]].to_numpy(dtype=float)
     tested = [sum(len(test) for _, test in pairs) for pairs in fold_sets]
     if (

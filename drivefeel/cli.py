@@ -8,6 +8,7 @@ pandas, MLflow, Rerun and CasADi, so they are imported inside the commands that 
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -314,8 +315,9 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
 @tracking_option
 @click.option("--recording/--no-recording", default=True, show_default=True, help="Write the Rerun recording <out>/<suite>/recording.rrd beside the report.")
 @click.option("--passengers", "passengers_dir", default=None, type=click.Path(file_okay=False, path_type=Path), help="A simulated session's raw folder (with simulation.json): its simulated drivers rate A and B on Table 3's variations.")
+@click.option("--workers", default=None, type=click.IntRange(min=1), help="Processes running the closed loops (default: one per CPU; results do not depend on it).")
 @click.pass_context
-def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, out_dir: Path | None, plant_model: str | None, tracking_uri: str | None, recording: bool, passengers_dir: Path | None) -> None:
+def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, out_dir: Path | None, plant_model: str | None, tracking_uri: str | None, recording: bool, passengers_dir: Path | None, workers: int | None) -> None:
     """Run the paper's planner evaluations: A/B with the confidence model, the S sweep, the
     double obstacle, the four speeds and the 30 km/h dynamics.
 
@@ -340,7 +342,7 @@ def evaluate(ctx: click.Context, suite: str, model_ref: str, store_dir: Path, ou
         sys.exit(2)
     car = vehicle()
     loop = _loop_settings(settings, plant_model)
-    result = run_paper_suite(car, model, settings.suite, loop, settings.planner, progress=lambda name: click.echo(f"running {name} ...", err=True), passengers=passengers)
+    result = run_paper_suite(car, model, settings.suite, loop, settings.planner, progress=lambda message: click.echo(f"running {message} ...", err=True), passengers=passengers, workers=workers or os.cpu_count() or 1)
     provenance = {"suite": suite, "vehicle": car.name, "model": model_provenance, "settings": as_dict(settings) | {"loop": as_dict(loop)}}
     paths = write_suite(result, folder.root, provenance)
     if recording:

@@ -88,6 +88,7 @@ class ConfidenceModel:
     parameters: dict
     planner_spec: dict
     planner_points: np.ndarray
+    document: dict
 
     def planner_cost(self, features):
         """The planner's cost of ``features`` (a CasADi column or expression): the same formula as
@@ -234,7 +235,7 @@ def load(source: Path | dict) -> ConfidenceModel:
     aggregates = Aggregates(**{f["name"]: f["aggregate"] for f in doc["features"]})
     function = cost.build(parameters)
     planner_function, points = envelope.build(parameters, doc["planner_cost"], function)
-    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, parameters, doc["planner_cost"], points)
+    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, parameters, doc["planner_cost"], points, doc)
 
 
 def _domain_function(parameters: dict):

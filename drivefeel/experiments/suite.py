@@ -55,6 +55,7 @@ from drivefeel.experiments.variations import judged_figures, paired_table, varia
 from foundation.catalog import EvaluationFolder
 from foundation.files import atomic_write, json_ready, write_json, write_parquet
 from foundation.tracking import ensure_experiment, quiet_mlflow
+from models import export
 from planner.scenario import Scenario, load_bundled
 from planner.settings import PlannerConfig
 from schemas.labels import OUT_OF_DOMAIN, POINT_CATEGORIES
@@ -107,25 +108,70 @@ def _with_S(scenario: Scenario, S: float) -> Scenario:
     return dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, S=S))
 
 
+#: One closed loop of the suite: its label (for progress), scenario, whether it uses the model, its loop settings.
+Job = tuple[str, Scenario, bool, LoopSettings]
+_WORKER_MODELS: dict[str, object] = {}
+
+
+def _worker_loop(scenario: Scenario, vehicle: VehicleParams, document: dict | None, loop: LoopSettings) -> LoopResult:
+    """A closed loop in a worker process: the model rebuilt from its export document (once per process)."""
+    model = None
+    if document is not None:
+        model = _WORKER_MODELS.get(document["checksum"])
+        if model is None:
+            model = _WORKER_MODELS[document["checksum"]] = export.load(document)
+    return run_closed_loop(scenario, vehicle, model, loop)
+
+
+def run_loops(jobs: list[Job], vehicle: VehicleParams, model, workers: int = 1, progress=None) -> list[LoopResult]:
+    """The closed loops of ``jobs``, in order: here, or on ``workers`` processes (spawned; each
+    rebuilds the model from its export document, so nothing but plain data crosses to them). A
+    closed loop does not depend on where it ran."""
+    if workers <= 1 or len(jobs) < 2:
+        results = []
+        for label, scenario, uses_model, loop in jobs:
+            if progress:
+                progress(label)
+            results.append(run_closed_loop(scenario, vehicle, model if uses_model else None, loop))
+        return results
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    document = model.document if model is not None else None
+    with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = {pool.submit(_worker_loop, scenario, vehicle, document if uses_model else None, loop): label for label, scenario, uses_model, loop in jobs}
+        for future in as_completed(futures):
+            if progress:
+                progress(f"{futures[future]} done")
+        return [future.result() for future in futures]
+
+
 def _metrics(summary: dict) -> dict:
     return {key: summary[key] for key in RUN_METRICS} | judge_metrics(summary)
 
 
-def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress, passengers: Passengers | None) -> dict[str, pd.DataFrame]:
+def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress, passengers: Passengers | None, workers: int = 1) -> dict[str, pd.DataFrame]:
     """Table 3 over variations (:mod:`drivefeel.experiments.variations`): A and B on the same
     variations of every speed scenario and the double obstacle; the paired judges, the per-point
     counts summed over the variations and, given simulated passengers, their verdict."""
     plant = dataclasses.replace(loop, plant=dataclasses.replace(loop.plant, model=settings.variation_plant))
+    names = list(dict.fromkeys((*settings.speed_scenarios, settings.double_scenario)))
+    drawn = {name: variations(load(name), settings.variations, settings.variation_seed + k, settings.obstacle_shift_m, settings.obstacle_offset_m, settings.speed_delta_kmh) for k, name in enumerate(names)}
+    jobs: list[Job] = []
+    for name in names:
+        for i, scenario in enumerate(drawn[name]):
+            jobs.append((f"{name} variation {i} A", dataclasses.replace(scenario, weights=dataclasses.replace(scenario.weights, R=0.0)), False, plant))
+            jobs.append((f"{name} variation {i} B", scenario, True, plant))
+    if progress:
+        progress(f"Table 3: {settings.variations} variations of {len(names)} scenarios, A and B ({len(jobs)} closed loops)")
+    results = iter(run_loops(jobs, vehicle, model, workers, progress))
     paired, counts, rated = [], [], []
-    for k, name in enumerate(dict.fromkeys((*settings.speed_scenarios, settings.double_scenario))):
-        if progress:
-            progress(f"{name}: {settings.variations} variations, A and B")
+    for k, name in enumerate(names):
         figures, loops = {"A": [], "B": []}, {"A": [], "B": []}
         totals = {"A": dict.fromkeys(POINT_CATEGORIES, 0), "B": dict.fromkeys(POINT_CATEGORIES, 0)}
-        for scenario in variations(load(name), settings.variations, settings.variation_seed + k, settings.obstacle_shift_m, settings.obstacle_offset_m, settings.speed_delta_kmh):
-            for planner, confidence in (("A", None), ("B", model)):
-                weights = scenario.weights if confidence is not None else dataclasses.replace(scenario.weights, R=0.0)
-                result = run_closed_loop(dataclasses.replace(scenario, weights=weights), vehicle, confidence, plant)
+        for _ in drawn[name]:
+            for planner in ("A", "B"):
+                result = next(results)
                 labels = path_labels(result.log, model)
                 figures[planner].append(judged_figures(result.summary, labels))
                 loops[planner].append(result)
@@ -148,11 +194,12 @@ def run_paper_suite(
     planner_config: PlannerConfig = PlannerConfig(),
     progress=None,
     passengers: Passengers | None = None,
+    workers: int = 1,
 ) -> SuiteResult:
     """Run the paper's suite (see the module) with closed loops ``loop`` and the weights of
-    ``planner_config``; ``progress(name)`` is told each run as it starts. ``passengers``
-    (simulated drivers of a simulated session, :mod:`drivefeel.experiments.passengers`) rate A
-    and B on Table 3's variations."""
+    ``planner_config``; ``progress(message)`` hears of each run. ``passengers`` (simulated
+    drivers of a simulated session, :mod:`drivefeel.experiments.passengers`) rate A and B on
+    Table 3's variations. ``workers`` processes run the closed loops (:func:`run_loops`)."""
     scenarios: dict[str, Scenario] = {}
     loops: dict[str, LoopSettings] = {}
 
@@ -196,14 +243,12 @@ def run_paper_suite(
     planner_a = {a for _, a, _ in pairs}
     for a in planner_a:  # planner A runs without the confidence term: its record says R = 0
         scenarios[a] = dataclasses.replace(scenarios[a], weights=dataclasses.replace(scenarios[a].weights, R=0.0))
-    runs = {}
-    for name, scenario in scenarios.items():
-        if progress:
-            progress(name)
+    for name in scenarios:
         loops.setdefault(name, loop)
-        runs[name] = run_closed_loop(scenario, vehicle, None if name in planner_a else model, loops[name])
+    jobs = [(name, scenario, model is not None and name not in planner_a, loops[name]) for name, scenario in scenarios.items()]
+    runs = dict(zip(scenarios, run_loops(jobs, vehicle, model, workers, progress)))
     labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
-    varied = _table3(vehicle, model, settings, loop, load, progress, passengers) if model is not None and settings.variations else {}
+    varied = _table3(vehicle, model, settings, loop, load, progress, passengers, workers) if model is not None and settings.variations else {}
 
     tables = {"judges": pd.DataFrame([{"run": name, "scenario": scenarios[name].name, "R": scenarios[name].weights.R if name not in planner_a and model is not None else 0.0, "collision": runs[name].summary["collision"], "left_road": runs[name].summary["left_road"], **judge_metrics(runs[name].summary)} for name in runs])}
     if model is not None:

@@ -6,6 +6,7 @@ to keep the test short; `drivefeel evaluate` runs the whole suite.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -21,6 +22,7 @@ from drivefeel.experiments.suite import (
     EXPERIMENT,
     log_to_mlflow,
     path_labels,
+    run_loops,
     run_paper_suite,
     styled,
     summary_document,
@@ -229,3 +231,15 @@ def test_with_the_demo_champion_neither_planner_has_a_poor_point_at_30_kmh(demo_
     peaks = path_indices(b_log).abs().max()
     low = dict(zip(INDEX_COLUMNS, demo_champion.parameters["domain"]["low"]))
     assert any(peaks[name] < low[name] for name in INDEX_COLUMNS if name != "vx_mps")  # gentler than any run, not stranger
+
+def test_closed_loops_on_worker_processes_are_the_ones_run_here(fixture_champion):
+    """The suite's loops on two spawned workers (each rebuilding the model from its export
+    document) give the same logs as in this process."""
+    scenario = load_bundled("single_obstacle_30kmh")
+    short = dataclasses.replace(scenario, duration_s=3.0)
+    jobs = [("A", dataclasses.replace(short, weights=dataclasses.replace(short.weights, R=0.0)), False, FAST), ("B", short, True, FAST)]
+    here = run_loops(jobs, CAR, fixture_champion, workers=1)
+    there = run_loops(jobs, CAR, fixture_champion, workers=2)
+    for a, b in zip(here, there):
+        pd.testing.assert_frame_equal(a.log.drop(columns=["plan_solve_s", "tracker_solve_s"]), b.log.drop(columns=["plan_solve_s", "tracker_solve_s"]))
+    assert not np.allclose(here[0].log["y_m"], here[1].log["y_m"])  # B is not A: the model reached the worker
