@@ -138,6 +138,18 @@ def derivative(t_s: np.ndarray, values: np.ndarray, settings: DerivativeFilter) 
     return np.interp(t_s, grid, np.gradient(smooth(uniform, dt, settings), dt))
 
 
+def settled_samples(n: int, dt: float, settings: DerivativeFilter) -> int:
+    """How many leading samples of an ``n``-sample signal have a derivative that later samples
+    cannot change: all but the last half window of Savitzky-Golay's (0.1 s by default) and the
+    one sample the central difference reads beyond, all but the last three time constants of the
+    Butterworth cut-off. A derivative read while a run is
+    still going (the closed loop's executed past) takes only these, so it agrees with the
+    derivative of the finished run at every sample it reads."""
+    if settings.method == "savgol":
+        return max(0, n - _window(n, dt, settings) // 2 - 1) if n > settings.polyorder + 1 else 0
+    return max(0, n - int(np.ceil(3.0 / (2 * np.pi * settings.cutoff_hz * dt))))
+
+
 def with_sample_indices(samples: pd.DataFrame, settings: DerivativeFilter) -> pd.DataFrame:
     """``samples`` (runs as contiguous blocks of ``run_id``) with the derived per-sample indices added."""
     out = samples.copy(deep=False)

@@ -52,7 +52,13 @@ from planner.scenario import (
 )
 from schemas.signals import INDEX_COLUMNS
 from vehicle import footprint
-from vehicle.indices import DerivativeFilter, aggregate, derivative
+from vehicle.indices import (
+    DERIVED,
+    DerivativeFilter,
+    aggregate,
+    derivative,
+    settled_samples,
+)
 from vehicle.params import VehicleParams
 from vehicle.plant import Plant
 from vehicle.steering_point import (
@@ -137,10 +143,22 @@ def _derivative(t_s: np.ndarray, values: np.ndarray) -> np.ndarray:
     return derivative(t_s, values, DerivativeFilter()) if len(values) > 3 else np.zeros(len(values))
 
 
-def executed_peaks(rows: list[dict], names, aggregates) -> np.ndarray:
-    """The executed manoeuvre's aggregates (peaks) of ``names`` so far, as the training rows define them."""
-    indices = path_indices(pd.DataFrame(rows, columns=["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]))
-    return np.array([aggregate(indices[name].to_numpy(), getattr(aggregates, name)) for name in names])
+def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False) -> np.ndarray:
+    """The executed manoeuvre's aggregates (peaks) of ``names`` so far, as the training rows define
+    them. While the run goes on (``finished=False``), a derived index counts only its settled
+    samples (:func:`vehicle.indices.settled_samples`): the differentiator's edge at the newest
+    sample is not yet what the finished run's derivative will be there (at 10 km/h it put
+    spurious peaks of lateral jerk into the planner's past, which then spent them)."""
+    frame = pd.DataFrame(rows, columns=["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"])
+    indices = path_indices(frame)
+    settled = len(frame) if finished or len(frame) < 2 else settled_samples(len(frame), float(np.median(np.diff(frame["t_s"]))), DerivativeFilter())
+    peaks = []
+    for name in names:
+        values = indices[name].to_numpy()
+        if name in DERIVED and not finished:
+            values = values[:settled]
+        peaks.append(aggregate(values, getattr(aggregates, name)) if len(values) else 0.0)
+    return np.array(peaks)
 
 
 class _Safety:

@@ -23,6 +23,7 @@ from drivefeel.experiments.closedloop import (
     STOPPED,
     executed_peaks,
     format_summary,
+    path_indices,
     resolve_scenario,
     run_closed_loop,
 )
@@ -41,7 +42,12 @@ from planner.scenario import (
 )
 from planner.settings import PlannerSettings
 from tests.support import COMMONROAD, labelled_indices
-from vehicle.indices import Aggregates
+from vehicle.indices import (
+    Aggregates,
+    DerivativeFilter,
+    running_indices,
+    settled_samples,
+)
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
 
@@ -218,8 +224,17 @@ def test_the_planner_side_aggregate_of_a_recorded_run_at_its_end_is_the_run_s_tr
     for (session, run_id), run in list(samples.groupby(["session_id", "run_id"], sort=False))[::7]:
         row = runs[(runs["session_id"] == session) & (runs["run_id"] == run_id)].iloc[0]
         rows = run[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].to_dict("records")
-        peaks = executed_peaks(rows, PEAK_INDICES, Aggregates())
+        peaks = executed_peaks(rows, PEAK_INDICES, Aggregates(), finished=True)
         assert peaks == pytest.approx(row[list(PEAK_INDICES)].to_numpy(dtype=float), rel=1e-9, abs=1e-12), (session, run_id)
+        # while the run goes on, the past read at each sample is the finished run's running peak
+        # over the settled samples: never more than the finished run's, equal up to them
+        finished = running_indices(path_indices(run.reset_index(drop=True)), Aggregates())
+        for k in (len(rows) // 3, len(rows) // 2, len(rows) - 1):
+            so_far = executed_peaks(rows[: k + 1], PEAK_INDICES, Aggregates())
+            settled = settled_samples(k + 1, float(np.median(np.diff(run['t_s']))), DerivativeFilter())
+            for j, name in enumerate(PEAK_INDICES):
+                last = k if name in ("ay_mps2", "yaw_rate_radps") else settled - 1
+                assert so_far[j] == pytest.approx(finished[name].iloc[last], rel=1e-9, abs=1e-12), (session, run_id, name, k)
 
 
 def test_the_epigraph_carries_the_manoeuvre_s_peak_from_the_executed_past_through_the_horizon(fixture_champion):
