@@ -70,6 +70,8 @@ from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 #: number: with one slack per constraint (8 a stage with two obstacles) its compiled median solve
 #: was 3.0 ms at 30 and 60 km/h, with these three 2.4-2.5 ms, for the same paths to the millimetre.
 SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance", "comfort")
+#: The status of a plan that IPOPT solved after fatrop failed (:meth:`PathPlanner.plan`).
+RESCUED = "rescued by ipopt"
 #: The lateral indices whose peaks over the manoeuvre the confidence term reads (an epigraph).
 PEAK_INDICES = LATERAL_INDICES
 #: The epigraph's tightening: this much confidence cost per peak the size of the model's
@@ -294,12 +296,14 @@ class PathPlanner:
         lbx[self._slack_index.ravel()] = 0.0
         self._lbx, self._ubx = lbx, ubx
         nlp = {"x": z, "p": p, "f": objective, "g": casadi.vertcat(*constraints)}
+        self._nlp = nlp
+        self._rescue = None  # IPOPT on the same NLP, built at fatrop's first failure
         self._solver, self.backend, self.backend_reason, self.compile_time_s = self._create_solver(nlp)
 
-    def _solver_options(self) -> dict:
-        """The chosen solver's options: quiet, at most ``max_iterations``, warm-started where it can be."""
+    def _solver_options(self, solver: str | None = None) -> dict:
+        """The options of ``solver`` (default: the chosen one): quiet, at most ``max_iterations``, warm-started where it can be."""
         s = self.settings
-        if s.solver == "ipopt":
+        if (solver or s.solver) == "ipopt":
             return {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.tol": s.tolerance, "ipopt.warm_start_init_point": "yes"}
         equality = [bool(e) for e in self._lbg == self._ubg]  # fatrop's structure detection needs them tagged
         return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": {"print_level": 0, "max_iter": s.max_iterations, "tol": s.tolerance, "mu_init": s.barrier_init}}
@@ -426,17 +430,38 @@ class PathPlanner:
         if self._multipliers is not None:
             arguments["lam_g0"] = self._multipliers
         start = time.perf_counter()
-        try:
-            result = self._solver(**arguments)
-        except RuntimeError as error:
-            return Plan(X[:6].T, U.ravel(), False, f"solver error: {error}", 0, time.perf_counter() - start, float("nan"))
+        result, stats, status = self._solve(self._solver, arguments)
+        if self.settings.solver == "fatrop" and (result is None or not self._succeeded(result, stats)):
+            # fatrop's Riccati steps drop what couples stages and can stall where IPOPT's full
+            # factorisation converges (a 60 km/h slalom: fatrop hit its iteration limit, the loop
+            # braked into the second obstacle; IPOPT planned it, clearance 1.26 m)
+            if self._rescue is None:
+                self._rescue = casadi.nlpsol("planner_rescue", "ipopt", self._nlp, {**self._solver_options("ipopt"), "expand": True})
+            rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
+            if rescued is not None and self._succeeded(rescued, rescue_stats):
+                result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"
         elapsed = time.perf_counter() - start
-        stats = self._solver.stats()
+        if result is None:
+            return Plan(X[:6].T, U.ravel(), False, status, 0, elapsed, float("nan"))
         z = np.array(result["x"]).ravel()
         X, U = z[self._x_index], z[self._u_index]
-        success = bool(stats["success"]) and bool(np.isfinite(z).all())
+        success = self._succeeded(result, stats)
         if success:
             self._guess = self._shifted(X, U)
             self._multipliers = np.array(result["lam_g"]).ravel()
         comfort = float(z[self._slack_index[SLACK_GROUPS.index("comfort")]].max())
-        return Plan(X[:6].T, U.ravel(), success, str(stats["return_status"]), int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())
+        return Plan(X[:6].T, U.ravel(), success, status, int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())
+
+    @staticmethod
+    def _solve(solver, arguments: dict):
+        """``(result, stats, status)`` of one call; ``result`` None on the solver's exception."""
+        try:
+            result = solver(**arguments)
+        except RuntimeError as error:
+            return None, {}, f"solver error: {error}"
+        stats = solver.stats()
+        return result, stats, str(stats["return_status"])
+
+    @staticmethod
+    def _succeeded(result, stats: dict) -> bool:
+        return bool(stats.get("success")) and bool(np.isfinite(np.array(result["x"])).all())

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 from click.testing import CliRunner
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from drivefeel.cli import main
@@ -126,6 +126,7 @@ def test_a_wall_across_the_road_ends_in_the_braking_fallback_not_an_exception():
 
 
 @settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@example(speed_kmh=60.0, x_m=57.5, y_m=0.0, length_m=2.0, width_m=2.0, second=30.0)  # fatrop stalled here; IPOPT rescues it
 @given(
     speed_kmh=st.sampled_from([30.0, 60.0]),
     x_m=st.floats(45.0, 70.0),
