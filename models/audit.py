@@ -36,7 +36,7 @@ def monotonicity(function, parameters: dict, cost_of=None, reach_factor: float =
     for speed_kmh in SPEEDS_KMH:
         for index in LATERAL_INDICES:
             column = INDEX_COLUMNS.index(index)
-            reach = reach_factor * max(abs(domain["low"][column]), abs(domain["high"][column]))
+            reach = reach_factor * envelope.magnitudes(domain, column)[1]
             for sign in (1.0, -1.0):
                 X = np.zeros((POINTS, len(INDEX_COLUMNS)))
                 X[:, INDEX_COLUMNS.index("vx_mps")] = speed_kmh * KMH

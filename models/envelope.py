@@ -64,14 +64,18 @@ def spec(speed_points: int = 5, index_points: int = 6) -> dict:
     return {"method": METHOD, "speed_points": int(speed_points), "index_points": int(index_points)}
 
 
+def magnitudes(domain: dict, j: int) -> tuple[float, float]:
+    """The smallest and the largest magnitude of feature ``j`` over the training runs of ``domain``."""
+    low, high = domain["low"][j], domain["high"][j]
+    return (min(abs(low), abs(high)) if low * high > 0 else 0.0), max(abs(low), abs(high))
+
+
 def axes(parameters: dict, planner_cost: dict) -> list[np.ndarray]:
     """The grid's nodes per feature, in :data:`INDEX_COLUMNS` order, over the training domain."""
     domain = parameters["domain"]
     out = []
     for j, name in enumerate(INDEX_COLUMNS):
-        low, high = domain["low"][j], domain["high"][j]
-        if name != "vx_mps":
-            low, high = abs(low) if low * high > 0 else 0.0, max(abs(low), abs(high))
+        low, high = (domain["low"][j], domain["high"][j]) if name == "vx_mps" else magnitudes(domain, j)
         points = planner_cost["speed_points"] if name == "vx_mps" else planner_cost["index_points"]
         high = max(high, low + 1e-9)
         out.append(np.linspace(low, high, points))

@@ -85,10 +85,17 @@ class ConfidenceModel:
     aggregates: Aggregates
     classifier: str
     provenance: dict
-    parameters: dict
-    planner_spec: dict
     planner_points: np.ndarray
     document: dict
+
+    @property
+    def parameters(self) -> dict:
+        return self.document["parameters"]
+
+    @property
+    def planner_spec(self) -> dict:
+        """The planner cost's description (:func:`models.envelope.spec`)."""
+        return self.document["planner_cost"]
 
     def planner_cost(self, features):
         """The planner's cost of ``features`` (a CasADi column or expression): the same formula as
@@ -98,8 +105,7 @@ class ConfidenceModel:
     @property
     def peak_scale(self) -> list[float]:
         """Each lateral index's largest training magnitude (the domain's reach), in peak order."""
-        domain = self.parameters["domain"]
-        return [max(abs(domain["low"][j]), abs(domain["high"][j]), 1e-9) for j, name in enumerate(INDEX_COLUMNS) if name != "vx_mps"]
+        return [max(envelope.magnitudes(self.parameters["domain"], j)[1], 1e-9) for j, name in enumerate(INDEX_COLUMNS) if name != "vx_mps"]
 
     def planner_costs(self, X) -> np.ndarray:
         """The planner's cost at the rows of ``X`` (manoeuvre features, SI)."""
@@ -235,7 +241,7 @@ def load(source: Path | dict) -> ConfidenceModel:
     aggregates = Aggregates(**{f["name"]: f["aggregate"] for f in doc["features"]})
     function = cost.build(parameters)
     planner_function, points = envelope.build(parameters, doc["planner_cost"], function)
-    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, parameters, doc["planner_cost"], points, doc)
+    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, points, doc)
 
 
 def _domain_function(parameters: dict):
