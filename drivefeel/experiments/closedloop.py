@@ -174,11 +174,13 @@ class _Safety:
         return footprint.footprints(x_m, y_m, psi_rad, self.vehicle.length_m, self.vehicle.width_m)
 
     def before_the_end(self, x_m, y_m) -> np.ndarray:
-        """Where the footprint is short of the road's end: past it is not off the road (a run's
-        last plans and a CommonRoad run's last metres reach beyond it)."""
+        """Where the whole footprint is short of the road's end: past it is not off the road (a
+        run's last plans and a CommonRoad run's last metres reach beyond it). The margin is the
+        footprint's half-diagonal, its farthest corner: with half a length only, a turned car's
+        corner poked past the end and a 100 m plan on a 150 m road was refused as leaving it."""
         line = self.scenario.ego_lane.centre_line
         along = shapely.line_locate_point(line, shapely.points(np.asarray(x_m, float), np.asarray(y_m, float)))
-        return along < line.length - self.vehicle.length_m / 2
+        return along < line.length - math.hypot(self.vehicle.length_m, self.vehicle.width_m) / 2
 
     def unsafe(self, states: np.ndarray) -> str:
         """Why a predicted path is unsafe, or ``""``."""

@@ -127,6 +127,7 @@ def test_a_wall_across_the_road_ends_in_the_braking_fallback_not_an_exception():
 
 @settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @example(speed_kmh=60.0, x_m=57.5, y_m=0.0, length_m=2.0, width_m=2.0, second=30.0)  # fatrop stalled here; IPOPT rescues it
+@example(speed_kmh=60.0, x_m=62.0, y_m=0.4375, length_m=4.25, width_m=1.625, second=33.0)  # a turned corner past the road's end read as leaving the road
 @given(
     speed_kmh=st.sampled_from([30.0, 60.0]),
     x_m=st.floats(45.0, 70.0),
