@@ -1,7 +1,9 @@
 """The closed loop: planner, path tracker and plant, with fallbacks that never crash a run.
 
 In the manner of do-mpc's simulator: the planner (:mod:`planner.mpc_planner`) replans every
-``planner_period_s`` from the plant's measured state; its predicted path becomes the reference of
+``planner_period_s``, from the plan in force's own state at that time while the car is within
+the stitching distances of it (trajectory stitching, as Apollo's planner does), else from the
+plant's measured state; its predicted path becomes the reference of
 the tracker (:mod:`planner.mpc_tracker`), which steers every ``tracker.dt_s``; the plant
 (:mod:`vehicle.plant`, CommonRoad's multi-body model by default, single-track as the fast option)
 integrates at its own step in between. The plant is not the planner's model: it has nonlinear
@@ -88,10 +90,12 @@ class LoopResult:
     log : pandas.DataFrame
         One row per control step: the plant's measured and true signals, the command, the loop's
         mode, and the planner's and tracker's status, iterations and solve times (the planner's
-        on the steps where it was asked, NaN between).
+        on the steps where it was asked, NaN between; ``plan_stitched`` is 1 where the plan
+        started from the plan in force, 0 where from the measured state).
     horizons : pandas.DataFrame
         Every plan's predicted horizon: ``plan``, ``t_s`` (when it was made), ``k``, ``t_pred_s``,
-        :data:`HORIZON_STATES`, ``steer_rate_radps`` (NaN at the last point) and ``accepted``.
+        :data:`HORIZON_STATES`, ``steer_rate_radps`` (NaN at the last point), ``accepted`` and
+        ``stitched`` (the plan started from the plan in force, not from the measured state).
     fallbacks : pandas.DataFrame
         One row per fallback: ``t_s``, ``fallback``, ``status`` (the solver's), ``reason``.
     summary : dict
@@ -126,6 +130,19 @@ def plan_reference(states: np.ndarray, speed_mps: float) -> ReferencePath:
     reaches 0.2 rad, and a tracker told the yaw angle was the tangent steered the wrong way.
     """
     return _reference(states[:, 0], states[:, 1], np.unwrap(states[:, 2] + np.arctan2(states[:, 3], speed_mps)))
+
+
+def stitched_state(states: np.ndarray, times_s: np.ndarray, elapsed_s: float, measured: np.ndarray, settings: LoopSettings) -> np.ndarray:
+    """Where a replan starts: the plan in force's own state ``elapsed_s`` after it was made, while
+    the measured state lies within the stitching distances of it (across and along its heading),
+    else the measured state (:class:`~drivefeel.experiments.settings.LoopSettings`)."""
+    planned = np.array([np.interp(elapsed_s, times_s, states[:, j]) for j in range(states.shape[1])])
+    dx, dy = measured[0] - planned[0], measured[1] - planned[1]
+    along = dx * np.cos(planned[2]) + dy * np.sin(planned[2])
+    across = -dx * np.sin(planned[2]) + dy * np.cos(planned[2])
+    if abs(across) <= settings.stitch_lateral_m and abs(along) <= settings.stitch_longitudinal_m and elapsed_s <= times_s[-1]:
+        return planned
+    return measured
 
 
 def path_indices(log: pd.DataFrame) -> pd.DataFrame:
@@ -243,20 +260,26 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     deceleration = 0.0
     rows, horizons, fallbacks = [], [], []
     reference: ReferencePath | None = None
+    accepted: np.ndarray | None = None  # the states of the plan in force, made at accepted_at
+    accepted_at = 0.0
     mode, status, brake_lane, n_plans = PLAN, COMPLETED, None, 0
     for k in range(steps + 1):
         m = plant.measure() | {"t_s": k * dt}  # the step's time without the plant's summed rounding
         planned: Plan | None = None
         if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE:
             state = np.array([m["x_m"], m["y_m"], m["psi_rad"], m["vy_mps"], m["yaw_rate_radps"], m["steer_rad"]])
+            measured = state
+            if mode == PLAN and accepted is not None:
+                state = stitched_state(accepted, planner.times_s, m["t_s"] - accepted_at, state, settings)
             past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates) if planner.uses_confidence else None
             planned = planner.plan(state, past)
             reason = "" if planned.success else f"solver: {planned.status}"
             reason = reason or safety.unsafe(planned.states)
-            horizons.append(_horizon_rows(n_plans, m["t_s"], planner.times_s, planned, accepted=not reason))
+            horizons.append(_horizon_rows(n_plans, m["t_s"], planner.times_s, planned, accepted=not reason, stitched=state is not measured))
             n_plans += 1
             if not reason:
                 reference, mode = plan_reference(planned.states, speed), PLAN
+                accepted, accepted_at = planned.states, m["t_s"]
             else:
                 lane = _nearest_lane(scenario, m["x_m"], m["y_m"])
                 gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], lane) - settings.planner.limits.clearance_m
@@ -280,6 +303,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
                 "plan_status": planned.status if planned else None,
                 "plan_iterations": planned.iterations if planned else np.nan,
                 "plan_solve_s": planned.solve_time_s if planned else np.nan,
+                "plan_stitched": float(state is not measured) if planned else np.nan,
                 "plan_comfort_excess_mps2": planned.comfort_excess_mps2 if planned and not reason else np.nan,
                 "tracker_status": out.status,
                 "tracker_solve_s": out.solve_time_s,
@@ -298,15 +322,15 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     return LoopResult(log, horizon_frame, fallback_frame, summary)
 
 
-def _horizon_rows(index: int, t_s: float, times_s: np.ndarray, plan: Plan, accepted: bool) -> np.ndarray:
+def _horizon_rows(index: int, t_s: float, times_s: np.ndarray, plan: Plan, accepted: bool, stitched: bool) -> np.ndarray:
     """One plan's rows of the horizons table (numbers; the frame is built once, at the end)."""
     k = np.arange(len(plan.states))
-    return np.column_stack([np.full(k.size, index), np.full(k.size, t_s), k, t_s + times_s, plan.states, np.append(plan.inputs, np.nan), np.full(k.size, accepted)])
+    return np.column_stack([np.full(k.size, index), np.full(k.size, t_s), k, t_s + times_s, plan.states, np.append(plan.inputs, np.nan), np.full(k.size, accepted), np.full(k.size, stitched)])
 
 
 def _horizon_frame(rows: list[np.ndarray]) -> pd.DataFrame:
-    frame = pd.DataFrame(np.vstack(rows) if rows else np.empty((0, 11)), columns=["plan", "t_s", "k", "t_pred_s", *HORIZON_STATES, "steer_rate_radps", "accepted"])
-    return frame.astype({"plan": int, "k": int, "accepted": bool})
+    frame = pd.DataFrame(np.vstack(rows) if rows else np.empty((0, 12)), columns=["plan", "t_s", "k", "t_pred_s", *HORIZON_STATES, "steer_rate_radps", "accepted", "stitched"])
+    return frame.astype({"plan": int, "k": int, "accepted": bool, "stitched": bool})
 
 
 def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fallbacks: pd.DataFrame, planner: PathPlanner, settings: LoopSettings, status: str) -> dict:
@@ -373,6 +397,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         "plans_beyond_comfort": int((log["plan_comfort_excess_mps2"] > COMFORT_TOLERANCE_MPS2).sum()),
         "max_plan_comfort_excess_mps2": float(np.nan_to_num(log["plan_comfort_excess_mps2"].max(), nan=0.0)),
         "planner_solves": int(len(solves)),
+        "plans_stitched": int((log["plan_stitched"] == 1).sum()),
         "planner_rescues": int(log["plan_status"].astype(str).str.startswith(RESCUED).sum()),
         "planner_solve_median_ms": float(np.median(solves)) if len(solves) else None,
         "planner_solve_p95_ms": float(np.percentile(solves, 95)) if len(solves) else None,

@@ -30,6 +30,16 @@ class LoopSettings:
         standstill).
     planner, tracker : PlannerSettings, TrackerSettings
         The tracker's step is the loop's control period.
+    stitch_lateral_m, stitch_longitudinal_m : float
+        Trajectory stitching: a replan starts from the previous accepted plan's own state at the
+        replanning time while the car is within these distances of it (across and along the plan),
+        else from the measured state. Apollo's planner does the same, with these thresholds
+        (``replan_lateral_distance_threshold`` 0.5 m, ``replan_longitudinal_distance_threshold``
+        2.5 m). Planning from the measured state each period let the plan's own corrections be
+        postponed period after period: at 10 km/h the tracker executes a tenth of a plan's
+        steering unwind in the 0.1 s the plan is in force, the next plan starts from the unwound
+        state and schedules it again, and planner B drove 0.6 m further across than any of its
+        plans meant, off the road. Set ``stitch_lateral_m = 0`` to plan from the measured state.
     """
 
     planner_period_s: float = 0.1
@@ -39,8 +49,12 @@ class LoopSettings:
     stop_speed_mps: float = 1.0
     planner: PlannerSettings = field(default_factory=PlannerSettings)
     tracker: TrackerSettings = field(default_factory=TrackerSettings)
+    stitch_lateral_m: float = 0.5
+    stitch_longitudinal_m: float = 2.5
 
     def __post_init__(self):
+        if self.stitch_lateral_m < 0 or self.stitch_longitudinal_m < 0:
+            raise ValueError("the stitching distances must be >= 0")
         if not self.planner_period_s >= self.tracker.dt_s > 0:
             raise ValueError("the planner's period must be at least the tracker's step")
         if not 0 < self.comfortable_brake_mps2 <= self.max_brake_mps2:

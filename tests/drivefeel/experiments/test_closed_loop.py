@@ -26,6 +26,7 @@ from drivefeel.experiments.closedloop import (
     path_indices,
     resolve_scenario,
     run_closed_loop,
+    stitched_state,
 )
 from drivefeel.experiments.settings import LoopSettings
 from foundation.catalog import Store
@@ -90,10 +91,22 @@ def test_the_log_holds_states_inputs_horizons_and_solver_reports(loop):
     assert planned.sum() == horizons["plan"].nunique() == len(range(0, len(log), per_plan))
     assert (horizons.groupby("plan").size() == FAST.planner.horizon_steps + 1).all()
     assert horizons["accepted"].all()
-    # every plan starts from the state measured when it was made
-    first = horizons[horizons["k"] == 0]
-    assert np.array_equal(first["t_s"], log.loc[planned, "t_s"])
-    assert np.allclose(first[["x_m", "y_m", "psi_rad"]], log.loc[planned, ["x_m", "y_m", "psi_rad"]])
+    # a plan starts from the state measured when it was made, or, stitched, from the plan in
+    # force's own state then, within the stitching distances of the measured one
+    first = horizons[horizons["k"] == 0].reset_index(drop=True)
+    measured = log.loc[planned].reset_index(drop=True)
+    assert np.array_equal(first["t_s"], measured["t_s"])
+    assert np.array_equal(first["stitched"], measured["plan_stitched"] == 1)
+    assert not first["stitched"].iloc[0] and first["stitched"].any()
+    fresh = ~first["stitched"]
+    assert np.allclose(first.loc[fresh, ["x_m", "y_m", "psi_rad"]], measured.loc[fresh, ["x_m", "y_m", "psi_rad"]])
+    offset = first[["x_m", "y_m"]].to_numpy() - measured[["x_m", "y_m"]].to_numpy()
+    heading = first["psi_rad"].to_numpy()
+    across = -offset[:, 0] * np.sin(heading) + offset[:, 1] * np.cos(heading)
+    along = offset[:, 0] * np.cos(heading) + offset[:, 1] * np.sin(heading)
+    stitched = first["stitched"].to_numpy()
+    assert (np.abs(across[stitched]) <= FAST.stitch_lateral_m).all() and (np.abs(along[stitched]) <= FAST.stitch_longitudinal_m).all()
+    assert result.summary["plans_stitched"] == int(stitched.sum())
 
 
 def test_the_summary_fits_one_screen(loop):
@@ -159,6 +172,36 @@ def test_a_confidence_model_enters_the_planner_and_the_loop_still_avoids():
     assert result.summary["status"] == "completed" and result.summary["fallbacks"] == 0, result.fallbacks
     assert not result.summary["collision"] and not result.summary["left_road"]
     assert not np.allclose(result.log["y_m"], without.log["y_m"], atol=1e-3)  # the term changes the path
+
+
+def test_a_replan_starts_from_the_plan_in_force_while_the_car_is_within_the_stitching_distances():
+    times = np.array([0.0, 0.1, 0.2, 0.6])
+    plan = np.column_stack([times * 10.0, times, np.full(4, 0.1), np.zeros(4), np.full(4, 0.05), np.full(4, 0.02)])
+    planned = stitched_state(plan, times, 0.15, np.array([1.5, 0.1, 0.1, 0.0, 0.05, 0.02]), FAST)
+    assert np.allclose(planned, [1.5, 0.15, 0.1, 0.0, 0.05, 0.02])  # the plan's own state at 0.15 s
+    measured = np.array([1.5, 0.15 + 0.6, 0.1, 0.0, 0.0, 0.0])  # 0.6 m across: beyond 0.5 m
+    assert stitched_state(plan, times, 0.15, measured, FAST) is measured
+    behind = np.array([1.5 - 3.0, 0.15, 0.1, 0.0, 0.0, 0.0])  # 3 m along: beyond 2.5 m
+    assert stitched_state(plan, times, 0.15, behind, FAST) is behind
+    near = np.array([1.5, 0.15, 0.1, 0.0, 0.0, 0.0])
+    assert stitched_state(plan, times, 0.7, near, FAST) is near  # past the plan's end
+    off = dataclasses.replace(FAST, stitch_lateral_m=0.0)
+    assert stitched_state(plan, times, 0.15, near + [0.0, 1e-3, 0, 0, 0, 0], off) is not planned
+
+
+def test_planner_b_at_10_kmh_stays_on_the_road_and_executes_its_plans_unwinding(fixture_champion):
+    """Planned from the measured state, each plan's steering unwind was postponed period after
+    period (the tracker executes a tenth of it before the next plan starts from the unwound state)
+    and planner B drove off the road at 10 km/h; stitched, the plans hold."""
+    result = run_closed_loop(load_bundled("single_obstacle_10kmh"), CAR, fixture_champion, FAST)
+    summary = result.summary
+    assert summary["status"] == "completed" and not summary["collision"] and not summary["left_road"], summary
+    assert summary["fallbacks"] == 0 and summary["plans_stitched"] > summary["planner_solves"] / 2
+    # the car goes no further across than the plans made while it steered out said it would
+    log, horizons = result.log, result.horizons
+    out = log.loc[log["y_m"].idxmax(), "t_s"]
+    earlier = horizons[(horizons["t_s"] <= out - 1.0) & (horizons["t_s"] >= out - 3.0)]
+    assert log["y_m"].max() <= earlier.groupby("plan")["y_m"].max().max() + 0.1
 
 
 @needs_commonroad
