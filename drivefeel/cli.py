@@ -65,6 +65,12 @@ def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None
     """
     if not raw_dir.is_dir():
         raise click.UsageError(f"raw directory {raw_dir} does not exist")
+    if (raw_dir / "session.toml").is_file():
+        # Not accepted as a one-session raw folder: the store would then drop every other session.
+        raise click.UsageError(
+            f"{raw_dir} is a session folder (it holds session.toml); give the folder of sessions above it: "
+            f"drivefeel ingest {raw_dir.resolve().parent}"
+        )
     if scheduler and workers:
         raise click.UsageError("--workers sizes a local cluster; with --scheduler the scheduler's workers validate")
     settings = _settings(ctx)
@@ -535,7 +541,10 @@ def _print_summary(result, out_dir: Path) -> None:
         click.echo("no sessions found")
     for o in done:
         line = f"{o.session_id}: {o.status}"
-        if o.status != "removed":
+        if o.status == "quarantined" and not o.runs_ingested and not o.runs_quarantined:
+            internal = any(f.rule == "internal_error" for f in o.failures)
+            line += " - drivefeel failed on this session" if internal else f" - session metadata failed: {len(o.failures)} failure(s), see report; no run was read"
+        elif o.status != "removed":
             line += f" - {o.runs_ingested} runs in, {o.runs_quarantined} quarantined"
             if o.interpolated_samples:
                 line += f", {o.interpolated_samples} missing samples interpolated"

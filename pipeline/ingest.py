@@ -38,12 +38,19 @@ from foundation.files import (
 )
 from pipeline import dataset
 from pipeline.failures import Failure
-from pipeline.readers import RawRun, read_csv, read_mdf, read_parquet
-from pipeline.runlog import canonical_runs
-from pipeline.session import LoadedSession, SessionSpec, load_session
+from pipeline.readers import DialectError, RawRun, read_csv, read_mdf, read_parquet
+from pipeline.runlog import canonical_runs, cut_runs
+from pipeline.session import (
+    SESSION_FILE,
+    LoadedSession,
+    RunSpec,
+    SessionSpec,
+    dialect_of,
+    load_session,
+)
 from pipeline.settings import IngestSettings
 from schemas.questionnaire import COLUMNS
-from schemas.session import GEOMETRY_KEYS
+from schemas.session import GEOMETRY_KEYS, Dialect
 from vehicle.indices import with_sample_indices
 
 STORE_FORMAT = 1
@@ -62,6 +69,7 @@ class SessionOutcome:
     interpolated_samples: int = 0
     failures: list[Failure] = field(default_factory=list)
     report: Path | None = None
+    formats: dict[str, dict] = field(default_factory=dict)  # each file read (in the session): the format and dialect used
 
 
 @dataclass
@@ -87,26 +95,42 @@ class _Batch:
     report: dict | None
 
 
-def _read_table(file: str, data: bytes, names: list[str]) -> RawRun | None:
+def _read_table(file: str, data: bytes, names: list[str], dialect: Dialect) -> RawRun | None:
     """A CSV or Parquet run file's mapped channels; None for the formats that need more."""
     suffix = Path(file).suffix.lower()
     if suffix == ".csv":
-        return read_csv(data, names)
+        return read_csv(data, names, dialect)
     if suffix == ".parquet":
         return read_parquet(data, names)
     return None
 
 
-def _read_run(spec: SessionSpec, folder: Path, file: str, data: bytes | None, settings: IngestSettings) -> RawRun:
+def _names(channel_names, event_channel: str | None) -> tuple[str, ...]:
+    """The raw channels to read from a run's file: the mapped ones and its event channel."""
+    return tuple(dict.fromkeys([*channel_names, *([event_channel] if isinstance(event_channel, str) else [])]))
+
+
+def _read_run(spec: SessionSpec, folder: Path, run: RunSpec, data: bytes | None, settings: IngestSettings) -> RawRun:
     if data is None:  # a symbolic link that the schema found to stay inside the session
-        with open(folder / file, "rb") as handle:
+        with open(folder / run.file, "rb") as handle:
             data = handle.read()
-    names = [c.raw_name for c in spec.channels]
-    table = _read_table(file, data, names)
+    names = list(_names((c.raw_name for c in spec.channels), run.event_channel))
+    table = _read_table(run.file, data, names, run.dialect)
     if table is not None:
         return table
     time = next(c for c in spec.channels if c.canonical == "t_s")
-    return read_mdf(data, names, time.raw_name, time.factor, spec.resample_hz, settings.rules.mdf_dropout_factor)
+    events = (run.event_channel,) if run.event_channel else ()
+    return read_mdf(data, names, time.raw_name, time.factor, spec.resample_hz, settings.rules.mdf_dropout_factor, events)
+
+
+def _format_used(run: RunSpec) -> dict:
+    """How a run file was read, for the report and the manifest."""
+    suffix = Path(run.file).suffix.lower()
+    if suffix == ".csv":
+        return {"format": "csv", **run.dialect.as_dict()}
+    if suffix == ".parquet":
+        return {"format": "parquet", "time": run.dialect.time}
+    return {"format": "mdf4", "time": "master channel"}
 
 
 @dataclass
@@ -121,30 +145,32 @@ class _Scan:
     parsed: Future | None
 
 
-def _parse_ahead(tree: dict) -> dict[tuple[str, tuple[str, ...]], RawRun | Exception]:
+def _parse_ahead(tree: dict) -> dict[tuple[str, tuple[str, ...], Dialect], RawRun | Exception]:
     """Parse the CSV and Parquet files that session.toml names, before it is validated.
 
     Only bytes already read from inside the folder are parsed (``hash_tree`` follows no link), so
     this reads nothing a failed rule would have kept out; ``_process`` uses a result only for the
-    same file and channel names that the validated session asks for.
+    same file, channel names and dialect that the validated session asks for.
     """
     try:
-        document = tomllib.loads(tree["session.toml"][1].decode("utf-8"))
-        names = tuple(document["channels"])
-        files = {run["file"] for run in document["runs"]}
+        document = tomllib.loads(tree[SESSION_FILE][1].decode("utf-8"))
+        reads = {
+            (run["file"], _names(document["channels"], run.get("event_channel")), dialect_of(document.get("format", {}), run.get("format")))
+            for run in document["runs"]
+        }
     except Exception:  # unusable metadata: _process reports it
         return {}
     parsed = {}
-    for file in files:
+    for file, names, dialect in reads:
         data = tree.get(file, (None, None))[1] if isinstance(file, str) else None
         if data is None:
             continue
         try:
-            table = _read_table(file, data, list(names))
+            table = _read_table(file, data, list(names), dialect)
         except Exception as error:
             table = error
         if table is not None:
-            parsed[(file, names)] = table
+            parsed[(file, names, dialect)] = table
     return parsed
 
 
@@ -168,27 +194,43 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     rejected = set(loaded.rejected_runs)
     if spec is not None:
         files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
-        names = tuple(c.raw_name for c in spec.channels)
         parsed = scan.parsed.result() if scan.parsed is not None else {}
+        formats = {run.file: _format_used(run) for run in spec.runs}
 
-        def read(run) -> RawRun | Failure:
+        def key(run: RunSpec) -> tuple[str, tuple[str, ...], Dialect]:
+            return run.file, _names((c.raw_name for c in spec.channels), run.event_channel), run.dialect
+
+        def read(run: RunSpec) -> RawRun | Exception:
             try:
-                found = parsed.get((run.file, names))
+                found = parsed.get(key(run))
                 if isinstance(found, Exception):
                     raise found
-                return found or _read_run(spec, folder, run.file, tree.get(run.file, (None, None))[1], settings)
+                return found or _read_run(spec, folder, run, tree.get(run.file, (None, None))[1], settings)
             except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
-                return Failure(files[run.run_id], "readable", f"cannot be read: {error}", run_id=run.run_id)
+                return error
 
         # What was not parsed ahead (MDF4, links inside the folder) is parsed here, two files at
-        # a time: pyarrow and asammdf work without the GIL.
+        # a time: pyarrow and asammdf work without the GIL. A file that several runs share is read once.
+        first_of: dict[tuple, RunSpec] = {}
+        for run in spec.runs:
+            first_of.setdefault(key(run), run)
         with ThreadPoolExecutor(max_workers=READER_THREADS) as pool:
-            read_runs = dict(zip([r.run_id for r in spec.runs], pool.map(read, spec.runs)))
-        raw_runs = {r: raw for r, raw in read_runs.items() if isinstance(raw, RawRun)}
-        for run_id, unreadable in read_runs.items():
-            if isinstance(unreadable, Failure):
-                failures.append(unreadable)
-                rejected.add(run_id)
+            read_files = dict(zip(first_of, pool.map(read, first_of.values())))
+        whole = {}
+        for run in spec.runs:
+            found = read_files[key(run)]
+            if isinstance(found, DialectError):
+                failures.append(Failure(files[run.run_id], "csv_dialect", str(found), run_id=run.run_id))
+            elif isinstance(found, Exception):
+                failures.append(Failure(files[run.run_id], "readable", f"cannot be read: {found}", run_id=run.run_id))
+            if isinstance(found, Exception):
+                rejected.add(run.run_id)
+            else:
+                whole[run.run_id] = found
+        time = next(c for c in spec.channels if c.canonical == "t_s")
+        raw_runs, cut_failures = cut_runs(whole, spec.runs, time, files, (folder / SESSION_FILE).as_posix())
+        failures += cut_failures
+        rejected |= {f.run_id for f in cut_failures}
         canonical = canonical_runs(raw_runs, files, spec.channels, settings.rules)
         failures += canonical.failures
         rejected |= canonical.rejected
@@ -233,7 +275,8 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
         status = "partial" if n_ingested else "quarantined"
     else:
         status = "ingested"
-    outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures)
+    formats = {**loaded.questionnaire_format, **(formats if spec is not None else {})}
+    outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures, formats=formats)
     report = None
     if failures:
         held_back = _held_back(loaded, set(runs["run_id"]) if n_ingested else set())
@@ -250,6 +293,7 @@ def _report(outcome: SessionOutcome, session_quarantined: bool, runs: list[str],
         "runs_ingested": outcome.runs_ingested,
         "quarantined_runs": runs,
         "quarantined_questionnaire_rows": held_back,
+        "formats": outcome.formats,
         "failures": [f.as_dict() for f in outcome.failures],
     }
 
@@ -347,6 +391,7 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
         "runs_quarantined": o.runs_quarantined,
         "interpolated_samples": o.interpolated_samples,
         "failures": len(o.failures),
+        "formats": o.formats,
     }
     write_json(Store(root).manifest, manifest)
 

@@ -11,12 +11,14 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 import pyarrow as pa
+import pyarrow.compute as pc
 
 from pipeline.failures import Failure, jsonable, validate
 from pipeline.readers import RawRun
-from pipeline.session import Channel
+from pipeline.session import Channel, RunSpec
 from schemas.runlog import (
     RunLogRules,
+    clock_schema,
     file_units_schema,
     gaps_schema,
     intervals,
@@ -37,6 +39,142 @@ class CanonicalRuns:
     stats: pd.DataFrame
     failures: list[Failure]
     rejected: set[str]
+
+
+def clock_values(column: pa.ChunkedArray, time_format: str, factor: float) -> tuple[np.ndarray, np.ndarray]:
+    """A time column as numbers in its declared unit (``factor`` to seconds), counted from the
+    log's first sample for the wall clocks ("unix", "iso8601"), and the cells that hold a value
+    but no time of that format. "elapsed" is left as written (a text cell is the numeric rule's)."""
+    if time_format == "iso8601":
+        if pa.types.is_timestamp(column.type):
+            stamps = pd.to_datetime(column.to_pandas(), utc=True)
+        else:
+            text = column.to_pandas().astype(object) if pa.types.is_string(column.type) else column.cast(pa.string()).to_pandas()
+            stamps = pd.to_datetime(text, format="ISO8601", utc=True, errors="coerce")
+        known = stamps.dropna()
+        seconds = (stamps - known.iloc[0]).dt.total_seconds() if len(known) else pd.Series(np.nan, index=stamps.index)
+        values = seconds.to_numpy(float) / factor
+    else:
+        values = pd.to_numeric(column.to_pandas(), errors="coerce").to_numpy(float)
+        known = np.flatnonzero(np.isfinite(values))
+        if time_format == "unix" and known.size:
+            values = values - values[known[0]]
+    if time_format == "elapsed":
+        return values, np.zeros(values.size, dtype=bool)
+    written = pc.is_valid(column).to_numpy(zero_copy_only=False)
+    return values, np.isnan(values) & written
+
+
+@dataclass(frozen=True)
+class _Window:
+    """A run's rows in its file, ``[first, stop)``, and the times they span."""
+
+    first: int
+    stop: int
+    start_s: float
+    end_s: float
+
+
+def _window(run: RunSpec, table: pa.Table, t_s: np.ndarray, where: str, toml_name: str) -> _Window | Failure:
+    """Which rows of its file a run is: all, those in ``[start_s, end_s)``, or the one
+    contiguous span where its event channel equals its value."""
+
+    def failure(rule: str, message: str, column: str, value) -> Failure:
+        return Failure(toml_name, rule, message, column, run.entry, None, value, run.run_id)
+
+    finite = np.isfinite(t_s)
+    if not finite.any():
+        return _Window(0, len(t_s), np.nan, np.nan)
+    first_s, last_s = float(t_s[finite][0]), float(t_s[finite][-1])
+    span = f"{where} spans {first_s:g} to {last_s:g} s"
+    if run.event_channel is not None:
+        if run.event_channel not in table.column_names:
+            return failure("required_column", f"the event channel {run.event_channel!r} is not in {where}", "event_channel", run.event_channel)
+        raw = pd.to_numeric(pd.Series(table.column(run.event_channel).to_pylist(), dtype=object), errors="coerce").to_numpy(float)
+        rows = np.flatnonzero(raw == run.event_value)
+        if rows.size == 0:
+            return failure("window_not_empty", f"{run.event_channel} never equals {run.event_value:g} in {where}", "event_value", run.event_value)
+        breaks = np.flatnonzero(np.diff(rows) > 1)
+        if breaks.size:
+            spans = ", ".join(f"{t_s[a]:g}-{t_s[b]:g} s" for a, b in zip(rows[np.r_[0, breaks + 1]], rows[np.r_[breaks, rows.size - 1]]))
+            message = f"{run.event_channel} equals {run.event_value:g} in {breaks.size + 1} separate spans of {where} ({spans}): give each its own value, or start_s/end_s"
+            return failure("event_span", message, "event_value", run.event_value)
+    elif run.start_s is not None or run.end_s is not None:
+        start = first_s if run.start_s is None else run.start_s
+        end = np.inf if run.end_s is None else run.end_s
+        step = float(np.median(np.diff(t_s[finite]))) if finite.sum() > 1 else 0.0
+        if start < first_s - step or start > last_s:
+            return failure("window_inside_log", f"start_s = {start:g} s lies outside the log: {span}", "start_s", run.start_s)
+        if end > last_s + step or end <= first_s:
+            return failure("window_inside_log", f"end_s = {end:g} s lies outside the log: {span}", "end_s", run.end_s)
+        rows = np.flatnonzero((t_s >= start) & (t_s < end))
+        if rows.size == 0:
+            return failure("window_not_empty", f"no sample of {where} lies in [{start:g}, {end:g}) s; {span}", "start_s", run.start_s)
+    else:
+        return _Window(0, len(t_s), first_s, last_s)
+    return _Window(int(rows[0]), int(rows[-1]) + 1, float(t_s[rows[0]]), float(t_s[rows[-1]]))
+
+
+def cut_runs(
+    whole: dict[str, RawRun], runs: tuple[RunSpec, ...], time: Channel, files: dict[str, str], toml_name: str
+) -> tuple[dict[str, RawRun], list[Failure]]:
+    """Each run's rows of its file, with a wall-clock time column counted from the log's start.
+
+    ``whole`` holds each run's file as read (one object for runs that share a file); ``files``
+    names each run's file as the report does. Runs keep the log's own time base: a window does not
+    restart t_s at 0. A window outside the log, an empty one, windows of one file that overlap,
+    and time cells the run's clock cannot read are failures of the runs concerned.
+    """
+    failures: list[Failure] = []
+    cut: dict[str, RawRun] = {}
+    by_file: dict[int, list[tuple[RunSpec, _Window]]] = {}
+    clocks: dict[int, tuple[pa.Table, np.ndarray, np.ndarray]] = {}
+    for run in runs:
+        raw = whole.get(run.run_id)
+        if raw is None:
+            continue
+        if time.raw_name not in raw.table.column_names or (not run.cut and run.dialect.time == "elapsed"):
+            cut[run.run_id] = raw
+            continue
+        if id(raw) not in clocks:
+            values, bad = clock_values(raw.table.column(time.raw_name), run.dialect.time, time.factor)
+            table = raw.table
+            if run.dialect.time != "elapsed":
+                table = table.set_column(table.column_names.index(time.raw_name), time.raw_name, pa.array(values))
+            clocks[id(raw)] = (table, values * time.factor, bad)
+        table, t_s, bad = clocks[id(raw)]
+        window = _window(run, raw.table, t_s, files[run.run_id], toml_name)
+        if isinstance(window, Failure):
+            failures.append(window)
+            continue
+        unreadable = bad[window.first : window.stop]
+        if unreadable.any():
+            written = raw.table.column(time.raw_name).slice(window.first, window.stop - window.first).to_pylist()
+            rows = pd.MultiIndex.from_arrays([np.zeros(unreadable.size, int), raw.first_row + window.first + np.arange(unreadable.size)], names=["run", "row"])
+
+            def locate(case: dict, run=run, written=written, first=raw.first_row + window.first) -> Failure:
+                row = case["index"][1] if isinstance(case["index"], tuple) else None
+                value = written[row - first] if row is not None else None
+                return Failure(files[run.run_id], case["rule"], case["message"], time.raw_name, row, None, jsonable(value), run.run_id)
+
+            failures += validate(clock_schema(run.dialect.time), pd.DataFrame({"present": ~unreadable}, index=rows), locate)
+            continue
+        by_file.setdefault(id(raw), []).append((run, window))
+        cut[run.run_id] = RawRun(table.slice(window.first, window.stop - window.first), raw.missing, raw.units, raw.first_row + window.first)
+    for windows in by_file.values():
+        windows.sort(key=lambda w: w[1].first)
+        for k, (run, window) in enumerate(windows):
+            for other, theirs in windows[:k] + windows[k + 1 :]:
+                if window.first < theirs.stop and theirs.first < window.stop:
+                    message = (
+                        f"its window of {files[run.run_id]} ({window.start_s:g}-{window.end_s:g} s) overlaps that of run "
+                        f"{other.run_id} (entry {other.entry}, {theirs.start_s:g}-{theirs.end_s:g} s)"
+                    )
+                    key = "event_value" if run.event_channel is not None else "start_s"
+                    failures.append(Failure(toml_name, "windows_disjoint", message, key, run.entry, None, getattr(run, key), run.run_id))
+                    cut.pop(run.run_id, None)
+                    break
+    return cut, failures
 
 
 def _nan_gaps(frame: pd.DataFrame, nominal: np.ndarray, absent: dict[str, set[int]]) -> list[dict]:
@@ -99,15 +237,15 @@ def _column(table: pa.Table, name: str, numeric: bool) -> np.ndarray:
     return column.to_numpy().astype(float) if numeric else np.asarray(column.to_pylist(), dtype=object)
 
 
-def _stack(tables: list[pa.Table], names: list[str]) -> pd.DataFrame:
-    """One frame of every run's raw channels, indexed by (run number, row counted from 1).
+def _stack(tables: list[pa.Table], names: list[str], first_rows: list[int]) -> pd.DataFrame:
+    """One frame of every run's raw channels, indexed by (run number, row of the file, counted from 1).
 
     A channel a run lacks is missing (NaN) there; a channel that is text in any file stays text
     (object) so that its bad cells can be reported as written.
     """
     lengths = [t.num_rows for t in tables]
     index = pd.MultiIndex.from_arrays(
-        [np.repeat(np.arange(len(tables)), lengths), np.concatenate([np.arange(1, n + 1) for n in lengths])],
+        [np.repeat(np.arange(len(tables)), lengths), np.concatenate([np.arange(first, first + n) for first, n in zip(first_rows, lengths)])],
         names=["run", "row"],
     )
     columns = {}
@@ -161,7 +299,7 @@ def canonical_runs(
     if len(bad) == len(run_ids):
         return _result(pd.DataFrame(), pd.DataFrame(), failures, run_ids, bad)
 
-    raw = _stack([r.table for r in raw_runs.values()], [c.raw_name for c in channels])
+    raw = _stack([r.table for r in raw_runs.values()], [c.raw_name for c in channels], [r.first_row for r in raw_runs.values()])
     raw = raw[~raw.index.get_level_values("run").isin(list(bad))]
     absent = {
         c.canonical: {k for k, r in enumerate(raw_runs.values()) if c.raw_name in r.missing} for c in channels

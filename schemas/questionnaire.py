@@ -1,4 +1,5 @@
-"""Schema for ``questionnaire.csv``: one row per run, five integer answers on the session's scale.
+"""Schema for the questionnaire (``questionnaire.csv`` or ``.xlsx``): one row per run, five
+integer answers on the session's scale.
 
 The file is read as text so that a bad answer is reported as it was written ("7.5", "x").
 """
@@ -24,8 +25,10 @@ def _answer(text) -> float:
     return value if value.is_integer() else math.nan
 
 
-def parse_answers(cells: pd.Series) -> pd.Series:
-    """The integers answer cells hold ("7" or "7.0"); NaN where a cell holds no integer."""
+def parse_answers(cells: pd.Series, decimal: str = ".") -> pd.Series:
+    """The integers answer cells hold ("7" or "7.0", "7,0" with a decimal comma); NaN where a cell holds no integer."""
+    if decimal != ".":
+        cells = cells.map(lambda v: v.replace(decimal, ".") if isinstance(v, str) else v)
     return cells.map(_answer).astype(float)
 
 
@@ -34,18 +37,20 @@ def _on_scale(values: pd.Series, low: int, high: int) -> pd.Series:
     return values.isna() | values.between(low, high)
 
 
-def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str], expected_drivers: pd.Series) -> pa.DataFrameSchema:
+def questionnaire_schema(
+    scale: tuple[int, int], run_drivers: dict[str, str], expected_drivers: pd.Series, decimal: str = "."
+) -> pa.DataFrameSchema:
     """Rows must name a run of the session, once, with its driver, and answer every item on ``scale``.
 
     The frame is indexed by row, counted from 1 after the header. ``run_drivers`` maps each run id
     declared in ``session.toml`` to its driver id; ``expected_drivers`` is, per row, the driver of
-    the run the row names (missing where it names none).
+    the run the row names (missing where it names none). ``decimal`` is the file's decimal separator.
     """
     low, high = scale
     answer = [
-        pa.Check(lambda s: parse_answers(s).notna(), name="answer_integer", error="must be an integer"),
+        pa.Check(lambda s: parse_answers(s, decimal).notna(), name="answer_integer", error="must be an integer"),
         pa.Check(
-            lambda s: _on_scale(parse_answers(s), low, high),
+            lambda s: _on_scale(parse_answers(s, decimal), low, high),
             name="answer_on_scale",
             error=f"must be on the session's scale {low}..{high}",
         ),
@@ -68,5 +73,5 @@ def questionnaire_schema(scale: tuple[int, int], run_drivers: dict[str, str], ex
             **{item: required(*answer) for item in ITEMS},
         },
         strict=True,
-        name="questionnaire.csv",
+        name="questionnaire",
     )

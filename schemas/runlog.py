@@ -81,6 +81,18 @@ def file_units_schema() -> pa.DataFrameSchema:
     )
 
 
+#: What a time cell must hold, by ``[format] time`` (elapsed times are the numeric rule's).
+CLOCK_TEXT = {
+    "unix": "must be a Unix time, a number in the t_s channel's unit",
+    "iso8601": "must be an ISO-8601 date-time, e.g. 2026-11-20T10:15:00.125 (or with an offset, +01:00)",
+}
+
+
+def clock_schema(time_format: str) -> pa.DataFrameSchema:
+    """Indexed by (run, row): can the run's clock read its time cell?"""
+    return presence_schema("time_readable", CLOCK_TEXT[time_format], "run file")
+
+
 def raw_channels_schema(raw_names: list[str]) -> pa.DataFrameSchema:
     """Every mapped raw channel must hold numbers (empty cells are missing samples, checked later)."""
     return pa.DataFrameSchema(

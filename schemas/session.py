@@ -7,7 +7,9 @@ failure names the key (column) and the entry (row).
 
 from __future__ import annotations
 
+import codecs
 import functools
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -18,6 +20,7 @@ from schemas.checks import (
     id_check,
     is_date,
     is_integer,
+    is_number,
     is_positive,
     is_text,
     optional,
@@ -35,6 +38,71 @@ GEOMETRY: dict[str, tuple[str, ...]] = {
 }
 GEOMETRY_KEYS: tuple[str, ...] = tuple(dict.fromkeys(key for keys in GEOMETRY.values() for key in keys))
 DEFAULT_SCALE = (1, 10)
+QUESTIONNAIRE_SUFFIXES = (".csv", ".xlsx")
+#: How a run file's time column counts: numbers since the log's start ("elapsed", in the t_s
+#: channel's unit, s or ms), Unix epoch numbers ("unix", same units), or ISO-8601 date-times text.
+TIME_FORMATS = ("elapsed", "unix", "iso8601")
+WINDOW_KEYS = ("start_s", "end_s", "event_channel", "event_value")
+
+
+@dataclass(frozen=True)
+class Dialect:
+    """How a CSV file is written: what ``[format]`` (a run's ``format`` table, the
+    ``[questionnaire]`` table) declares. The defaults are RFC 4180 CSV as pandas/pyarrow write it.
+
+    Attributes
+    ----------
+    delimiter : str
+        The one character between fields.
+    decimal : str
+        The decimal separator of numbers, "." or ",".
+    encoding : str
+        The text encoding, any name Python's codecs know ("utf-8", "latin-1", "cp1252").
+    skip_rows : int
+        Lines before the header row (a logger's preamble).
+    units_row : bool
+        The line after the header holds each column's unit; it is checked against ``[channels]``.
+    comment : str | None
+        Lines starting with this text are skipped wherever they are.
+    time : str
+        How the time column counts (``TIME_FORMATS``); applies to CSV and Parquet run files.
+    """
+
+    delimiter: str = ","
+    decimal: str = "."
+    encoding: str = "utf-8"
+    skip_rows: int = 0
+    units_row: bool = False
+    comment: str | None = None
+    time: str = "elapsed"
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def _is_encoding(value) -> bool:
+    try:
+        return isinstance(value, str) and codecs.lookup(value) is not None
+    except LookupError:
+        return False
+
+
+def dialect_columns(prefix: str, keys: tuple[str, ...] = tuple(Dialect.__dataclass_fields__)) -> dict[str, pa.Column]:
+    """The optional dialect keys (``Dialect``'s fields, or the subset ``keys``) as ``prefix`` + key."""
+    checks = {
+        "delimiter": elementwise(lambda v: isinstance(v, str) and len(v) == 1 and v not in "\r\n\"", "delimiter", "must be one character"),
+        "decimal": elementwise(lambda v: v in (".", ","), "decimal", "must be '.' or ','"),
+        "encoding": elementwise(_is_encoding, "encoding", "must be a text encoding Python knows, e.g. 'utf-8', 'latin-1', 'cp1252'"),
+        "skip_rows": elementwise(lambda v: is_integer(v) and v >= 0, "skip_rows", "must be an integer >= 0"),
+        "units_row": elementwise(lambda v: isinstance(v, bool), "boolean", "must be true or false"),
+        "comment": elementwise(is_text, "text", "must be a non-empty string"),
+        "time": elementwise(lambda v: v in TIME_FORMATS, "time_format", f"must be one of {', '.join(TIME_FORMATS)}"),
+    }
+    return {f"{prefix}{key}": optional(checks[key]) for key in keys}
+
+
+#: The dialect keys a questionnaire CSV takes (it has no units row and no time column).
+QUESTIONNAIRE_DIALECT_KEYS = ("delimiter", "decimal", "encoding", "skip_rows", "comment")
 
 
 def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
@@ -58,6 +126,16 @@ def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
                 )
             ),
             "logger.resample_hz": optional(elementwise(is_positive, "positive", "must be a number > 0")),
+            "questionnaire.file": optional(
+                elementwise(
+                    lambda v: isinstance(v, str) and Path(v).suffix.lower() in QUESTIONNAIRE_SUFFIXES,
+                    "file_format",
+                    f"must end in one of {', '.join(QUESTIONNAIRE_SUFFIXES)}",
+                )
+            ),
+            "questionnaire.sheet": optional(elementwise(is_text, "text", "must be a non-empty string")),
+            **dialect_columns("questionnaire.", QUESTIONNAIRE_DIALECT_KEYS),
+            **dialect_columns("format."),
         },
         strict=True,
         name="session.toml",
@@ -129,12 +207,45 @@ def _geometry_check(key: str, tests: pd.Series) -> pa.Check:
     return pa.Check(check, name="test_geometry", error=f"must be a number > 0 for {' and '.join(needed_by)} runs", ignore_na=False)
 
 
-def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.Series) -> pa.DataFrameSchema:
+def _window_checks(windows: pd.DataFrame) -> dict[str, pa.Column]:
+    """A run cut from a longer log: ``start_s``/``end_s`` (either may be left out: the log's
+    start, its end), or ``event_channel`` with ``event_value``; not both kinds. ``windows`` holds
+    every entry's four keys (missing where not given)."""
+    given = windows.notna()
+    by_time = given["start_s"] | given["end_s"]
+    by_event = given["event_channel"] | given["event_value"]
+
+    def order(ends: pd.Series) -> pd.Series:
+        starts = windows["start_s"].reindex(ends.index)
+        pairs = zip(starts, ends)
+        return pd.Series([not (is_number(s) and is_number(e)) or s < e for s, e in pairs], index=ends.index)
+
+    def one_kind(values: pd.Series) -> pd.Series:
+        index = values.index
+        return ~(by_time & by_event).reindex(index) & (given["event_channel"] == given["event_value"]).reindex(index)
+
+    number = elementwise(is_number, "window_number", "must be a number (seconds on the log's time base, or the event's raw value)")
+    kind = pa.Check(
+        one_kind,
+        name="window_keys",
+        error="give start_s/end_s, or event_channel together with event_value, not both",
+        ignore_na=False,
+    )
+    return {
+        "start_s": pa.Column(object, [number], nullable=True),
+        "end_s": pa.Column(object, [number, pa.Check(order, name="window_order", error="must be greater than start_s")], nullable=True),
+        "event_channel": pa.Column(object, [elementwise(is_text, "text", "must be a non-empty string"), kind], nullable=True),
+        "event_value": pa.Column(object, [number], nullable=True),
+    }
+
+
+def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.Series, windows: pd.DataFrame) -> pa.DataFrameSchema:
     """The ``[[runs]]`` entries, indexed by entry number, cross-checked against the questionnaire.
 
-    ``tests`` gives each entry's test, which decides the geometry it needs.
-    Every geometry key is a column (missing where an entry lacks it) so that a run without the
-    geometry of its test fails.
+    ``tests`` gives each entry's test, which decides the geometry it needs; ``windows`` each
+    entry's ``WINDOW_KEYS``. Every geometry and window key is a column (missing where an entry
+    lacks it) so that a run without the geometry of its test fails. A run's ``format`` table
+    arrives as ``format.<key>`` columns.
     """
     answered = set(questionnaire_run_ids)
     resolved = functools.cache(lambda file: inside_folder(session_dir, file))
@@ -146,7 +257,7 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.S
             "run_id": required(
                 id_check(),
                 pa.Check(lambda s: ~s.duplicated(keep=False), name="unique_run_id", error="run ids must be unique in a session"),
-                elementwise(lambda v: v in answered, "has_questionnaire_row", "the run has no row in questionnaire.csv"),
+                elementwise(lambda v: v in answered, "has_questionnaire_row", "the run has no row in the questionnaire"),
             ),
             "driver_id": required(id_check()),
             "test": required(elementwise(lambda v: v in TESTS, "known_test", f"must be one of {', '.join(TESTS)}")),
@@ -165,6 +276,8 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.S
             ),
             "target_speed_kmh": required(elementwise(is_positive, "positive", "must be a number > 0")),
             **{key: pa.Column(object, _geometry_check(key, tests), nullable=True) for key in GEOMETRY_KEYS},
+            **_window_checks(windows),
+            **dialect_columns("format."),
         },
         strict=True,
         name="session.toml [[runs]]",

@@ -118,7 +118,8 @@ def test_required_signal_unmapped(store):
     del document["channels"]["YawRate"]
     result, _ = ingest_with(store, document)
     assert_session_quarantined(store, result)
-    assert only(store.failures(rule="required_signal"))["value"] == "yaw_rate_radps"
+    failure = only(store.failures(rule="required_signal"))
+    assert "yaw_rate_radps" in failure["message"] and "value" not in failure  # the signal is what is missing, not found
 
 
 def test_no_runs(store):
