@@ -187,9 +187,10 @@ def _outside_samples(timestamps: np.ndarray, grid: np.ndarray, gap_factor: float
     return gap_after[before] & (grid > timestamps[before]) & (grid < timestamps[before + 1])
 
 
-def _held(timestamps: np.ndarray, values: np.ndarray, grid: np.ndarray) -> np.ndarray:
-    """An event channel on the grid: the last value logged at or before each point (NaN before the first)."""
-    before = np.searchsorted(timestamps, grid, side="right") - 1
+def _held(timestamps: np.ndarray, values: np.ndarray, grid: np.ndarray, tolerance: float) -> np.ndarray:
+    """An event channel on the grid: the last value logged at or before each point (NaN before
+    the first). A value logged within ``tolerance`` after a point (rounding of the grid) holds there."""
+    before = np.searchsorted(timestamps, grid + tolerance, side="right") - 1
     held = values[np.clip(before, 0, None)].astype(float)
     held[before < 0] = np.nan
     return held
@@ -241,7 +242,7 @@ def read_mdf(
         values[_outside_samples(timestamps, grid, gap_factor)] = np.nan
         columns[name] = values
     for name, marker in markers.items():
-        columns[name] = _held(np.asarray(marker.timestamps, dtype=float), np.asarray(marker.samples), grid)
+        columns[name] = _held(np.asarray(marker.timestamps, dtype=float), np.asarray(marker.samples), grid, 1e-6 / resample_hz)
     if time_name is not None and time_name not in columns:
         columns = {time_name: grid / time_factor, **columns}
     units = {n: s.unit for n, s in zip(present, signals) if s.unit}

@@ -105,7 +105,7 @@ def _window(run: RunSpec, table: pa.Table, t_s: np.ndarray, where: str, toml_nam
         step = float(np.median(np.diff(t_s[finite]))) if finite.sum() > 1 else 0.0
         if start < first_s - step or start > last_s:
             return failure("window_inside_log", f"start_s = {start:g} s lies outside the log: {span}", "start_s", run.start_s)
-        if end > last_s + step or end <= first_s:
+        if run.end_s is not None and (end > last_s + step or end <= first_s):
             return failure("window_inside_log", f"end_s = {end:g} s lies outside the log: {span}", "end_s", run.end_s)
         rows = np.flatnonzero((t_s >= start) & (t_s < end))
         if rows.size == 0:
