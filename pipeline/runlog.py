@@ -6,6 +6,7 @@ All runs of a session go through one frame indexed by (run_id, row) so that each
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
@@ -90,7 +91,7 @@ def _window(run: RunSpec, table: pa.Table, t_s: np.ndarray, where: str, toml_nam
     if run.event_channel is not None:
         if run.event_channel not in table.column_names:
             return failure("required_column", f"the event channel {run.event_channel!r} is not in {where}", "event_channel", run.event_channel)
-        raw = pd.to_numeric(pd.Series(table.column(run.event_channel).to_pylist(), dtype=object), errors="coerce").to_numpy(float)
+        raw = pd.to_numeric(table.column(run.event_channel).to_pandas(), errors="coerce").to_numpy(float)
         rows = np.flatnonzero(raw == run.event_value)
         if rows.size == 0:
             return failure("window_not_empty", f"{run.event_channel} never equals {run.event_value:g} in {where}", "event_value", run.event_value)
@@ -129,11 +130,13 @@ def cut_runs(
     cut: dict[str, RawRun] = {}
     by_file: dict[int, list[tuple[RunSpec, _Window]]] = {}
     clocks: dict[int, tuple[pa.Table, np.ndarray, np.ndarray]] = {}
+    users = Counter(id(raw) for raw in whole.values())
     for run in runs:
         raw = whole.get(run.run_id)
         if raw is None:
             continue
-        if time.raw_name not in raw.table.column_names or (not run.cut and run.dialect.time == "elapsed"):
+        alone = users[id(raw)] == 1 and not run.cut and run.dialect.time == "elapsed"
+        if time.raw_name not in raw.table.column_names or alone:
             cut[run.run_id] = raw
             continue
         if id(raw) not in clocks:

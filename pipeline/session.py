@@ -257,8 +257,8 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
 
     # Session level passed: from here on a failure keeps one run or one questionnaire row out.
     answers.index = pd.RangeIndex(1, len(answers) + 1, name="row")
-    entries = [_flatten(r, skip=()) for r in runs]
-    run_frame = _object_frame(entries, pd.RangeIndex(1, len(runs) + 1, name="entry"), GEOMETRY_KEYS + WINDOW_KEYS)
+    flat_runs = [_flatten(r, skip=()) for r in runs]  # a run's format table as format.<key>
+    run_frame = _object_frame(flat_runs, pd.RangeIndex(1, len(runs) + 1, name="entry"), GEOMETRY_KEYS + WINDOW_KEYS)
     run_drivers = {r.get("run_id"): r.get("driver_id") for r in runs if isinstance(r.get("run_id"), str)}
     rejected: set[str] = set()
 
@@ -270,7 +270,7 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
         elif case["rule"] == "required_column":
             entries = list(range(1, len(runs) + 1))
         else:
-            entries = [k for k, r in enumerate(entries_flat, 1) if case["column"] in r]
+            entries = [k for k, r in enumerate(flat_runs, 1) if case["column"] in r]
         # TOML has no null: a value missing from one entry is a key it lacks.
         rule, message = case["rule"], case["message"]
         if rule in ("required_column", "not_null"):
@@ -284,7 +284,6 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
             found.append(Failure(toml_name, rule, message, case["column"], entry, None, case["value"], run_id))
         return found
 
-    entries_flat = entries
     schema = runs_schema(session_dir, answers["run_id"], run_frame["test"], run_frame[list(WINDOW_KEYS)])
     failures += validate(schema, run_frame, locate_run)
     bad_entries = {f.row for f in failures if f.row is not None}

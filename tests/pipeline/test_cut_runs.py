@@ -129,6 +129,13 @@ def test_overlapping_windows_keep_both_runs_out(tmp_path):
     assert result.outcomes[0].runs_ingested == 1
 
 
+def test_a_whole_file_run_overlaps_every_window_of_it(tmp_path):
+    windows = {**by_time, "r3": {}}  # r3 is the whole log, r1 and r2 windows of it
+    result, out = ingest_log(tmp_path, cut_document(**windows))
+    assert sorted(f["run_id"] for f in report(out)["failures"] if f["rule"] == "windows_disjoint") == ["r1", "r2", "r3"]
+    assert result.outcomes[0].runs_ingested == 0
+
+
 @pytest.mark.parametrize(
     "keys, rule, column, value, says",
     [
