@@ -66,7 +66,10 @@ def _head(data: bytes, dialect: Dialect, lines: int) -> list[list[str]]:
 def suggest_dialect(data: bytes, dialect: Dialect, table: str) -> str | None:
     """Why the header reads as one column, when another delimiter splits it: "looks
     semicolon-separated: set [format] delimiter = ';' (and decimal = ',')". ``table`` is where the
-    session sets the dialect. None when the header splits, or nothing better is seen."""
+    session sets the dialect. None when the header splits, or nothing better is seen. A decimal
+    separator that is also the delimiter cannot be read at all, and says so."""
+    if dialect.decimal == dialect.delimiter:
+        return f"decimal = {dialect.decimal!r} is also the delimiter: set {table} delimiter to the file's, e.g. ';'"
     rows = _head(data, dialect, 3)
     if not rows or len(rows[0]) > 1:
         return None

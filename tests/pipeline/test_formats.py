@@ -123,6 +123,34 @@ def test_iso8601_time_column_counts_from_the_first_sample(tmp_path, reference):
     assert samples(out).groupby("run_id", observed=True)["t_s"].first().tolist() == [0.0, 0.0, 0.0]
 
 
+def test_decimal_comma_needs_another_delimiter(tmp_path):
+    document = closedform.session_document()
+    document["format"] = {"decimal": ","}
+    result, out = ingested(tmp_path, "comma-comma", document)
+    found = report(out)["failures"]
+    assert {(f["rule"], f["run_id"]) for f in found} == {("csv_dialect", r) for r in ("r1", "r2", "r3")}
+    assert "is also the delimiter" in found[0]["message"]
+
+
+def test_parquet_timestamp_column(tmp_path, reference):
+    document = closedform.session_document()
+    document["format"] = {"time": "iso8601"}
+    signals = {}
+    for run in document["runs"]:
+        run["file"] = run["file"].replace(".csv", ".parquet")
+    for run_id, frame in runs_of(document).items():
+        frame["Time"] = pd.Timestamp("2026-11-20T10:15:00", tz="Europe/Berlin") + pd.to_timedelta(np.round(frame["Time"] * 1e6), unit="us")
+        signals[run_id] = frame
+    raw = tmp_path / "raw"
+    raw.mkdir()
+    closedform.write_session(raw, document, signals=signals, folder_name="s1")
+    result = ingest(raw, tmp_path / "out")
+    assert result.clean, failures_of(result)
+    assert_same_samples(samples(tmp_path / "out"), reference, atol=1e-6)
+    formats = json.loads((tmp_path / "out" / "manifest.json").read_text())["sessions"]["s1"]["formats"]
+    assert formats["runs/r1.parquet"] == {"format": "parquet", "time": "iso8601"}
+
+
 def test_unreadable_iso_time_is_one_failure_naming_the_cell(tmp_path):
     document = closedform.session_document()
     document["format"] = {"time": "iso8601"}
