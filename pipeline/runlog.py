@@ -6,6 +6,7 @@ All runs of a session go through one frame indexed by (run_id, row) so that each
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from dataclasses import dataclass
 
@@ -64,6 +65,20 @@ def clock_values(column: pa.ChunkedArray, time_format: str, factor: float) -> tu
         return values, np.zeros(values.size, dtype=bool)
     written = pc.is_valid(column).to_numpy(zero_copy_only=False)
     return values, np.isnan(values) & written
+
+
+_DATE_TIME = re.compile(r"\d{4}-\d{2}-\d{2}[T ]\d")
+
+
+def _first_date_time(column: pa.ChunkedArray) -> str | None:
+    """The first cell of a time column as written, when the column holds date-times (a
+    timestamp type, or text that starts like ISO-8601); None for numbers."""
+    valid = column.drop_null()
+    if len(valid) == 0 or not (pa.types.is_timestamp(column.type) or pa.types.is_string(column.type)):
+        return None
+    first = valid[0].as_py()
+    text = first.isoformat() if hasattr(first, "isoformat") else str(first)
+    return text if pa.types.is_timestamp(column.type) or _DATE_TIME.match(text) else None
 
 
 @dataclass(frozen=True)
@@ -135,6 +150,12 @@ def cut_runs(
         raw = whole.get(run.run_id)
         if raw is None:
             continue
+        if time.raw_name in raw.table.column_names and run.dialect.time == "elapsed":
+            written = _first_date_time(raw.table.column(time.raw_name))
+            if written is not None:
+                message = 'holds date-times, not numbers of seconds: set [format] time = "iso8601"'
+                failures.append(Failure(files[run.run_id], "time_readable", message, time.raw_name, None, None, written, run.run_id))
+                continue
         alone = users[id(raw)] == 1 and not run.cut and run.dialect.time == "elapsed"
         if time.raw_name not in raw.table.column_names or alone:
             cut[run.run_id] = raw

@@ -165,6 +165,19 @@ def test_unreadable_iso_time_is_one_failure_naming_the_cell(tmp_path):
     assert result.outcomes[0].runs_ingested == 2
 
 
+@pytest.mark.parametrize("offsets", [False, True], ids=["inferred_timestamps", "text"])
+def test_iso8601_time_undeclared_says_how_to_declare_it(tmp_path, offsets):
+    document = closedform.session_document(n_runs=1)
+    frame = runs_of(document)["r1"]
+    frame["Time"] = iso_times(frame["Time"].to_numpy())
+    if offsets:  # with and without an offset in one column: pyarrow leaves it text
+        frame.loc[300:, "Time"] = frame.loc[300:, "Time"].str.replace("+01:00", "")
+    result, out = ingested(tmp_path, "iso-undeclared", document, {"r1": frame.to_csv(index=False).encode()})
+    (failure,) = report(out)["failures"]
+    assert (failure["rule"], failure["column"], failure["run_id"]) == ("time_readable", "Time", "r1")
+    assert failure["value"].startswith("2026-11-20") and 'set [format] time = "iso8601"' in failure["message"]
+
+
 def test_unix_epoch_in_milliseconds(tmp_path, reference):
     document = closedform.session_document()
     document["format"] = {"time": "unix"}
