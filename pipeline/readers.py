@@ -20,6 +20,7 @@ import pandas as pd
 import pyarrow as pa
 
 from schemas.session import Dialect
+from schemas.units import canonical_unit
 
 #: Delimiters a header is tried with when it does not split with the declared one.
 _DELIMITER_NAMES = {";": "semicolon", "\t": "tab", "|": "pipe", ",": "comma"}
@@ -107,17 +108,18 @@ def read_csv(data: bytes, names: list[str], dialect: Dialect = Dialect()) -> Raw
     hint = suggest_dialect(data, dialect, "[format]")
     if hint is not None:
         raise DialectError(hint)
-    units = {}
-    if dialect.units_row:
-        head = _head(data, dialect, 2)
-        if len(head) == 2:
-            units = dict(zip(head[0], _units(head[1])))
-        numbers = [u for u in units.values() if _is_number(u.replace(dialect.decimal, "."))]
-        if numbers:
-            raise DialectError(
-                f"units_row = true, but the line after the header holds numbers, not units (found {numbers[0]!r}): "
-                "set units_row = false in [format] if the file has no units row"
-            )
+    head = _head(data, dialect, 2)
+    cells = _units(head[1]) if len(head) == 2 else []
+    numbers = [c for c in cells if _is_number(c.replace(dialect.decimal, "."))]
+    units = dict(zip(head[0], cells)) if dialect.units_row else {}
+    if dialect.units_row and numbers:
+        raise DialectError(
+            f"units_row = true, but the line after the header holds numbers, not units (found {numbers[0]!r}): "
+            "set units_row = false in [format] if the file has no units row"
+        )
+    if not dialect.units_row and not numbers and any(canonical_unit(c) is not None for c in cells):
+        shown = ", ".join(repr(c) for c in head[1][:3])
+        raise DialectError(f"the line after the header holds units ({shown}, …), not samples: set [format] units_row = true")
     read = pacsv.ReadOptions(skip_rows=dialect.skip_rows, skip_rows_after_names=int(dialect.units_row), encoding=dialect.encoding)
     parse = pacsv.ParseOptions(delimiter=dialect.delimiter)
     # Strings that mean "no sample" in logger exports become missing values, not parse errors.

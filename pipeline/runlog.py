@@ -278,7 +278,8 @@ def _stack(tables: list[pa.Table], names: list[str], first_rows: list[int]) -> p
         if types:
             numeric = all(pa.types.is_integer(t) or pa.types.is_floating(t) or pa.types.is_null(t) for t in types)
             columns[name] = np.concatenate([_column(t, name, numeric) for t in tables])
-    return pd.DataFrame(columns, index=index)
+    # object, not pandas' inferred string dtype: a text cell is reported as written, numbers beside it
+    return pd.DataFrame({name: pd.Series(values, index=index, dtype=values.dtype) for name, values in columns.items()}, index=index)
 
 
 def canonical_runs(

@@ -94,10 +94,12 @@ def clock_schema(time_format: str) -> pa.DataFrameSchema:
 
 
 def raw_channels_schema(raw_names: list[str]) -> pa.DataFrameSchema:
-    """Every mapped raw channel must hold numbers (empty cells are missing samples, checked later)."""
-    return pa.DataFrameSchema(
-        {name: pa.Column(float, coerce=True, nullable=True) for name in raw_names}, name="run file"
-    )
+    """Every mapped raw channel must hold numbers (empty cells are missing samples, checked later).
+
+    One check, not a coercion to float: pandera reports a failed coercion twice (the coercion and
+    the type), and a bad cell is one failure."""
+    number = pa.Check(lambda s: s.isna() | pd.to_numeric(s, errors="coerce").notna(), name="numeric", error="must be a number")
+    return pa.DataFrameSchema({name: pa.Column(object, number, nullable=True) for name in raw_names}, name="run file")
 
 
 def intervals(t_s: pd.Series) -> pd.Series:

@@ -230,6 +230,14 @@ def test_units_row_that_disagrees_with_the_declaration(tmp_path):
     assert result.outcomes[0].runs_ingested == 2 and report(out)["quarantined_runs"] == ["r2"]
 
 
+def test_undeclared_units_row_says_how_to_declare_it(tmp_path):
+    document = closedform.session_document(n_runs=1)
+    result, out = ingested(tmp_path, "units-undeclared", document, {"r1": with_units_row(runs_of(document)["r1"], UNITS)})
+    (failure,) = report(out)["failures"]
+    assert failure["rule"] == "csv_dialect" and failure["message"].endswith("set [format] units_row = true")
+    assert "'[s]', '[km/h]', '[g]'" in failure["message"]
+
+
 def test_declared_units_row_that_holds_numbers(tmp_path):
     document = closedform.session_document()
     document["format"] = {"units_row": True}
