@@ -195,19 +195,23 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     if spec is not None:
         files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
         parsed = scan.parsed.result() if scan.parsed is not None else {}
-        formats = {run.file: _format_used(run) for run in spec.runs}
+        run_formats = {run.file: _format_used(run) for run in spec.runs}
 
         def key(run: RunSpec) -> tuple[str, tuple[str, ...], Dialect]:
             return run.file, _names((c.raw_name for c in spec.channels), run.event_channel), run.dialect
 
-        def read(run: RunSpec) -> RawRun | Exception:
+        def read(run: RunSpec) -> RawRun | tuple[str, str]:
+            """The file's channels, or the rule and message of why it cannot be read (not the
+            exception: its traceback would keep a half-opened file alive)."""
             try:
                 found = parsed.get(key(run))
                 if isinstance(found, Exception):
                     raise found
                 return found or _read_run(spec, folder, run, tree.get(run.file, (None, None))[1], settings)
+            except DialectError as error:
+                return "csv_dialect", str(error)
             except Exception as error:  # a corrupt or foreign file: report it, whatever the reader raised
-                return error
+                return "readable", f"cannot be read: {error}"
 
         # What was not parsed ahead (MDF4, links inside the folder) is parsed here, two files at
         # a time: pyarrow and asammdf work without the GIL. A file that several runs share is read once.
@@ -219,14 +223,12 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
         whole = {}
         for run in spec.runs:
             found = read_files[key(run)]
-            if isinstance(found, DialectError):
-                failures.append(Failure(files[run.run_id], "csv_dialect", str(found), run_id=run.run_id))
-            elif isinstance(found, Exception):
-                failures.append(Failure(files[run.run_id], "readable", f"cannot be read: {found}", run_id=run.run_id))
-            if isinstance(found, Exception):
-                rejected.add(run.run_id)
-            else:
+            if isinstance(found, RawRun):
                 whole[run.run_id] = found
+                continue
+            rule, message = found
+            failures.append(Failure(files[run.run_id], rule, message, run_id=run.run_id))
+            rejected.add(run.run_id)
         time = next(c for c in spec.channels if c.canonical == "t_s")
         raw_runs, cut_failures = cut_runs(whole, spec.runs, time, files, (folder / SESSION_FILE).as_posix())
         failures += cut_failures
@@ -275,7 +277,7 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
         status = "partial" if n_ingested else "quarantined"
     else:
         status = "ingested"
-    formats = {**loaded.questionnaire_format, **(formats if spec is not None else {})}
+    formats = {**loaded.questionnaire_format, **(run_formats if spec is not None else {})}
     outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures, formats=formats)
     report = None
     if failures:
