@@ -214,7 +214,7 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
 
     failures: list[Failure] = []
     fields = _flatten(document)
-    failures += validate(session_fields_schema(session_dir.name), _object_frame([fields], pd.Index([1])), locate_field)
+    failures += validate(session_fields_schema(session_dir.name, fields), _object_frame([fields], pd.Index([1])), locate_field)
 
     channels = document.get("channels")
     runs = document.get("runs")
@@ -258,7 +258,8 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
     # Session level passed: from here on a failure keeps one run or one questionnaire row out.
     answers.index = pd.RangeIndex(1, len(answers) + 1, name="row")
     flat_runs = [_flatten(r, skip=()) for r in runs]  # a run's format table as format.<key>
-    run_frame = _object_frame(flat_runs, pd.RangeIndex(1, len(runs) + 1, name="entry"), GEOMETRY_KEYS + WINDOW_KEYS)
+    cut = any(key in r for r in runs for key in WINDOW_KEYS)  # window keys are checked where a run gives one
+    run_frame = _object_frame(flat_runs, pd.RangeIndex(1, len(runs) + 1, name="entry"), GEOMETRY_KEYS + (WINDOW_KEYS if cut else ()))
     run_drivers = {r.get("run_id"): r.get("driver_id") for r in runs if isinstance(r.get("run_id"), str)}
     rejected: set[str] = set()
 
@@ -284,7 +285,7 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
             found.append(Failure(toml_name, rule, message, case["column"], entry, None, case["value"], run_id))
         return found
 
-    schema = runs_schema(session_dir, answers["run_id"], run_frame["test"], run_frame[list(WINDOW_KEYS)])
+    schema = runs_schema(session_dir, answers["run_id"], run_frame["test"], run_frame.reindex(columns=list(WINDOW_KEYS)), run_frame.columns)
     failures += validate(schema, run_frame, locate_run)
     bad_entries = {f.row for f in failures if f.row is not None}
     bad_rows: set[int] = set()

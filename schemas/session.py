@@ -87,8 +87,10 @@ def _is_encoding(value) -> bool:
         return False
 
 
-def dialect_columns(prefix: str, keys: tuple[str, ...] = tuple(Dialect.__dataclass_fields__)) -> dict[str, pa.Column]:
-    """The optional dialect keys (``Dialect``'s fields, or the subset ``keys``) as ``prefix`` + key."""
+def dialect_columns(prefix: str, given, keys: tuple[str, ...] = tuple(Dialect.__dataclass_fields__)) -> dict[str, pa.Column]:
+    """The optional dialect keys (``Dialect``'s fields, or the subset ``keys``) as ``prefix`` + key,
+    those of them in ``given`` only: a schema's every column costs a deep copy when it is built,
+    and most sessions declare no dialect."""
     checks = {
         "delimiter": elementwise(lambda v: isinstance(v, str) and len(v) == 1 and v not in "\r\n\"", "delimiter", "must be one character"),
         "decimal": elementwise(lambda v: v in (".", ","), "decimal", "must be '.' or ','"),
@@ -98,15 +100,16 @@ def dialect_columns(prefix: str, keys: tuple[str, ...] = tuple(Dialect.__datacla
         "comment": elementwise(is_text, "text", "must be a non-empty string"),
         "time": elementwise(lambda v: v in TIME_FORMATS, "time_format", f"must be one of {', '.join(TIME_FORMATS)}"),
     }
-    return {f"{prefix}{key}": optional(checks[key]) for key in keys}
+    return {f"{prefix}{key}": optional(checks[key]) for key in keys if f"{prefix}{key}" in given}
 
 
 #: The dialect keys a questionnaire CSV takes (it has no units row and no time column).
 QUESTIONNAIRE_DIALECT_KEYS = ("delimiter", "decimal", "encoding", "skip_rows", "comment")
 
 
-def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
-    """The session's own fields; its id must also be the name of its folder."""
+def session_fields_schema(folder_name: str, given=()) -> pa.DataFrameSchema:
+    """The session's own fields; its id must also be the name of its folder. ``given`` names the
+    fields the session has (the dialect keys are checked where given)."""
     return pa.DataFrameSchema(
         {
             "session_id": required(
@@ -134,8 +137,8 @@ def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
                 )
             ),
             "questionnaire.sheet": optional(elementwise(is_text, "text", "must be a non-empty string")),
-            **dialect_columns("questionnaire.", QUESTIONNAIRE_DIALECT_KEYS),
-            **dialect_columns("format."),
+            **dialect_columns("questionnaire.", given, QUESTIONNAIRE_DIALECT_KEYS),
+            **dialect_columns("format.", given),
         },
         strict=True,
         name="session.toml",
@@ -239,13 +242,15 @@ def _window_checks(windows: pd.DataFrame) -> dict[str, pa.Column]:
     }
 
 
-def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.Series, windows: pd.DataFrame) -> pa.DataFrameSchema:
+def runs_schema(
+    session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.Series, windows: pd.DataFrame, given=()
+) -> pa.DataFrameSchema:
     """The ``[[runs]]`` entries, indexed by entry number, cross-checked against the questionnaire.
 
     ``tests`` gives each entry's test, which decides the geometry it needs; ``windows`` each
     entry's ``WINDOW_KEYS``. Every geometry and window key is a column (missing where an entry
     lacks it) so that a run without the geometry of its test fails. A run's ``format`` table
-    arrives as ``format.<key>`` columns.
+    arrives as ``format.<key>`` columns; ``given`` names the columns the entries have.
     """
     answered = set(questionnaire_run_ids)
     resolved = functools.cache(lambda file: inside_folder(session_dir, file))
@@ -276,8 +281,8 @@ def runs_schema(session_dir: Path, questionnaire_run_ids: pd.Series, tests: pd.S
             ),
             "target_speed_kmh": required(elementwise(is_positive, "positive", "must be a number > 0")),
             **{key: pa.Column(object, _geometry_check(key, tests), nullable=True) for key in GEOMETRY_KEYS},
-            **_window_checks(windows),
-            **dialect_columns("format."),
+            **(_window_checks(windows) if any(key in given for key in WINDOW_KEYS) else {}),
+            **dialect_columns("format.", given),
         },
         strict=True,
         name="session.toml [[runs]]",
