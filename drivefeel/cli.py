@@ -202,7 +202,10 @@ def train(ctx: click.Context, store_dir: Path, data_path: Path | None, raw_dir: 
         truth = locate(Store(store_dir), raw_dir)
         result = run_training(data_path or Store(store_dir).runs, settings.models, uri, candidates=candidates, truth=truth)
     except (TrainingError, TruthError, FileNotFoundError) as error:
-        raise click.UsageError(str(error)) from None
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
+    for warning in result.warnings:
+        click.echo(f"warning: {warning}", err=True)
     click.echo(format_table(result.table))
     if extras:
         click.echo(f"candidates (models.extra_features): {', '.join(extras)}")

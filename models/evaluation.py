@@ -79,30 +79,80 @@ class Scores:
     confusion: dict[str, np.ndarray]
 
 
+class FoldError(ValueError):
+    """Runs that cannot be split into the folds the settings ask for: one line, with the counts."""
+
+
+#: Runs a class needs at least: with one, that run is held out whenever it is tested, so no
+#: training fold has the class and its recall is 0 by construction, not by the classifier.
+MIN_RUNS_PER_CLASS = 2
+
+
+def _class_counts(labels: np.ndarray) -> str:
+    names, counts = np.unique(labels, return_counts=True)
+    return ", ".join(f"{name} {count}" for name, count in zip(names, counts))
+
+
+def _check_classes(labels: np.ndarray, cv: CrossValidation, n_splits: int) -> str:
+    """Refuse runs too few per label for the folds (:class:`FoldError`, one line with the counts
+    and the fold setting); the note to give when the smallest label has fewer runs than there are
+    folds (scikit-learn's warning, said once instead of once per repeat)."""
+    names, counts = np.unique(labels, return_counts=True)
+    made = "" if cv.scheme == "loo" or n_splits == cv.n_splits else f", {n_splits} made: one per driver"
+    setting = f"models.cv.scheme = '{cv.scheme}'" + ("" if cv.scheme == "loo" else f", n_splits = {cv.n_splits}{made}")
+    runs = f"{len(labels)} runs ({_class_counts(labels)})"
+    if counts.min() < MIN_RUNS_PER_CLASS:
+        raise FoldError(
+            f"{runs} are too few for {setting}: every label needs at least {MIN_RUNS_PER_CLASS} runs, so that it is in a "
+            f"training fold when one is tested ({names[counts.argmin()]} has {counts.min()}); ingest more runs"
+        )
+    if cv.scheme == "loo":
+        return ""
+    if counts.max() < n_splits:
+        raise FoldError(f"{runs} are too few for {setting}: some label needs at least {n_splits} runs; ingest more runs, or set models.cv.n_splits lower or models.cv.scheme = 'loo'")
+    if counts.min() < n_splits:
+        return f"{names[counts.argmin()]} has {counts.min()} runs, fewer than the {n_splits} folds, so some test folds hold none ({_class_counts(labels)})"
+    return ""
+
+
+def _split(splitter, *arrays) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The splitter's folds, without the warning about a small class that :func:`_check_classes`
+    has already turned into the folds' note."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="The least populated class in y has only", category=UserWarning)
+        return list(splitter.split(*arrays))
+
+
 def folds(table: pd.DataFrame, cv: CrossValidation) -> FoldSets:
     """The folds of every repeat for the runs of ``table`` (columns ``label``, and ``driver_id``
     for the grouped scheme). Pass the result to :func:`out_of_fold` for every classifier, so all
-    are tested on the same splits."""
+    are tested on the same splits. Runs too few per label for the folds raise :class:`FoldError`;
+    a label with fewer runs than folds is said in the note."""
     required = ["label", "driver_id"] if cv.scheme == "group" else ["label"]
     missing = [c for c in required if c not in table or table[c].isna().any()]
     if missing:
-        raise ValueError(f"the {cv.scheme} scheme needs a value of {' and '.join(missing)} in every row: drop unlabelled runs first")
+        raise FoldError(f"the {cv.scheme} scheme needs a value of {' and '.join(missing)} in every row: drop unlabelled runs first")
     labels = table["label"].to_numpy()
     runs = np.zeros((len(table), 1))  # the splitters take X only for its length
     if cv.scheme == "loo":
+        _check_classes(labels, cv, len(table))
         note = f"leave-one-out is deterministic: 1 repeat, not {cv.repeats}" if cv.repeats > 1 else ""
         return FoldSets([list(LeaveOneOut().split(runs))], len(table), note)
     if cv.scheme == "stratified":
+        small = _check_classes(labels, cv, cv.n_splits)
         splits = [StratifiedKFold(cv.n_splits, shuffle=True, random_state=cv.seed + r) for r in range(cv.repeats)]
-        return FoldSets([list(s.split(runs, labels)) for s in splits], cv.n_splits)
+        return FoldSets([_split(s, runs, labels) for s in splits], cv.n_splits, small)
     drivers = table["driver_id"].astype(str).to_numpy()
     n_drivers = len(np.unique(drivers))
     if n_drivers < 2:
-        raise ValueError(f"grouped folds need at least 2 drivers, not {n_drivers}: use scheme 'stratified' or 'loo'")
+        raise FoldError(f"grouped folds need at least 2 drivers, not {n_drivers}: use models.cv.scheme = 'stratified' or 'loo'")
     n_splits = min(cv.n_splits, n_drivers)
-    note = f"only {n_drivers} drivers: {n_splits} folds per repeat, not {cv.n_splits}" if n_splits < cv.n_splits else ""
+    small = _check_classes(labels, cv, n_splits)
+    notes = [f"only {n_drivers} drivers: {n_splits} folds per repeat, not {cv.n_splits}" if n_splits < cv.n_splits else "", small]
     splits = [StratifiedGroupKFold(n_splits, shuffle=True, random_state=cv.seed + r) for r in range(cv.repeats)]
-    return FoldSets([list(s.split(runs, labels, drivers)) for s in splits], n_splits, note)
+    return FoldSets([_split(s, runs, labels, drivers) for s in splits], n_splits, "; ".join(n for n in notes if n))
 
 
 def out_of_fold(estimator_factory: Callable[[], object], X, y, fold_sets: list[list[tuple[np.ndarray, np.ndarray]]]) -> np.ndarray:

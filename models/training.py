@@ -16,6 +16,7 @@ import dataclasses
 import hashlib
 import json
 import tempfile
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,6 +27,7 @@ from foundation.files import read_parquet_metadata, sha256
 from foundation.tracking import ensure_experiment, quiet_mlflow
 from models import baselines, ceiling, evaluation, export
 from models.settings import ModelSettings
+from schemas.session import TESTS
 from schemas.signals import INDEX_COLUMNS
 from vehicle.indices import Aggregates
 
@@ -33,6 +35,11 @@ EXPORT_FILE = "confidence-model.json"
 MODEL_CODE = Path(__file__).with_name("mlflow_model.py")
 #: Tag of the model versions a training registers: the alias it registered them for.
 ALIAS_TAG = "drivefeel.alias"
+#: The artifact of a training's parent run that holds what it warned of, its own and the libraries'.
+WARNINGS_FILE = "warnings.txt"
+#: Characters of the runs table's SHA-256 in its MLflow dataset digest: MLflow stores at most 36
+#: (its ``datasets`` table); the whole hash is the dataset input's ``sha256`` tag.
+DATASET_DIGEST_CHARS = 32
 
 
 class TrainingError(ValueError):
@@ -50,6 +57,7 @@ class TrainResult:
     alias_version: str  # where the alias ended: model_version, or a newer one an overlapping training registered
     ceiling_note: str = ""  # why Table 2 has no ceiling rows (empty when it has them)
     extra_features: tuple[str, ...] = field(default_factory=tuple)
+    warnings: tuple[str, ...] = ()  # what the runs do not cover (coverage_warnings)
 
 
 def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
@@ -70,6 +78,40 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
     except (KeyError, TypeError, ValueError):
         raise TrainingError(f"{path}: no feature definition (how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
     return table, hashlib.sha256(data).hexdigest()
+
+
+def coverage_warnings(table: pd.DataFrame) -> tuple[str, ...]:
+    """What the training runs do not cover, each in one line: a single test type (the model never
+    saw the other manoeuvre) or a single driver (the scores say how this driver's runs are rated,
+    not a new driver's)."""
+    found = []
+    tests = sorted(table["test"].dropna().astype(str).unique()) if "test" in table else []
+    if len(tests) == 1:
+        others = ", ".join(t for t in TESTS if t != tests[0])
+        found.append(f"only {tests[0]} runs ({len(table)}): the model has seen no {others} run and rates those from {tests[0]} alone")
+    drivers = sorted(table["driver_id"].astype(str).unique())
+    if len(drivers) == 1:
+        found.append(f"only one driver ({drivers[0]}, {len(table)} runs): the scores say how this driver's runs are rated, not a driver the model has not seen")
+    return tuple(found)
+
+
+def training_input(table: pd.DataFrame, data_path: Path, data_hash: str):
+    """The runs table as an MLflow dataset and the tags of its input: the table's digest (the
+    file's SHA-256, shortened to :data:`DATASET_DIGEST_CHARS`), its source (the file in the store)
+    and the sessions it holds, so the runs list of ``mlflow ui`` says what a model learnt from."""
+    import mlflow.data
+
+    source = Path(data_path).resolve()
+    with warnings.catch_warnings():
+        # MLflow registers two local-file sources that both claim a path, says so, and takes the first.
+        warnings.filterwarnings("ignore", message="The specified dataset source can be interpreted in multiple ways")
+        dataset = mlflow.data.from_pandas(table, source=str(source), name=f"{source.parent.name}/{source.name}", digest=data_hash[:DATASET_DIGEST_CHARS], targets="label")
+    sessions = sorted(table["session_id"].astype(str).unique()) if "session_id" in table else []
+    listed = ", ".join(sessions)
+    if len(listed) > 500:  # MLflow's limit on an input tag's value; the full list is dataset.json
+        listed = f"{len(sessions)} sessions, listed in dataset.json"
+    tags = {"sha256": data_hash, "sessions": listed or "none named", "runs": str(len(table))}
+    return dataset, tags
 
 
 def with_candidates(table: pd.DataFrame, candidates: pd.DataFrame | None, names: tuple[str, ...]) -> pd.DataFrame:
@@ -143,7 +185,10 @@ def cross_validate(table: pd.DataFrame, settings: ModelSettings, truth: ceiling.
     X = table[list(INDEX_COLUMNS)].to_numpy(dtype=float)
     y = table["label"].astype(str).to_numpy()
     cv = settings.cv
-    fold_sets = evaluation.folds(table, cv)
+    try:
+        fold_sets = evaluation.folds(table, cv)
+    except evaluation.FoldError as error:
+        raise TrainingError(str(error)) from None
     factories = settings.factories()
     oof = {name: evaluation.out_of_fold(factory, X, y, fold_sets) for name, factory in factories.items()}
     scores = {name: evaluation.score_predictions(y, predictions, cv) for name, predictions in oof.items()}
@@ -231,13 +276,22 @@ def train(
     ``candidates`` holds the values of ``settings.extra_features`` per run (see
     :func:`with_candidates`); ``truth`` a simulation's truth for the ceiling rows
     (:func:`models.ceiling.locate`). Neither changes the champion or its export: both are the
-    five indices' classifiers.
+    five indices' classifiers. Warnings the libraries raise meanwhile (scikit-learn, MLflow) are
+    kept off the screen and logged with the training's own (:func:`coverage_warnings`) as the parent
+    run's :data:`WARNINGS_FILE`.
     """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        return _train(data_path, settings, tracking_uri, candidates, truth, caught)
+
+
+def _train(data_path: Path, settings: ModelSettings, tracking_uri: str | None, candidates: pd.DataFrame | None, truth: ceiling.Truth | None, caught: list) -> TrainResult:
     mlflow = quiet_mlflow()
     from mlflow.models import infer_signature
 
     table, data_hash = read_dataset(data_path)
     table = with_candidates(table, candidates, settings.extra_features)
+    coverage = coverage_warnings(table)
     validated = cross_validate(table, settings, truth)
     fold_sets, scores, comparison = validated
     ceiling_note, other_scores = validated.ceiling_note, validated.other_scores
@@ -252,7 +306,10 @@ def train(
     experiment_id = ensure_experiment(settings.experiment)
     mlflow.set_experiment(experiment_id=experiment_id)
     config = json.loads(json.dumps(dataclasses.asdict(settings)))
+    dataset, input_tags = training_input(table, data_path, data_hash)
     with mlflow.start_run(run_name="train", experiment_id=experiment_id) as parent, tempfile.TemporaryDirectory() as scratch:
+        mlflow.log_input(dataset, context="training", tags=input_tags)
+        mlflow.log_dict({"source": dataset.source.to_dict(), "sha256": data_hash, "sessions": table["session_id"].astype(str).value_counts().sort_index().to_dict() if "session_id" in table else {}}, "dataset.json")
         mlflow.log_params({"data_path": str(data_path), "data_sha256": data_hash, "runs": len(table), "drivers": table["driver_id"].nunique(), "cv_scheme": settings.cv.scheme, "cv_folds": fold_sets.n_splits, "cv_repeats": len(fold_sets), "extra_features": ",".join(settings.extra_features) or "none"})
         mlflow.log_metrics({f"{prefix}_{metric}": value for prefix, row_scores in other_scores.items() for metric, value in _metrics(row_scores).items()})
         if truth is not None and truth:
@@ -264,6 +321,7 @@ def train(
         model_uris = {}
         for classifier, factory in settings.factories().items():
             with mlflow.start_run(run_name=classifier, nested=True):
+                mlflow.log_input(dataset, context="training", tags=input_tags)
                 fitted = factory().fit(X.to_numpy(dtype=float), y)
                 mlflow.log_params({"classifier": classifier, "data_sha256": data_hash, **{k: str(v) for k, v in fitted.get_params().items()}})
                 mlflow.log_metrics(_metrics(scores[classifier]))
@@ -293,7 +351,10 @@ def train(
         version = mlflow.register_model(model_uris[name], settings.registered_model, tags={ALIAS_TAG: settings.alias})
         alias_version = crown(mlflow.MlflowClient(), settings.registered_model, settings.alias)
         mlflow.set_tag("champion_version", version.version)
-    return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name], alias_version, ceiling_note, tuple(settings.extra_features))
+        said = [*coverage, *(f"{w.category.__name__} ({w.filename}:{w.lineno}): {w.message}" for w in caught)]
+        if said:
+            mlflow.log_text("\n".join(said) + "\n", WARNINGS_FILE)
+    return TrainResult(comparison, name, reason, parent.info.run_id, str(version.version), fold_sets.note, scores[name], alias_version, ceiling_note, tuple(settings.extra_features), coverage)
 
 
 def export_model(model_uri: str, out: Path, tracking_uri: str | None = None) -> export.ConfidenceModel:

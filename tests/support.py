@@ -89,6 +89,18 @@ def ingest_demo(folder: Path) -> DemoStore:
     return DemoStore(out, result, tree_digest(out))
 
 
+def runs_subset(runs: Path, destination: Path, rows: Callable[[Any], Any]) -> Path:
+    """A smaller training set: ``runs`` (a runs.parquet) cut to ``rows(frame)`` (a frame of some of
+    its rows), with its metadata (the feature definition training reads) kept."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(runs)
+    kept = pa.Table.from_pandas(rows(table.to_pandas()), preserve_index=False)
+    pq.write_table(kept.replace_schema_metadata(table.schema.metadata), destination)
+    return destination
+
+
 def copy_demo_store(demo: DemoStore, destination: Path) -> Path:
     """A copy of the demo store at ``destination``, for a test that writes into it. The manifest
     names the raw files relative to the raw folder: the copy is up to date with data/raw."""
