@@ -99,6 +99,93 @@ def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None
     sys.exit(0 if result.clean else 1)
 
 
+@main.command("init")
+@click.argument("logs", nargs=-1, required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--out", "session_dir", required=True, type=click.Path(file_okay=False, path_type=Path), help="The session folder to create (its name is the session id), e.g. data/raw/track-2026-11-20.")
+def init_command(logs: tuple[Path, ...], session_dir: Path) -> None:
+    """Start a session from its run files: a session.toml skeleton and an empty questionnaire.
+
+    Reads each LOG's channels and the units it states (MDF4), or its header (CSV, Parquet); guesses
+    the canonical signals where name and unit make them obvious, each such line marked
+    `# REVIEW: guessed from name/unit`; writes one [[runs]] entry per file with the keys to fill.
+    Run files outside SESSION_DIR are copied into SESSION_DIR/runs/. Never writes over an existing
+    session. Then edit both files and run `drivefeel check SESSION_DIR`.
+    """
+    import shutil
+
+    from foundation.files import atomic_write
+    from pipeline.init import InitError, skeleton
+    from pipeline.session import QUESTIONNAIRE_FILE, SESSION_FILE
+
+    existing = [session_dir / name for name in (SESSION_FILE, QUESTIONNAIRE_FILE) if (session_dir / name).exists()]
+    if existing:
+        click.echo(f"error: {existing[0]} exists [session_exists]: drivefeel init never writes over a session; choose another --out, or edit the session and run `drivefeel check {session_dir}`", err=True)
+        sys.exit(2)
+    try:
+        made = skeleton(session_dir, list(logs))
+    except InitError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
+    copies = {session_dir / name: log for name, log in made.files.items() if (session_dir / name).resolve() != log.resolve()}
+    clashing = [target for target, log in copies.items() if target.exists() and target.read_bytes() != log.read_bytes()]
+    if clashing:
+        click.echo(f"error: {clashing[0]} exists and differs from {copies[clashing[0]]}: rename one of them", err=True)
+        sys.exit(2)
+    for target, log in copies.items():
+        if not target.exists():
+            atomic_write(target, lambda tmp, log=log: shutil.copyfile(log, tmp))
+            click.echo(f"copied {log} to {target}")
+    atomic_write(session_dir / QUESTIONNAIRE_FILE, lambda tmp: tmp.write_text(made.questionnaire_csv, encoding="utf-8"))
+    atomic_write(session_dir / SESSION_FILE, lambda tmp: tmp.write_text(made.session_toml, encoding="utf-8"))
+    guessed = sum(line.canonical is not None for line in made.channels)
+    click.echo(f"wrote {session_dir / SESSION_FILE}: {len(made.channels)} channels, {guessed} guessed (marked REVIEW), {len(made.channels) - guessed} listed commented out; {len(made.files)} [[runs]] " + ("entry" if len(made.files) == 1 else "entries") + " to fill")
+    click.echo(f"wrote {session_dir / QUESTIONNAIRE_FILE}: the header only; add one row per run")
+    click.echo(f"next: review and fill both, then run `drivefeel check {session_dir}`")
+
+
+@main.command()
+@click.argument("session_dir", type=click.Path(exists=True, file_okay=False, path_type=Path))
+@click.pass_context
+def check(ctx: click.Context, session_dir: Path) -> None:
+    """Validate one session as `ingest` would, without writing a store, and print its report.
+
+    Exits 0 when the session would ingest cleanly, 1 when anything in it would be quarantined,
+    2 when SESSION_DIR is not a session folder.
+    """
+    settings = _settings(ctx)
+    from pipeline.ingest import check_session, session_folders
+    from pipeline.session import SESSION_FILE
+
+    if not (session_dir / SESSION_FILE).exists():
+        inside = [f.name for f in session_folders(session_dir) if (f / SESSION_FILE).exists()]
+        if inside:
+            click.echo(f"error: {session_dir} holds sessions ({', '.join(inside)}), it is not one: check one of them, e.g. `drivefeel check {session_dir / inside[0]}`", err=True)
+            sys.exit(2)
+    outcome, report = check_session(session_dir, settings.ingest)
+    said = {
+        "ingested": f"would ingest cleanly: {outcome.runs_ingested} runs",
+        "partial": f"would ingest {outcome.runs_ingested} runs and quarantine {outcome.runs_quarantined}",
+        "quarantined": "would be quarantined as a whole" if report and report["session_quarantined"] else f"would quarantine all {outcome.runs_quarantined} runs",
+    }[outcome.status]
+    click.echo(f"{outcome.session_id}: {said}" + (f", {outcome.interpolated_samples} missing samples interpolated" if outcome.interpolated_samples else ""))
+    for failure in outcome.failures:
+        click.echo(f"    {failure.describe()}")
+    for warning in (report or {}).get("warnings", []):
+        click.echo(f"    warning: {_described(warning)}")
+    sys.exit(0 if outcome.status == "ingested" else 1)
+
+
+def _described(entry: dict) -> str:
+    """A failure or warning of a report.json, as one line (:meth:`pipeline.failures.Failure.describe`)."""
+    from pipeline.failures import Failure
+
+    known = {k: v for k, v in entry.items() if k in Failure.__dataclass_fields__}
+    try:
+        return Failure(**known).describe()
+    except TypeError:  # an entry of another shape: say it as it is
+        return ", ".join(f"{k}={v}" for k, v in entry.items())
+
+
 @main.command("simulate-sessions")
 @click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False, path_type=Path), help="Raw directory to write the sessions into.")
 @click.option("--drivers", "n_drivers", default=10, show_default=True, type=click.IntRange(min=1), help="Number of simulated drivers.")

@@ -10,6 +10,7 @@ a command writes goes inside it, so two stores never mix:
 ``runs.parquet``                            the labelled dataset: run-level indices, answers, score, label (``ingest``)
 ``manifest.json``                           content hashes of the inputs and settings (``ingest``)
 ``quarantine/<session>/report.json``        what failed in a session: file, column, row, rule (``ingest``)
+``reports/<session>/report.md``             every session's readable report, and its ``figures/`` (``ingest``)
 ``confidence-model.json``                   the champion's planner export (``export``)
 ``simulations/<scenario>/``                 one closed loop (``simulate``), see :class:`LoopRunFolder`
 ``evaluations/<suite>/``                    a planner evaluation (``evaluate``), see :class:`EvaluationFolder`
@@ -67,6 +68,18 @@ class Store:
 
     def quarantine_report(self, session_id: str) -> Path:
         return self.quarantine(session_id) / "report.json"
+
+    def reports(self, session_id: str) -> Path:
+        """The folder of a session's readable report (every session, ingested or not)."""
+        return self.root / "reports" / session_id
+
+    def readable_report(self, session_id: str) -> Path:
+        """A session's report in Markdown: what became of it and of each run, with figures."""
+        return self.reports(session_id) / "report.md"
+
+    def report_figures(self, session_id: str) -> Path:
+        """The PNG figures of a session's readable report, per run."""
+        return self.reports(session_id) / "figures"
 
     @property
     def confidence_model(self) -> Path:

@@ -6,6 +6,7 @@ The store (``PROCESSED_DIR``)::
     sessions.parquet                   one row per ingested run: the session's and the run's metadata
     questionnaire.parquet              one row per ingested run: the driver's five answers
     quarantine/<session_id>/report.json  every failure of the session, and what was kept out
+    reports/<session_id>/report.md     every session's readable report, with figures per run
     manifest.json                      content hashes of each session's inputs, the rules used
 
 Sessions are processed one at a time and committed one at a time (samples, tables, report, then
@@ -37,6 +38,7 @@ from foundation.files import (
     write_parquet,
 )
 from pipeline import dataset
+from pipeline import report as readable
 from pipeline.failures import Failure
 from pipeline.readers import RawRun, read_csv, read_mdf, read_parquet
 from pipeline.runlog import canonical_runs
@@ -260,7 +262,7 @@ def _unchanged_inputs(known: dict | None, out: Path, session_id: str, rules_hash
     if not known or known["rules_hash"] != rules_hash:
         return None
     samples_file, report = _outputs(out, session_id)
-    expected = [samples_file] if known["runs_ingested"] else []
+    expected = [Store(out).readable_report(session_id)] + ([samples_file] if known["runs_ingested"] else [])
     expected += [report] if known["failures"] else []
     return known["inputs"] if all(p.exists() for p in expected) else None
 
@@ -277,6 +279,13 @@ def validate_session(folder: Path, raw_root: Path, settings: IngestSettings, unc
     if inputs == unchanged:
         return inputs, None
     return inputs, _process_or_quarantine(_Scan(folder, tree, inputs, None, None), raw_root, settings)
+
+
+def check_session(folder: Path, settings: IngestSettings = IngestSettings()) -> tuple[SessionOutcome, dict | None]:
+    """One session validated exactly as ``ingest`` would (``drivefeel check``): what would happen
+    to it, and its report (None when nothing failed). Reads only the session's files; writes nothing."""
+    _, batch = validate_session(folder, folder.parent, settings, None)
+    return batch.outcome, batch.report
 
 
 def _process_or_quarantine(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
@@ -338,6 +347,7 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
         batch.outcome.report = report
     elif report.parent.exists():
         shutil.rmtree(report.parent)
+    readable.write(Store(root).readable_report(session_id), batch.report or _report(batch.outcome, False, [], []), batch.runs, batch.samples)
     o = batch.outcome
     manifest["sessions"][session_id] = {
         "inputs": inputs,
@@ -354,8 +364,9 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
 def _remove(root: Path, tables: _Tables, session_id: str, manifest: dict) -> None:
     samples_file, report = _outputs(root, session_id)
     samples_file.unlink(missing_ok=True)
-    if report.parent.exists():
-        shutil.rmtree(report.parent)
+    for folder in (report.parent, Store(root).reports(session_id)):
+        if folder.exists():
+            shutil.rmtree(folder)
     tables.replace("sessions", session_id, pd.DataFrame())
     tables.replace("questionnaire", session_id, pd.DataFrame())
     del manifest["sessions"][session_id]
