@@ -56,8 +56,9 @@ def _settings(ctx: click.Context):
 @click.option("--store", "--out", "out_dir", default=DEFAULT_STORE, show_default=True, type=click.Path(file_okay=False, path_type=Path), help="The processed store to bring up to date (--out is the same).")
 @click.option("--workers", type=click.IntRange(min=1), default=None, help="Validate the sessions on a local Dask cluster of this many processes.")
 @click.option("--scheduler", default=None, metavar="ADDRESS", help="Validate the sessions on a running Dask cluster (tcp://HOST:8786); its workers must see RAW_DIR at the same path (give it absolute).")
+@click.option("--no-figures", is_flag=True, help="Write the readable reports (reports/<session>/report.md) without their figures, about 0.2 s of CPU each.")
 @click.pass_context
-def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None, scheduler: str | None) -> None:
+def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None, scheduler: str | None, no_figures: bool) -> None:
     """Validate the sessions in RAW_DIR (default data/raw) and bring the store up to date.
 
     Exits 0 when everything is in the store, 1 when anything is quarantined. The store is
@@ -81,6 +82,7 @@ def ingest(ctx: click.Context, raw_dir: Path, out_dir: Path, workers: int | None
             on_wait=lambda: click.echo(f"waiting for another ingest to release {out_dir} ...", err=True),
             dataset_settings=settings.dataset,
             client=client,
+            figures=not no_figures,
         )
 
     try:
@@ -117,6 +119,7 @@ def init_command(logs: tuple[Path, ...], session_dir: Path) -> None:
     from pipeline.init import InitError, skeleton
     from pipeline.session import QUESTIONNAIRE_FILE, SESSION_FILE
 
+    session_dir = _named(session_dir)
     existing = [session_dir / name for name in (SESSION_FILE, QUESTIONNAIRE_FILE) if (session_dir / name).exists()]
     if existing:
         click.echo(f"error: {existing[0]} exists [session_exists]: drivefeel init never writes over a session; choose another --out, or edit the session and run `drivefeel check {session_dir}`", err=True)
@@ -156,6 +159,7 @@ def check(ctx: click.Context, session_dir: Path) -> None:
     from pipeline.ingest import check_session, session_folders
     from pipeline.session import SESSION_FILE
 
+    session_dir = _named(session_dir)
     if not (session_dir / SESSION_FILE).exists():
         inside = [f.name for f in session_folders(session_dir) if (f / SESSION_FILE).exists()]
         if inside:
@@ -173,6 +177,11 @@ def check(ctx: click.Context, session_dir: Path) -> None:
     for warning in (report or {}).get("warnings", []):
         click.echo(f"    warning: {_described(warning)}")
     sys.exit(0 if outcome.status == "ingested" else 1)
+
+
+def _named(folder: Path) -> Path:
+    """A session folder as a path that ends in its name (``.`` and ``..`` resolved): the name is the session id."""
+    return folder if folder.name not in ("", "..") else folder.resolve()
 
 
 def _described(entry: dict) -> str:

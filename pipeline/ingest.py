@@ -256,13 +256,17 @@ def _report(outcome: SessionOutcome, session_quarantined: bool, runs: list[str],
     }
 
 
-def _unchanged_inputs(known: dict | None, out: Path, session_id: str, rules_hash: str) -> dict | None:
+def _unchanged_inputs(known: dict | None, out: Path, session_id: str, rules_hash: str, figures: bool = True) -> dict | None:
     """The inputs a session was last ingested from, when the same rules made it and its outputs
-    are all still in the store: the same inputs again leave it alone."""
+    (with ``figures``, its runs' figures too) are all still in the store: the same inputs again
+    leave it alone."""
     if not known or known["rules_hash"] != rules_hash:
         return None
     samples_file, report = _outputs(out, session_id)
-    expected = [Store(out).readable_report(session_id)] + ([samples_file] if known["runs_ingested"] else [])
+    store = Store(out)
+    expected = [store.readable_report(session_id)] + ([samples_file] if known["runs_ingested"] else [])
+    if figures:
+        expected += [store.report_figures(session_id) / name for run_id in known["runs_ingested"] for name in readable.figure_files(run_id)]
     expected += [report] if known["failures"] else []
     return known["inputs"] if all(p.exists() for p in expected) else None
 
@@ -332,8 +336,8 @@ def _outputs(root: Path, session_id: str) -> tuple[Path, Path]:
     return store.samples(session_id), store.quarantine_report(session_id)
 
 
-def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str) -> None:
-    """Write one session's outputs, then record it in the manifest."""
+def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: dict[str, str], rules_hash: str, figures: bool = True) -> None:
+    """Write one session's outputs (its readable report with or without ``figures``), then record it in the manifest."""
     session_id = batch.outcome.session_id
     samples_file, report = _outputs(root, session_id)
     if batch.samples is not None:
@@ -347,7 +351,7 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
         batch.outcome.report = report
     elif report.parent.exists():
         shutil.rmtree(report.parent)
-    readable.write(Store(root).readable_report(session_id), batch.report or _report(batch.outcome, False, [], []), batch.runs, batch.samples)
+    readable.write(Store(root).readable_report(session_id), batch.report or _report(batch.outcome, False, [], []), batch.runs, batch.samples, figures)
     o = batch.outcome
     manifest["sessions"][session_id] = {
         "inputs": inputs,
@@ -389,12 +393,13 @@ class _Run:
     manifest: dict
     rules_hash: str
     previous: dict
+    figures: bool = True
 
     def unchanged(self, folder: Path) -> dict | None:
-        return _unchanged_inputs(self.previous.get(folder.name), self.out, folder.name, self.rules_hash)
+        return _unchanged_inputs(self.previous.get(folder.name), self.out, folder.name, self.rules_hash, self.figures)
 
     def commit(self, batch: _Batch, inputs: dict[str, str]) -> None:
-        _commit(self.out, self.tables, batch, self.manifest, inputs, self.rules_hash)
+        _commit(self.out, self.tables, batch, self.manifest, inputs, self.rules_hash, self.figures)
 
 
 def _in_threads(run: _Run, folders: list[Path], bar) -> list[SessionOutcome]:
@@ -466,13 +471,16 @@ def ingest(
     on_wait: Callable[[], None] | None = None,
     dataset_settings: dataset.DatasetSettings = dataset.DatasetSettings(),
     client=None,
+    figures: bool = True,
 ) -> IngestResult:
     """Bring the store at ``out`` up to date with the sessions in ``raw_root``, then its ``runs.parquet``.
 
     Sessions whose inputs and rules are unchanged since the last ingest are left alone; the
     dataset is rebuilt only when a session or the dataset's configuration changed. With a Dask
     ``client`` (:func:`foundation.cluster.dask_client`) the sessions are validated on its workers,
-    which must see ``raw_root`` at the same path; the result is the same.
+    which must see ``raw_root`` at the same path; the result is the same. Without ``figures`` the
+    readable reports have no figures (each costs about 0.2 s of CPU); a later ingest with them
+    draws those missing.
     """
     from tqdm import tqdm
 
@@ -488,7 +496,7 @@ def ingest(
         for gone in sorted(set(manifest["sessions"]) - {f.name for f in folders}):
             _remove(out, tables, gone, manifest)
             outcomes.append(SessionOutcome(gone, "removed"))
-        run = _Run(raw_root, out, settings, tables, manifest, rules_hash, dict(manifest["sessions"]))
+        run = _Run(raw_root, out, settings, tables, manifest, rules_hash, dict(manifest["sessions"]), figures)
         with tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False) as bar:
             outcomes += _in_threads(run, folders, bar) if client is None else _on_dask(run, folders, bar, client)
         rebuilt = dataset.update(out, manifest, tables.frames["sessions"], tables.frames["questionnaire"], dataset_settings, settings.derivatives)

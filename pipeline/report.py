@@ -23,11 +23,12 @@ import pandas as pd
 
 from foundation.files import atomic_write
 from schemas.signals import SIGNALS
+from schemas.units import KMH
 
 FIGURES = "figures"
 #: Resolution of the figures: legible on a screen, about 40 kB a figure.
 DPI = 80
-FAILURE_FIELDS = ("file", "column", "row", "time_s", "rule", "message", "value")
+FAILURE_FIELDS = ("file", "column", "row", "time_s", "rule", "message", "value", "value_si")
 STATUS_SAID = {
     "ingested": "ingested: every run is in the store",
     "partial": "partly ingested: some runs are quarantined",
@@ -135,15 +136,24 @@ def _peak(values) -> float:
     return float(np.nanmax(values)) if np.isfinite(values).any() else float("nan")
 
 
-def render(report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None) -> tuple[str, dict[str, bytes]]:
+def figure_files(run_id: str) -> tuple[str, str]:
+    """The file names of a run's two figures in ``figures/``: its signals, and a_y against v_x·r."""
+    return f"{run_id}-signals.png", f"{run_id}-ay-vs-vx-r.png"
+
+
+def render(report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None, figures: bool = True) -> tuple[str, dict[str, bytes]]:
     """The markdown of a session's readable report and its figures (PNG bytes by file name under
-    ``figures/``), from its ``report.json`` content (the same keys for a clean session, without
-    failures), its ``sessions.parquet`` rows and its samples (None when no run went in)."""
+    ``figures/``; none without ``figures``), from its ``report.json`` content (the same keys for a
+    clean session, without failures), its ``sessions.parquet`` rows and its samples (None when no
+    run went in)."""
     session_id = report["session_id"]
     failures = report.get("failures", [])
     lines = [f"# Session {session_id}: {STATUS_SAID.get(report['status'], report['status'])}", ""]
     kept_out = report.get("quarantined_runs", [])
-    lines += [f"{report.get('runs_ingested', len(runs))} runs ingested, {len(kept_out)} quarantined, {len(failures)} failures." + (" The session's metadata is unusable, so none of its runs was read." if report.get("session_quarantined") else ""), ""]
+    if report.get("session_quarantined"):
+        lines += [f"Quarantined as a whole: its metadata is unusable, so none of its runs was read; {len(failures)} failures.", ""]
+    else:
+        lines += [f"{report.get('runs_ingested', len(runs))} runs ingested, {len(kept_out)} quarantined, {len(failures)} failures.", ""]
     if failures:
         lines += [f"## Failures ({len(failures)})", "", "Row: the data row counted from 1 after the header (line = row + 1), or the `[[runs]]` entry of session.toml.", ""]
         lines += _table(failures, FAILURE_FIELDS)
@@ -156,7 +166,7 @@ def render(report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None) -> tu
         held = report.get("quarantined_questionnaire_rows", [])
         if held:
             lines += ["Their questionnaire rows, as written:", "", *_table(held, tuple(held[0]))]
-    figures: dict[str, bytes] = {}
+    drawn_figures: dict[str, bytes] = {}
     if len(runs):
         lines += ["## Runs", ""]
         lines += _table(
@@ -165,7 +175,7 @@ def render(report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None) -> tu
                     "run": r.run_id,
                     "driver": r.driver_id,
                     "test": r.test,
-                    "target km/h": round(r.target_speed_mps * 3.6, 1),
+                    "target km/h": round(r.target_speed_mps / KMH, 1),
                     "file": r.source_file,
                     "samples": r.n_samples,
                     "duration s": round(r.duration_s, 2),
@@ -176,32 +186,34 @@ def render(report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None) -> tu
             ],
             ("run", "driver", "test", "target km/h", "file", "samples", "duration s", "rate Hz", "interpolated"),
         )
-        drawn = RunFigures(_signals(samples)) if samples is not None and len(samples) else None
+        has_samples = samples is not None and len(samples)
+        drawn = RunFigures(_signals(samples)) if has_samples and figures else None
+        if has_samples and not figures:
+            lines += ["Figures not drawn (`drivefeel ingest --no-figures`).", ""]
         for run_id in runs["run_id"]:
-            run = samples[samples["run_id"] == run_id] if drawn is not None else pd.DataFrame()
+            run = samples[samples["run_id"] == run_id] if has_samples else pd.DataFrame()
             if not len(run):
                 continue
-            signals, consistency = f"{run_id}-signals.png", f"{run_id}-ay-vs-vx-r.png"
-            figures[signals] = drawn.signals(run_id, run)
-            figures[consistency] = drawn.consistency(run_id, run)
+            signals, consistency = figure_files(run_id)
             kinematic = kinematic_lateral_acceleration(run["vx_mps"], run["yaw_rate_radps"])
             lines += [
                 f"### {run_id}",
                 "",
-                f"peak |a_y| {_peak(run['ay_mps2']):.2f} m/s², peak |v_x·r| {_peak(kinematic):.2f} m/s², mean v_x {run['vx_mps'].mean() * 3.6:.1f} km/h",
-                "",
-                f"![{run_id}: canonical signals]({FIGURES}/{signals})",
-                f"![{run_id}: a_y against v_x·r]({FIGURES}/{consistency})",
+                f"peak |a_y| {_peak(run['ay_mps2']):.2f} m/s², peak |v_x·r| {_peak(kinematic):.2f} m/s², mean v_x {run['vx_mps'].mean() / KMH:.1f} km/h",
                 "",
             ]
-    return "\n".join(lines), figures
+            if drawn is not None:
+                drawn_figures[signals] = drawn.signals(run_id, run)
+                drawn_figures[consistency] = drawn.consistency(run_id, run)
+                lines += [f"![{run_id}: canonical signals]({FIGURES}/{signals})", f"![{run_id}: a_y against v_x·r]({FIGURES}/{consistency})", ""]
+    return "\n".join(lines), drawn_figures
 
 
-def write(path: Path, report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None) -> None:
-    """Write the readable report at ``path`` (``report.md``) and its figures beside it in
-    ``figures/``: each file atomically, the figures first, then the text; figures of runs no
-    longer in the session are removed."""
-    text, figures = render(report, runs, samples)
+def write(path: Path, report: dict, runs: pd.DataFrame, samples: pd.DataFrame | None, figures: bool = True) -> None:
+    """Write the readable report at ``path`` (``report.md``) and, with ``figures``, its figures
+    beside it in ``figures/``: each file atomically, the figures first, then the text; figures
+    not of this report (runs no longer in the session) are removed."""
+    text, figures = render(report, runs, samples, figures)
     folder = path.parent / FIGURES
     for name, data in figures.items():
         atomic_write(folder / name, lambda tmp, data=data: tmp.write_bytes(data))
@@ -210,3 +222,5 @@ def write(path: Path, report: dict, runs: pd.DataFrame, samples: pd.DataFrame | 
         for stale in folder.iterdir():
             if stale.name not in figures:
                 stale.unlink()
+        if not figures:
+            folder.rmdir()

@@ -66,7 +66,10 @@ class Store:
         self.raw.mkdir()
 
     def ingest(self, **kwargs):
-        return ingest(self.raw, self.out, **kwargs)
+        """Ingest, without the readable reports' figures unless asked (``figures=True``): drawing
+        them triples the time of the rule and store tests (446 s against 138 s on two loaded cores),
+        and tests/pipeline/test_report.py asks for them."""
+        return ingest(self.raw, self.out, **{"figures": False, **kwargs})
 
     def report(self, session_id: str = "s1") -> dict:
         return json.loads((self.out / "quarantine" / session_id / "report.json").read_text())

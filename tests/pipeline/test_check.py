@@ -66,3 +66,10 @@ def test_a_folder_without_a_session_file_is_a_failure_not_a_traceback(tmp_path):
     done = check(tmp_path / "empty")
     assert isinstance(done.exception, SystemExit) and done.exit_code == 1  # an exit, not an exception caught by the runner
     assert done.output.splitlines()[1].endswith("session.toml: [file_exists] the file does not exist")
+
+
+def test_the_current_folder_is_checked_under_its_own_name(tmp_path, monkeypatch):
+    folder = closedform.write_session(tmp_path / "raw", closedform.session_document("s1"))
+    monkeypatch.chdir(folder)
+    done = check(".")
+    assert done.exit_code == 0 and done.output == "s1: would ingest cleanly: 3 runs\n"

@@ -30,7 +30,7 @@ def partial_session(store):
 
 def test_a_clean_session_has_a_report_with_two_figures_per_run(store):
     closedform.write_session(store.raw, closedform.session_document("s1"))
-    result = store.ingest()
+    result = store.ingest(figures=True)
     assert result.clean
     paths = Store(store.out)
     text = paths.readable_report("s1").read_text()
@@ -43,7 +43,7 @@ def test_a_clean_session_has_a_report_with_two_figures_per_run(store):
 
 def test_the_report_states_the_peaks_of_the_stored_samples(store):
     closedform.write_session(store.raw, closedform.session_document("s1"))
-    store.ingest()
+    store.ingest(figures=True)
     samples = pd.read_parquet(Store(store.out).samples("s1"))
     text = Store(store.out).readable_report("s1").read_text()
     for run_id, run in samples.groupby("run_id", observed=True):
@@ -54,7 +54,7 @@ def test_the_report_states_the_peaks_of_the_stored_samples(store):
 
 def test_a_partial_session_lists_its_failures_and_draws_only_the_runs_that_went_in(store):
     partial_session(store)
-    store.ingest()
+    store.ingest(figures=True)
     paths = Store(store.out)
     text = paths.readable_report("s1").read_text()
     failures = store.failures("s1")
@@ -69,7 +69,7 @@ def test_a_session_quarantined_as_a_whole_is_a_list_of_failures(store):
     document = closedform.session_document("s1")
     del document["track"]
     closedform.write_session(store.raw, document)
-    store.ingest()
+    store.ingest(figures=True)
     paths = Store(store.out)
     text = paths.readable_report("s1").read_text()
     assert text.startswith("# Session s1: quarantined") and "none of its runs was read" in text
@@ -79,10 +79,10 @@ def test_a_session_quarantined_as_a_whole_is_a_list_of_failures(store):
 
 def test_the_report_is_rewritten_with_the_session_and_removed_with_it(store):
     folder = partial_session(store)
-    store.ingest()
+    store.ingest(figures=True)
     paths = Store(store.out)
     closedform.write_session(store.raw, closedform.session_document("s1"))  # r2 fixed
-    store.ingest()
+    store.ingest(figures=True)
     text = paths.readable_report("s1").read_text()
     assert text.startswith("# Session s1: ingested") and "## Failures" not in text
     assert len(list(paths.report_figures("s1").iterdir())) == 6
@@ -90,20 +90,32 @@ def test_the_report_is_rewritten_with_the_session_and_removed_with_it(store):
     document["runs"] = document["runs"][:1]
     (folder / "session.toml").write_text(tomli_w.dumps(document))
     closedform.questionnaire(document).to_csv(folder / "questionnaire.csv", index=False)
-    store.ingest()
+    store.ingest(figures=True)
     assert sorted(p.name for p in paths.report_figures("s1").iterdir()) == ["r1-ay-vs-vx-r.png", "r1-signals.png"]
     shutil.rmtree(folder)
-    store.ingest()
+    store.ingest(figures=True)
     assert not paths.reports("s1").exists()
 
 
 def test_a_store_without_reports_gets_them_at_the_next_ingest(store):
     closedform.write_session(store.raw, closedform.session_document("s1"))
-    store.ingest()
+    store.ingest(figures=True)
     paths = Store(store.out)
     shutil.rmtree(paths.reports("s1"))
-    outcome = store.ingest().outcomes[0]
+    outcome = store.ingest(figures=True).outcomes[0]
     assert outcome.status == "ingested" and paths.readable_report("s1").is_file()
+
+
+def test_without_figures_the_report_says_so_and_a_later_ingest_draws_them(store):
+    closedform.write_session(store.raw, closedform.session_document("s1"))
+    store.ingest(figures=False)
+    paths = Store(store.out)
+    text = paths.readable_report("s1").read_text()
+    assert "Figures not drawn (`drivefeel ingest --no-figures`)." in text and not linked_figures(text)
+    assert not paths.report_figures("s1").exists() and "### r1" in text
+    assert store.ingest(figures=False).outcomes[0].status == "up_to_date"
+    assert store.ingest(figures=True).outcomes[0].status == "ingested"
+    assert len(linked_figures(paths.readable_report("s1").read_text())) == 6
 
 
 def test_warnings_of_a_report_are_shown_when_it_has_them():
