@@ -6,7 +6,9 @@ script builds a synthetic raw store in a temporary directory (default 4 sessions
 100 Hz x 20 s, CSV), then, in each of ``--repeat`` rounds, times
 
 * the baseline: ``pyarrow.csv.read_csv`` of every run file, nothing else;
-* a cold ingest: ``pipeline.ingest.ingest`` of the raw store into a new, empty store;
+* a cold ingest: ``pipeline.ingest.ingest`` of the raw store into a new, empty store, its
+  readable reports without figures (``figures=False``: the target is about validating and
+  converting; each figure costs about 0.2 s of CPU more, docs/data-format.md);
 
 and prints the best (and median) wall time of each, rows per second, the ratio ingest / baseline,
 and the CPU time of each (on a shared machine the wall ratio moves with the neighbours' load;
@@ -27,6 +29,7 @@ import argparse
 import statistics
 import sys
 import tempfile
+from functools import partial
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,8 +38,8 @@ sys.path.insert(0, str(ROOT))
 import pyarrow.csv as pacsv  # noqa: E402
 
 from bench.timing import timed  # noqa: E402
-from pipeline.ingest import IngestResult, ingest  # noqa: E402
 from fieldsim.closedform import run_signals, session_document, write_session  # noqa: E402
+from pipeline.ingest import IngestResult, ingest  # noqa: E402
 
 RATE_HZ = 100.0
 TARGET = 3.0
@@ -108,11 +111,11 @@ def main(argv: list[str] | None = None) -> None:
             baseline.append(seconds)
             baseline_cpu.append(cpu)
             out = tmp / f"store-{k}"
-            result, seconds, cpu = timed(ingest, raw, out)
+            result, seconds, cpu = timed(partial(ingest, figures=False), raw, out)
             cold.append(seconds)
             cold_cpu.append(cpu)
             check(result, "ingested", n_runs)
-        result, again, _ = timed(ingest, raw, out)
+        result, again, _ = timed(partial(ingest, figures=False), raw, out)
         check(result, "up_to_date", n_runs)
 
     best_base, best_cold = min(baseline), min(cold)
