@@ -38,12 +38,20 @@ from foundation.files import (
 )
 from pipeline import dataset
 from pipeline.failures import Failure
+from pipeline.plausibility import Checked, SessionFiles, check_session
 from pipeline.readers import RawRun, read_csv, read_mdf, read_parquet
 from pipeline.runlog import canonical_runs
-from pipeline.session import LoadedSession, SessionSpec, load_session
+from pipeline.session import (
+    QUESTIONNAIRE_FILE,
+    SESSION_FILE,
+    LoadedSession,
+    SessionSpec,
+    load_session,
+)
 from pipeline.settings import IngestSettings
 from schemas.questionnaire import COLUMNS
 from schemas.session import GEOMETRY_KEYS
+from vehicle.conditioning import conditioned, mounting_problem, mounting_rotation
 from vehicle.indices import with_sample_indices
 
 STORE_FORMAT = 1
@@ -62,6 +70,7 @@ class SessionOutcome:
     interpolated_samples: int = 0
     failures: list[Failure] = field(default_factory=list)
     report: Path | None = None
+    warnings: list[Failure] = field(default_factory=list)  # plausibility findings of severity warning: the runs went in
 
 
 @dataclass
@@ -166,6 +175,8 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
     runs = pd.DataFrame()
     questionnaire = pd.DataFrame()
     rejected = set(loaded.rejected_runs)
+    warnings: list[Failure] = []
+    kept = []
     if spec is not None:
         files = {run.run_id: (folder / run.file).as_posix() for run in spec.runs}
         names = tuple(c.raw_name for c in spec.channels)
@@ -194,7 +205,15 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
         rejected |= canonical.rejected
         kept = [r for r in spec.runs if r.run_id in canonical.stats.index]
         if kept:
-            samples = with_sample_indices(canonical.samples, settings.derivatives)
+            samples, checked = _conditioned_and_checked(canonical.samples, spec, loaded, folder, files, settings)
+            failures += checked.failures
+            warnings += checked.warnings
+            rejected |= checked.rejected
+            kept = [r for r in kept if r.run_id not in checked.rejected]
+            if checked.rejected:
+                samples = samples[~samples["run_id"].isin(checked.rejected)].reset_index(drop=True)
+                samples["run_id"] = samples["run_id"].cat.remove_unused_categories()
+        if kept:
             samples.insert(0, "session_id", pd.Categorical.from_codes(np.zeros(len(samples), dtype=int), categories=[session_id]))
             runs = pd.DataFrame(
                 [
@@ -225,6 +244,8 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
             runs = runs.astype({k: float for k in GEOMETRY_KEYS})
             questionnaire = loaded.questionnaire[loaded.questionnaire["run_id"].isin([r.run_id for r in kept])]
             questionnaire = questionnaire.assign(session_id=session_id)[["session_id", *COLUMNS]]
+    if not kept:
+        samples = None
     n_ingested = len(runs)
     interpolated = int(runs["interpolated_samples"].sum()) if n_ingested else 0
     if spec is None:
@@ -233,12 +254,34 @@ def _process(scan: _Scan, raw_root: Path, settings: IngestSettings) -> _Batch:
         status = "partial" if n_ingested else "quarantined"
     else:
         status = "ingested"
-    outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures)
+    outcome = SessionOutcome(session_id, status, n_ingested, len(rejected), interpolated, failures, warnings=warnings)
     report = None
-    if failures:
+    if failures or warnings:
         held_back = _held_back(loaded, set(runs["run_id"]) if n_ingested else set())
         report = _report(outcome, spec is None, sorted(rejected), held_back)
     return _Batch(outcome, samples, runs, questionnaire, report)
+
+
+def _conditioned_and_checked(
+    canonical: pd.DataFrame, spec: SessionSpec, loaded: LoadedSession, folder: Path, files: dict[str, str], settings: IngestSettings
+) -> tuple[pd.DataFrame, Checked]:
+    """The session's canonical samples conditioned (mounting, gravity, low-pass), with the
+    per-sample indices, and what the plausibility rules found in them."""
+    toml = (folder / SESSION_FILE).as_posix()
+    problem = mounting_problem(mounting_rotation(*spec.imu_mounting_deg), {c.canonical for c in spec.channels})
+    run_ids = set(canonical["run_id"].astype(str))
+    if problem is not None:
+        failure = Failure(toml, "imu_mounting", f"cannot turn the IMU into vehicle axes: {problem}", "logger.imu_mounting_deg", value=str(spec.imu_mounting_deg))
+        return canonical, Checked(failures=[failure], rejected=run_ids)
+    samples = with_sample_indices(conditioned(canonical, settings.conditioning, spec.imu_mounting_deg), settings.derivatives)
+    lost = sorted(set(samples.loc[~np.isfinite(samples[["ay_mps2", "yaw_rate_radps"]]).all(axis=1), "run_id"].astype(str)))
+    failures = [
+        Failure(files[r], "imu_mounting", "the IMU's mounting rotation needs a channel this file lacks (see [logger] imu_mounting_deg)", "logger.imu_mounting_deg", run_id=r)
+        for r in lost
+    ]
+    names = SessionFiles(toml, (folder / QUESTIONNAIRE_FILE).as_posix(), files)
+    checked = check_session(samples[~samples["run_id"].isin(lost)], spec, loaded.questionnaire, names, settings.plausibility)
+    return samples, Checked(checked.warnings, failures + checked.failures, checked.rejected | set(lost))
 
 
 def _report(outcome: SessionOutcome, session_quarantined: bool, runs: list[str], held_back: list[dict]) -> dict:
@@ -251,6 +294,7 @@ def _report(outcome: SessionOutcome, session_quarantined: bool, runs: list[str],
         "quarantined_runs": runs,
         "quarantined_questionnaire_rows": held_back,
         "failures": [f.as_dict() for f in outcome.failures],
+        "warnings": [w.as_dict() for w in outcome.warnings],
     }
 
 
@@ -347,6 +391,7 @@ def _commit(root: Path, tables: _Tables, batch: _Batch, manifest: dict, inputs: 
         "runs_quarantined": o.runs_quarantined,
         "interpolated_samples": o.interpolated_samples,
         "failures": len(o.failures),
+        "warnings": len(o.warnings),
     }
     write_json(Store(root).manifest, manifest)
 
@@ -465,7 +510,13 @@ def ingest(
     """
     from tqdm import tqdm
 
-    rules = {"store_format": STORE_FORMAT, "rules": asdict(settings.rules), "derivatives": asdict(settings.derivatives)}
+    rules = {
+        "store_format": STORE_FORMAT,
+        "rules": asdict(settings.rules),
+        "derivatives": asdict(settings.derivatives),
+        "conditioning": asdict(settings.conditioning),
+        "plausibility": asdict(settings.plausibility),
+    }
     rules_hash = sha256(json.dumps(rules, sort_keys=True).encode())
     outcomes: list[SessionOutcome] = []
     with locked(out, settings.lock_timeout_s, on_wait):

@@ -22,6 +22,7 @@ from schemas.questionnaire import COLUMNS, ITEMS, parse_answers, questionnaire_s
 from schemas.session import (
     DEFAULT_SCALE,
     GEOMETRY_KEYS,
+    MOUNTING_ANGLES,
     channels_schema,
     inside_folder,
     required_signals_schema,
@@ -71,6 +72,7 @@ class SessionSpec:
     resample_hz: float | None
     channels: tuple[Channel, ...]
     runs: tuple[RunSpec, ...]
+    imu_mounting_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)  # roll, pitch, yaw of the IMU frame
 
 
 @dataclass
@@ -257,6 +259,7 @@ def load_session(session_dir: Path, files: Mapping[str, bytes | None]) -> Loaded
         resample_hz=fields.get("logger.resample_hz"),
         channels=channel_specs,
         runs=run_specs,
+        imu_mounting_deg=tuple(float(fields.get("logger.imu_mounting_deg", {}).get(k, 0.0)) for k in MOUNTING_ANGLES),
     )
     kept = answers[~answers.index.isin(list(bad_rows))]
     kept = kept[kept["run_id"].isin({r.run_id for r in run_specs})]

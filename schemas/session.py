@@ -18,6 +18,7 @@ from schemas.checks import (
     id_check,
     is_date,
     is_integer,
+    is_number,
     is_positive,
     is_text,
     optional,
@@ -35,6 +36,12 @@ GEOMETRY: dict[str, tuple[str, ...]] = {
 }
 GEOMETRY_KEYS: tuple[str, ...] = tuple(dict.fromkeys(key for keys in GEOMETRY.values() for key in keys))
 DEFAULT_SCALE = (1, 10)
+MOUNTING_ANGLES = ("roll", "pitch", "yaw")
+
+
+def is_mounting(value) -> bool:
+    """``[logger] imu_mounting_deg``: a table of some of roll, pitch and yaw, each a number of degrees."""
+    return isinstance(value, dict) and set(value) <= set(MOUNTING_ANGLES) and all(is_number(v) for v in value.values())
 
 
 def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
@@ -58,6 +65,13 @@ def session_fields_schema(folder_name: str) -> pa.DataFrameSchema:
                 )
             ),
             "logger.resample_hz": optional(elementwise(is_positive, "positive", "must be a number > 0")),
+            "logger.imu_mounting_deg": optional(
+                elementwise(
+                    is_mounting,
+                    "imu_mounting",
+                    "must be a table {roll = …, pitch = …, yaw = …} of the IMU frame's angles to the vehicle's in degrees (a missing one is 0)",
+                )
+            ),
         },
         strict=True,
         name="session.toml",

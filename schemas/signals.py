@@ -26,6 +26,9 @@ SIGNALS: dict[str, Signal] = {
         Signal("y_m", "length", False, "position north/left in the track frame"),
         Signal("psi_rad", "angle", False, "heading (yaw angle)"),
         Signal("ax_mps2", "acceleration", False, "longitudinal acceleration"),
+        Signal("az_mps2", "acceleration", False, "vertical acceleration (measured specific force, positive up: +g at rest)"),
+        Signal("roll_rad", "angle", False, "body roll angle to the horizontal (positive right side down)"),
+        Signal("pitch_rad", "angle", False, "body pitch angle to the horizontal (positive nose down)"),
         Signal("steer_rad", "angle", False, "road-wheel steering angle (positive left)"),
         Signal("steering_wheel_rad", "angle", False, "steering-wheel angle (positive left)"),
     )

@@ -27,6 +27,16 @@ DEMO_RAW = REPO / "data" / "raw"
 #: The shared CommonRoad reference files (tests that need them skip without ../shared/data).
 COMMONROAD = SHARED_DATA / "commonroad"
 
+
+def as_logged():
+    """Ingest settings that keep the canonical signals as converted (no low-pass) and check no
+    plausibility: for tests of reading and unit conversion on signals made up for that."""
+    from pipeline.plausibility import Plausibility
+    from pipeline.settings import IngestSettings
+    from vehicle.conditioning import Conditioning
+
+    return IngestSettings(conditioning=Conditioning(low_pass=False), plausibility=Plausibility.off())
+
 # ----------------------------------------------------------------------------- built once per run
 
 

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from schemas.signals import INDEX_COLUMNS
+from vehicle.conditioning import on_uniform_grid, run_blocks, zero_phase_low_pass
 
 #: Derived per-sample indices: name -> the canonical signal differentiated.
 DERIVED = {"lateral_jerk_mps3": "ay_mps2", "yaw_acc_radps2": "yaw_rate_radps"}
@@ -32,7 +33,7 @@ class DerivativeFilter:
     ----------
     method : {"savgol", "butterworth"}
         Savitzky-Golay smoothing (a local polynomial fit; keeps peaks) or a Butterworth low-pass
-        run forwards and backwards (``filtfilt``). Both are zero-phase: a peak stays where it was.
+        run forwards and backwards (:func:`vehicle.conditioning.zero_phase_low_pass`). Both are zero-phase: a peak stays where it was.
     window_s, polyorder : float, int
         Savitzky-Golay window (0.2 s: 21 samples at 100 Hz) and polynomial order (3). The
         smoothing passes the few hertz of a lane change and removes the logger's white noise.
@@ -117,12 +118,7 @@ def smooth(values: np.ndarray, dt: float, settings: DerivativeFilter) -> np.ndar
         out[:half] = edge @ values[:window]
         out[n - half :] = (edge @ values[::-1][:window])[::-1]
         return out
-    from scipy import signal
-
-    b, a = signal.butter(settings.order, settings.cutoff_hz, fs=1.0 / dt)
-    if n <= 3 * max(len(a), len(b)):
-        return values.copy()
-    return signal.filtfilt(b, a, values)
+    return zero_phase_low_pass(values, dt, settings.cutoff_hz, settings.order)
 
 
 def derivative(t_s: np.ndarray, values: np.ndarray, settings: DerivativeFilter) -> np.ndarray:
@@ -130,12 +126,7 @@ def derivative(t_s: np.ndarray, values: np.ndarray, settings: DerivativeFilter) 
     t_s, values = np.asarray(t_s, float), np.asarray(values, float)
     if len(values) < 2:
         return np.zeros(len(values))
-    dt = float(np.median(np.diff(t_s)))
-    grid = t_s[0] + dt * np.arange(int(round((t_s[-1] - t_s[0]) / dt)) + 1)
-    if len(grid) == len(t_s) and np.allclose(grid, t_s, rtol=0.0, atol=1e-6 * dt):
-        return np.gradient(smooth(values, dt, settings), dt)  # logged uniformly: nothing to resample
-    uniform = np.interp(grid, t_s, values)
-    return np.interp(t_s, grid, np.gradient(smooth(uniform, dt, settings), dt))
+    return on_uniform_grid(t_s, values, lambda uniform, dt: np.gradient(smooth(uniform, dt, settings), dt))
 
 
 def settled_samples(n: int, dt: float, settings: DerivativeFilter) -> int:
@@ -154,22 +145,12 @@ def with_sample_indices(samples: pd.DataFrame, settings: DerivativeFilter) -> pd
     """``samples`` (runs as contiguous blocks of ``run_id``) with the derived per-sample indices added."""
     out = samples.copy(deep=False)
     t = samples["t_s"].to_numpy()
-    bounds = np.append(_blocks(samples), len(samples)) if len(samples) else np.array([0])
+    bounds = np.append(run_blocks(samples), len(samples)) if len(samples) else np.array([0])
     for name, source in DERIVED.items():
         values = samples[source].to_numpy(dtype=float)
         derived = np.concatenate([derivative(t[a:b], values[a:b], settings) for a, b in zip(bounds[:-1], bounds[1:])] or [values[:0]])
         out.insert(out.columns.get_loc("interpolated"), name, derived)
     return out
-
-
-def _blocks(samples: pd.DataFrame) -> np.ndarray:
-    """Start row of each run: runs are contiguous blocks of ``run_id`` (and ``session_id``, if there)."""
-    keys = [pd.factorize(samples[k])[0] for k in ("session_id", "run_id") if k in samples]
-    change = np.zeros(len(samples), dtype=bool)
-    change[0] = True
-    for key in keys:
-        change[1:] |= key[1:] != key[:-1]
-    return np.flatnonzero(change)
 
 
 def running(values, how: str) -> np.ndarray:
@@ -209,7 +190,7 @@ def run_indices(samples: pd.DataFrame, aggregates: Aggregates) -> pd.DataFrame:
     """The five run-level indices, one row per run of ``samples`` (runs as contiguous blocks)."""
     if not len(samples):
         return pd.DataFrame(columns=["session_id", "run_id", *INDEX_COLUMNS])
-    starts = _blocks(samples)
+    starts = run_blocks(samples)
     rows = {k: samples[k].iloc[starts].astype(str).to_numpy() for k in ("session_id", "run_id")}
     rows |= {name: _aggregate(samples[name].to_numpy(dtype=float), starts, getattr(aggregates, name)) for name in INDEX_COLUMNS}
     return pd.DataFrame(rows).sort_values(["session_id", "run_id"], ignore_index=True)

@@ -14,6 +14,7 @@ import pytest
 
 from fieldsim.closedform import session_document, write_session
 from pipeline.ingest import ingest
+from tests.support import as_logged
 
 # --------------------------------------------------------------------------- end to end
 
@@ -49,7 +50,7 @@ def _mixed_unit_session(root: Path) -> tuple[Path, pd.DataFrame]:
 def test_declared_units_sign_and_scale_are_applied_on_ingest(tmp_path):
     _, raw = _mixed_unit_session(tmp_path / "raw")
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert result.clean, [f.describe() for o in result.outcomes for f in o.failures]
     assert [o.status for o in result.outcomes] == ["ingested"]
 

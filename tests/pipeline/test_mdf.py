@@ -18,7 +18,7 @@ from asammdf import MDF, Signal
 
 from fieldsim.closedform import questionnaire, session_document, write_session
 from pipeline.ingest import ingest
-from tests.support import SHARED_DATA
+from tests.support import SHARED_DATA, as_logged
 
 REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
 
@@ -141,7 +141,7 @@ def test_multirate_mdf_is_resampled_onto_one_uniform_grid(tmp_path, resample_hz,
     write_mdf_session(tmp_path / "raw", document, {"r1": multirate_groups()})
     out = tmp_path / "out"
 
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
 
     assert result.clean, failures_of(result)
     assert [o.status for o in result.outcomes] == ["ingested"]
@@ -182,7 +182,7 @@ def test_master_time_in_ms_is_converted_like_any_channel(tmp_path):
     channels = {**MDF_CHANNELS, "time": {"canonical": "t_s", "unit": "ms"}}
     write_mdf_session(tmp_path / "raw", mdf_document(channels=channels), {"r1": multirate_groups()})
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert result.clean, failures_of(result)
     t = pd.read_parquet(out / "samples" / "m1.parquet")["t_s"].to_numpy()
     assert t[0] == pytest.approx(SPAN[0], abs=1e-12)
@@ -194,7 +194,7 @@ def test_channel_absent_from_the_mdf_quarantines_the_run(tmp_path):
     channels["GyroZ"] = {"canonical": "yaw_rate_radps", "unit": "rad/s"}
     folder = write_mdf_session(tmp_path / "raw", mdf_document(channels=channels), {"r1": multirate_groups()})
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert [o.status for o in result.outcomes] == ["quarantined"]
     failures = read_report(out, "m1")["failures"]
     assert {(f["rule"], f["column"], f["file"], f["run_id"]) for f in failures} == {
@@ -210,7 +210,7 @@ def test_integer_channel_is_interpolated_linearly(tmp_path):
     groups[0][0] = Signal(np.arange(36, 36 + A_N, dtype=np.int16), ta, name="Speed", unit="km/h")
     write_mdf_session(tmp_path / "raw", mdf_document(), {"r1": groups})
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert result.clean, failures_of(result)
     samples = pd.read_parquet(out / "samples" / "m1.parquet")
     t = samples["t_s"].to_numpy()
@@ -234,7 +234,7 @@ def test_dropout_in_an_mdf_channel_is_not_bridged_silently(tmp_path):
     groups = with_group_a_lost(1.49, 2.51)  # one second of speed lost
     write_mdf_session(tmp_path / "raw", mdf_document(), {"r1": groups})
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert not result.clean
     assert "max_gap" in {f.rule for o in result.outcomes for f in o.failures}
 
@@ -260,7 +260,7 @@ def test_file_that_is_not_mdf_is_quarantined_as_unreadable(tmp_path, kind):
     folder = write_mdf_session(tmp_path / "raw", document, {"r1": multirate_groups(), "r2": _not_mdf(kind, tmp_path)})
     out = tmp_path / "out"
 
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
 
     (outcome,) = result.outcomes
     assert outcome.status == "partial"
@@ -284,7 +284,7 @@ def test_session_of_only_unreadable_mdf_is_quarantined(tmp_path):
     write_mdf_session(raw_root, mdf_document("m1"), {"r1": np.random.default_rng(3).bytes(1000)})
     write_mdf_session(raw_root, mdf_document("m2"), {"r1": multirate_groups()})  # processed after m1
     out = tmp_path / "out"
-    result = ingest(raw_root, out)
+    result = ingest(raw_root, out, as_logged())
     assert [(o.session_id, o.status) for o in result.outcomes] == [("m1", "quarantined"), ("m2", "ingested")]
     assert [f["rule"] for f in read_report(out, "m1")["failures"]] == ["readable"]
     assert not (out / "samples" / "m1.parquet").exists()
@@ -325,7 +325,7 @@ def test_real_comma2k19_drive_ingests_in_iso_axes(tmp_path, real_log):
     shutil.copyfile(real_log, copy)  # a copy inside the session: links out of the folder are refused
     out = tmp_path / "out"
 
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
 
     assert result.clean, failures_of(result)
     assert [o.status for o in result.outcomes] == ["ingested"]
@@ -393,7 +393,7 @@ def test_unit_stated_in_the_file_must_match_the_declaration(tmp_path):
     channels = {**MDF_CHANNELS, "Speed": {"canonical": "vx_mps", "unit": "m/s"}}  # the file says km/h
     folder = write_mdf_session(tmp_path / "raw", mdf_document(channels=channels), {"r1": multirate_groups()})
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert [o.status for o in result.outcomes] == ["quarantined"]
     (failure,) = read_report(out, "m1")["failures"]
     assert failure["rule"] == "unit_matches_file"
@@ -404,7 +404,7 @@ def test_short_mdf_dropout_is_filled_and_flagged(tmp_path):
     groups = with_group_a_lost(1.49, 1.59)  # four 50 Hz samples lost: an interval of 0.1 s, 5x the period
     write_mdf_session(tmp_path / "raw", mdf_document(), {"r1": groups})
     out = tmp_path / "out"
-    result = ingest(tmp_path / "raw", out)
+    result = ingest(tmp_path / "raw", out, as_logged())
     assert result.clean, failures_of(result)
     samples = pd.read_parquet(out / "samples" / "m1.parquet")
     filled = samples["interpolated"].to_numpy()
