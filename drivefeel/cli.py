@@ -539,11 +539,15 @@ def _print_summary(result, out_dir: Path) -> None:
             line += f" - {o.runs_ingested} runs in, {o.runs_quarantined} quarantined"
             if o.interpolated_samples:
                 line += f", {o.interpolated_samples} missing samples interpolated"
+            if o.warnings:
+                line += f", {len(o.warnings)} warning(s)"
         click.echo(line)
         for failure in o.failures[:MAX_PRINTED_FAILURES]:
             click.echo(f"    {failure.describe()}")
         if len(o.failures) > MAX_PRINTED_FAILURES:
             click.echo(f"    ... {len(o.failures) - MAX_PRINTED_FAILURES} more")
+        for warning in o.warnings[:MAX_PRINTED_FAILURES]:
+            click.echo(f"    warning: {warning.describe()}")
         if o.report is not None:
             click.echo(f"    report: {o.report}")
     if current:

@@ -8,7 +8,8 @@ The format's rules (``schemas``) see one value at a time; a wrong channel map or
 ``off`` (not checked).
 
 - ``scale_use``: the session's answers reach the upper and the lower part of the declared scale;
-- ``ay_matches_vx_r``: in steady cornering the lateral acceleration is v_x·r (sign, ratio, correlation);
+- ``ay_matches_vx_r``: in cornering the lateral acceleration follows v_x·r (sign, correlation),
+  in steady cornering it is v_x·r (ratio);
 - ``speed_matches_target``: the run's mean speed is its ``target_speed_kmh``;
 - ``radius_matches_curve``: a turning run's radius v_x / |r| is its ``curve_radius_m``.
 """
@@ -68,18 +69,21 @@ class ScaleUse:
 
 @dataclass(frozen=True)
 class SteadyCornering:
-    """Which samples are steady cornering, where a_y = v_x·r holds (the sideslip angle constant).
+    """Which samples are cornering, and steady cornering, where a_y = v_x·r holds (the sideslip
+    angle constant).
 
     Attributes
     ----------
     min_lateral_mps2 : float
-        |v_x·r| at least this (0.2 m/s²): far above the low-passed noise of v_x·r (below
+        Cornering: |v_x·r| at least this (0.2 m/s²), far above the low-passed noise of v_x·r (below
         0.01 m/s² on the simulated logger) and low enough that a highway's gentle curves count
         (the real log's peak |v_x·r| is 0.64 m/s²).
     max_yaw_acc_radps2 : float
-        |dr/dt| at most this (0.1 rad/s²): the yaw rate holds, so the sideslip rate does too.
+        Steady: besides, |dr/dt| at most this (0.1 rad/s²): the yaw rate holds, and so does the
+        sideslip angle, nearly.
     min_duration_s : float
-        A run with less steady cornering than this (0.5 s) is not checked by the rules that read it.
+        A run with less cornering (steady cornering) than this (0.5 s) is not checked by the
+        rules that read it: a lane change at 10 km/h hardly reaches 0.2 m/s².
     """
 
     min_lateral_mps2: float = 0.2
@@ -92,7 +96,8 @@ class SteadyCornering:
 
 @dataclass(frozen=True)
 class AyMatchesVxR:
-    """``ay_matches_vx_r``: the lateral acceleration against v_x·r over the steady cornering.
+    """``ay_matches_vx_r``: the lateral acceleration against v_x·r, its correlation over the
+    cornering, its ratio over the steady cornering.
 
     Attributes
     ----------
@@ -210,32 +215,35 @@ def scale_use(answers: pd.DataFrame, scale: tuple[int, int], file: str, settings
     return found
 
 
-def steady_cornering(run: pd.DataFrame, settings: SteadyCornering) -> np.ndarray:
-    """The samples of one run in steady cornering: |v_x·r| large enough, the yaw rate holding."""
+def cornering(run: pd.DataFrame, settings: SteadyCornering) -> tuple[np.ndarray, np.ndarray]:
+    """The samples of one run in cornering (|v_x·r| large enough) and, of those, in steady
+    cornering (the yaw rate holding too)."""
+    lateral = np.abs(run["vx_mps"].to_numpy(float) * run["yaw_rate_radps"].to_numpy(float)) >= settings.min_lateral_mps2
+    return lateral, lateral & (np.abs(run["yaw_acc_radps2"].to_numpy(float)) <= settings.max_yaw_acc_radps2)
+
+
+def duration_s(run: pd.DataFrame, samples: np.ndarray) -> float:
+    """How long the selected ``samples`` of one run last, at its median interval."""
+    return float(samples.sum() * np.median(np.diff(run["t_s"].to_numpy(float)))) if len(run) > 1 else 0.0
+
+
+def ay_matches_vx_r(run: pd.DataFrame, turning: np.ndarray, steady: np.ndarray | None, file: str, column: str, run_id: str, settings: AyMatchesVxR) -> list[Failure]:
+    """a_y against v_x·r in one run: the correlation (and with it the sign) over its cornering,
+    the ratio over its steady cornering (None: too little of it to say)."""
+    ay = run["ay_mps2"].to_numpy(float)
     lateral = run["vx_mps"].to_numpy(float) * run["yaw_rate_radps"].to_numpy(float)
-    return (np.abs(lateral) >= settings.min_lateral_mps2) & (np.abs(run["yaw_acc_radps2"].to_numpy(float)) <= settings.max_yaw_acc_radps2)
-
-
-def _steady_duration(run: pd.DataFrame, steady: np.ndarray) -> float:
-    return float(steady.sum() * np.median(np.diff(run["t_s"].to_numpy(float)))) if len(run) > 1 else 0.0
-
-
-def ay_matches_vx_r(run: pd.DataFrame, steady: np.ndarray, file: str, column: str, run_id: str, settings: AyMatchesVxR) -> list[Failure]:
-    """a_y against v_x·r over the steady cornering of one run: sign, ratio, correlation."""
-    ay = run["ay_mps2"].to_numpy(float)[steady]
-    lateral = (run["vx_mps"].to_numpy(float) * run["yaw_rate_radps"].to_numpy(float))[steady]
-    ratio = float(ay @ lateral / (lateral @ lateral))
-    correlation = float(ay @ lateral / np.sqrt((ay @ ay) * (lateral @ lateral)))
-    over = f"over {_steady_duration(run, steady):.2f} s of steady cornering (ratio {ratio:.2f}, correlation {correlation:.2f})"
+    correlation = float(ay[turning] @ lateral[turning] / np.sqrt((ay[turning] @ ay[turning]) * (lateral[turning] @ lateral[turning])))
+    ratio = float(ay[steady] @ lateral[steady] / (lateral[steady] @ lateral[steady])) if steady is not None else None
+    over = f"over {duration_s(run, turning):.2f} s of cornering (correlation {correlation:.2f}" + (f", ratio {ratio:.2f} in steady cornering)" if ratio is not None else ")")
     if correlation < -settings.min_correlation:
         message = f"a_y runs against v_x·r {over}: the lateral acceleration's sign is flipped; set `sign = -1` (or remove it) for {column!r} in [channels], or declare [logger] imu_mounting_deg"
     elif correlation < settings.min_correlation:
         message = f"a_y does not follow v_x·r {over}, correlation below {settings.min_correlation:g}: is another channel mapped to ay_mps2, or the yaw rate's?"
-    elif abs(ratio - 1.0) > settings.ratio_tolerance:
+    elif ratio is not None and abs(ratio - 1.0) > settings.ratio_tolerance:
         message = f"a_y is {ratio:.2f} × v_x·r {over}, outside 1 ± {settings.ratio_tolerance:g}: the unit or `scale` of ay_mps2, vx_mps or yaw_rate_radps is wrong"
     else:
         return []
-    return [Failure(file, "ay_matches_vx_r", message, column, value=round(ratio, 3), run_id=run_id)]
+    return [Failure(file, "ay_matches_vx_r", message, column, value=round(ratio if ratio is not None else correlation, 3), run_id=run_id)]
 
 
 def speed_matches_target(run: pd.DataFrame, target_mps: float, file: str, run_id: str, settings: SpeedMatchesTarget) -> list[Failure]:
@@ -287,12 +295,13 @@ def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFram
         if r.run_id not in run_ids:
             continue
         run = samples[samples["run_id"].astype(str) == r.run_id]
-        steady = steady_cornering(run, settings.steady)
-        cornering = _steady_duration(run, steady) >= settings.steady.min_duration_s
-        if cornering:
-            file_as(ay_matches_vx_r(run, steady, files.runs[r.run_id], ay_column, r.run_id, settings.ay_matches_vx_r), settings.ay_matches_vx_r.severity, {r.run_id})
+        turning, steady = cornering(run, settings.steady)
+        steady = steady if duration_s(run, steady) >= settings.steady.min_duration_s else None
+        if duration_s(run, turning) >= settings.steady.min_duration_s:
+            found = ay_matches_vx_r(run, turning, steady, files.runs[r.run_id], ay_column, r.run_id, settings.ay_matches_vx_r)
+            file_as(found, settings.ay_matches_vx_r.severity, {r.run_id})
         file_as(speed_matches_target(run, r.target_speed_mps, files.session_toml, r.run_id, settings.speed_matches_target), settings.speed_matches_target.severity, {r.run_id})
-        if cornering and "curve_radius_m" in r.geometry and r.test == "turning":
+        if steady is not None and "curve_radius_m" in r.geometry and r.test == "turning":
             found = radius_matches_curve(run, steady, r.geometry["curve_radius_m"], files.session_toml, r.run_id, settings.radius_matches_curve)
             file_as(found, settings.radius_matches_curve.severity, {r.run_id})
     return checked
