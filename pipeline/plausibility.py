@@ -255,7 +255,7 @@ def speed_matches_target(run: pd.DataFrame, target_mps: float, file: str, run_id
         f"run {run_id!r} is declared at {target_speed_kmh(target_mps):g} km/h but its mean speed is {target_speed_kmh(mean):.1f} km/h, "
         f"more than {settings.tolerance:.0%} off: is target_speed_kmh right, and is the file this run's?"
     )
-    return [Failure(file, "speed_matches_target", message, "target_speed_kmh", value=target_speed_kmh(target_mps), run_id=run_id, value_si=round(mean, 3))]
+    return [Failure(file, "speed_matches_target", message, "target_speed_kmh", value=target_speed_kmh(target_mps), run_id=run_id, value_si=target_mps)]
 
 
 def target_speed_kmh(speed_mps: float) -> float:
@@ -271,7 +271,7 @@ def radius_matches_curve(run: pd.DataFrame, steady: np.ndarray, radius_m: float,
         f"run {run_id!r} is declared on a {radius_m:g} m curve but turns on a radius v_x/|r| of {driven:.1f} m in steady cornering, "
         f"more than {settings.tolerance:.0%} off: is curve_radius_m right, and is the file this run's?"
     )
-    return [Failure(file, "radius_matches_curve", message, "curve_radius_m", value=radius_m, run_id=run_id, value_si=round(driven, 2))]
+    return [Failure(file, "radius_matches_curve", message, "curve_radius_m", value=radius_m, run_id=run_id)]
 
 
 def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFrame, files: SessionFiles, settings: Plausibility) -> Checked:
@@ -288,13 +288,14 @@ def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFram
             checked.failures.extend(found)
             checked.rejected |= runs
 
-    run_ids = [r.run_id for r in spec.runs if r.run_id in set(samples["run_id"].astype(str))]
+    by_run = {str(run_id): run for run_id, run in samples.groupby("run_id", observed=True, sort=False)}
+    run_ids = [r.run_id for r in spec.runs if r.run_id in by_run]
     file_as(scale_use(answers[answers["run_id"].isin(run_ids)], spec.scale, files.questionnaire, settings.scale_use), settings.scale_use.severity, set(run_ids))
     ay_column = next(c.raw_name for c in spec.channels if c.canonical == "ay_mps2")
     for r in spec.runs:
-        if r.run_id not in run_ids:
+        if r.run_id not in by_run:
             continue
-        run = samples[samples["run_id"].astype(str) == r.run_id]
+        run = by_run[r.run_id]
         turning, steady = cornering(run, settings.steady)
         steady = steady if duration_s(run, steady) >= settings.steady.min_duration_s else None
         if duration_s(run, turning) >= settings.steady.min_duration_s:

@@ -4,6 +4,7 @@ simulated demo sessions passing all of them with the defaults."""
 from __future__ import annotations
 
 import dataclasses
+import re
 
 import numpy as np
 import pandas as pd
@@ -130,7 +131,7 @@ def test_a_60_kmh_drive_declared_at_30_is_quarantined(store):
     assert result.outcomes[0].status == "partial" and result.outcomes[0].runs_ingested == 1
     failure = only(store.failures(rule="speed_matches_target"))
     assert failure["run_id"] == "r2" and failure["column"] == "target_speed_kmh" and failure["value"] == 30.0
-    assert failure["value_si"] == pytest.approx(60 / 3.6, rel=0.01)
+    assert failure["value_si"] == pytest.approx(30 / 3.6)  # the declared value in SI units; the measured one in the message
     assert "mean speed is 60.0 km/h" in failure["message"]
 
 
@@ -139,7 +140,9 @@ def test_a_turning_run_on_another_radius_than_declared_is_quarantined(store):
     document["runs"][0]["curve_radius_m"] = 50.0  # the closed-form circle has 30 m
     ingest_with(store, document)
     failure = only(store.failures(rule="radius_matches_curve"))
-    assert failure["value"] == 50.0 and failure["value_si"] == pytest.approx(30.0, rel=0.02)
+    assert failure["value"] == 50.0
+    driven = float(re.search(r"radius v_x/\|r\| of ([0-9.]+) m", failure["message"]).group(1))
+    assert driven == pytest.approx(30.0, rel=0.02)
     assert failure["file"].endswith("s1/session.toml") and failure["column"] == "curve_radius_m"
 
 
@@ -181,6 +184,18 @@ def test_a_mounting_that_needs_an_axis_not_mapped_quarantines_the_session(store)
     assert result.outcomes[0].status == "quarantined"
     failure = only(store.failures(rule="imu_mounting"))
     assert failure["column"] == "logger.imu_mounting_deg" and "ax_mps2" in failure["message"]
+
+
+def test_a_run_whose_file_lacks_an_axis_the_mounting_needs_is_kept_out(store):
+    document = closedform.session_document(n_runs=2)
+    document["channels"]["AccX"] = {"canonical": "ax_mps2", "unit": "g"}
+    document["logger"] = {"imu_mounting_deg": {"yaw": 2.0}}  # mixes the sensor's x into the car's y
+    with_x = closedform.run_signals("turning", 30.0)
+    with_x["AccX"] = 0.0
+    result = ingest_with(store, document, signals={"r1": with_x})  # r2's file has no AccX
+    assert result.outcomes[0].status == "partial" and result.outcomes[0].runs_ingested == 1
+    failure = only(store.failures(rule="imu_mounting"))
+    assert failure["run_id"] == "r2" and failure["file"].endswith("runs/r2.csv")
 
 
 def test_a_mounting_that_is_no_table_of_angles_is_refused(store):
