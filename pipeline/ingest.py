@@ -269,18 +269,18 @@ def _conditioned_and_checked(
     per-sample indices, and what the plausibility rules found in them."""
     toml = (folder / SESSION_FILE).as_posix()
     problem = mounting_problem(mounting_rotation(*spec.imu_mounting_deg), {c.canonical for c in spec.channels})
-    run_ids = set(canonical["run_id"].astype(str))
+    run_ids = set(map(str, canonical["run_id"].unique()))
     if problem is not None:
         failure = Failure(toml, "imu_mounting", f"cannot turn the IMU into vehicle axes: {problem}", "logger.imu_mounting_deg", value=str(spec.imu_mounting_deg))
         return canonical, Checked(failures=[failure], rejected=run_ids)
     samples = with_sample_indices(conditioned(canonical, settings.conditioning, spec.imu_mounting_deg), settings.derivatives)
-    lost = sorted(set(samples.loc[~np.isfinite(samples[["ay_mps2", "yaw_rate_radps"]]).all(axis=1), "run_id"].astype(str)))
+    lost = sorted(map(str, samples.loc[~np.isfinite(samples[["ay_mps2", "yaw_rate_radps"]].to_numpy()).all(axis=1), "run_id"].unique()))
     failures = [
         Failure(files[r], "imu_mounting", "the IMU's mounting rotation needs a channel this file lacks (see [logger] imu_mounting_deg)", "logger.imu_mounting_deg", run_id=r)
         for r in lost
     ]
     names = SessionFiles(toml, (folder / QUESTIONNAIRE_FILE).as_posix(), files)
-    checked = check_session(samples[~samples["run_id"].isin(lost)], spec, loaded.questionnaire, names, settings.plausibility)
+    checked = check_session(samples[~samples["run_id"].isin(lost)] if lost else samples, spec, loaded.questionnaire, names, settings.plausibility)
     return samples, Checked(checked.warnings, failures + checked.failures, checked.rejected | set(lost))
 
 

@@ -26,6 +26,7 @@ from pipeline.failures import Failure
 from pipeline.session import SessionSpec
 from schemas.questionnaire import ITEMS
 from schemas.units import si_factor
+from vehicle.conditioning import run_blocks
 
 Severity = Literal["warning", "quarantine", "off"]
 SEVERITIES = ("warning", "quarantine", "off")
@@ -215,26 +216,40 @@ def scale_use(answers: pd.DataFrame, scale: tuple[int, int], file: str, settings
     return found
 
 
-def cornering(run: pd.DataFrame, settings: SteadyCornering) -> tuple[np.ndarray, np.ndarray]:
+@dataclass(frozen=True)
+class RunSignals:
+    """One run's conditioned signals the rules read, as arrays, and its median sample interval."""
+
+    dt: float
+    vx_mps: np.ndarray
+    ay_mps2: np.ndarray
+    yaw_rate_radps: np.ndarray
+    yaw_acc_radps2: np.ndarray
+
+    @classmethod
+    def of(cls, t_s: np.ndarray, columns: dict[str, np.ndarray]) -> "RunSignals":
+        return cls(float(np.median(np.diff(t_s))) if len(t_s) > 1 else 0.0, *(columns[name] for name in ("vx_mps", "ay_mps2", "yaw_rate_radps", "yaw_acc_radps2")))
+
+    @property
+    def lateral_mps2(self) -> np.ndarray:
+        """v_x·r: the lateral acceleration of the path driven, at a constant sideslip angle."""
+        return self.vx_mps * self.yaw_rate_radps
+
+
+def cornering(run: RunSignals, settings: SteadyCornering) -> tuple[np.ndarray, np.ndarray]:
     """The samples of one run in cornering (|v_x·r| large enough) and, of those, in steady
     cornering (the yaw rate holding too)."""
-    lateral = np.abs(run["vx_mps"].to_numpy(float) * run["yaw_rate_radps"].to_numpy(float)) >= settings.min_lateral_mps2
-    return lateral, lateral & (np.abs(run["yaw_acc_radps2"].to_numpy(float)) <= settings.max_yaw_acc_radps2)
+    lateral = np.abs(run.lateral_mps2) >= settings.min_lateral_mps2
+    return lateral, lateral & (np.abs(run.yaw_acc_radps2) <= settings.max_yaw_acc_radps2)
 
 
-def duration_s(run: pd.DataFrame, samples: np.ndarray) -> float:
-    """How long the selected ``samples`` of one run last, at its median interval."""
-    return float(samples.sum() * np.median(np.diff(run["t_s"].to_numpy(float)))) if len(run) > 1 else 0.0
-
-
-def ay_matches_vx_r(run: pd.DataFrame, turning: np.ndarray, steady: np.ndarray | None, file: str, column: str, run_id: str, settings: AyMatchesVxR) -> list[Failure]:
+def ay_matches_vx_r(run: RunSignals, turning: np.ndarray, steady: np.ndarray | None, file: str, column: str, run_id: str, settings: AyMatchesVxR) -> list[Failure]:
     """a_y against v_x·r in one run: the correlation (and with it the sign) over its cornering,
     the ratio over its steady cornering (None: too little of it to say)."""
-    ay = run["ay_mps2"].to_numpy(float)
-    lateral = run["vx_mps"].to_numpy(float) * run["yaw_rate_radps"].to_numpy(float)
+    ay, lateral = run.ay_mps2, run.lateral_mps2
     correlation = float(ay[turning] @ lateral[turning] / np.sqrt((ay[turning] @ ay[turning]) * (lateral[turning] @ lateral[turning])))
     ratio = float(ay[steady] @ lateral[steady] / (lateral[steady] @ lateral[steady])) if steady is not None else None
-    over = f"over {duration_s(run, turning):.2f} s of cornering (correlation {correlation:.2f}" + (f", ratio {ratio:.2f} in steady cornering)" if ratio is not None else ")")
+    over = f"over {turning.sum() * run.dt:.2f} s of cornering (correlation {correlation:.2f}" + (f", ratio {ratio:.2f} in steady cornering)" if ratio is not None else ")")
     if correlation < -settings.min_correlation:
         message = f"a_y runs against v_x·r {over}: the lateral acceleration's sign is flipped; set `sign = -1` (or remove it) for {column!r} in [channels], or declare [logger] imu_mounting_deg"
     elif correlation < settings.min_correlation:
@@ -246,9 +261,9 @@ def ay_matches_vx_r(run: pd.DataFrame, turning: np.ndarray, steady: np.ndarray |
     return [Failure(file, "ay_matches_vx_r", message, column, value=round(ratio if ratio is not None else correlation, 3), run_id=run_id)]
 
 
-def speed_matches_target(run: pd.DataFrame, target_mps: float, file: str, run_id: str, settings: SpeedMatchesTarget) -> list[Failure]:
+def speed_matches_target(run: RunSignals, target_mps: float, file: str, run_id: str, settings: SpeedMatchesTarget) -> list[Failure]:
     """The run's mean speed against its ``target_speed_kmh``."""
-    mean = float(run["vx_mps"].mean())
+    mean = float(run.vx_mps.mean())
     if abs(mean - target_mps) <= settings.tolerance * target_mps:
         return []
     message = (
@@ -262,9 +277,9 @@ def target_speed_kmh(speed_mps: float) -> float:
     return round(speed_mps / si_factor("km/h"), 2)
 
 
-def radius_matches_curve(run: pd.DataFrame, steady: np.ndarray, radius_m: float, file: str, run_id: str, settings: RadiusMatchesCurve) -> list[Failure]:
+def radius_matches_curve(run: RunSignals, steady: np.ndarray, radius_m: float, file: str, run_id: str, settings: RadiusMatchesCurve) -> list[Failure]:
     """A turning run's radius v_x / |r| (median over its steady cornering) against its ``curve_radius_m``."""
-    driven = float(np.median(run["vx_mps"].to_numpy(float)[steady] / np.abs(run["yaw_rate_radps"].to_numpy(float)[steady])))
+    driven = float(np.median(run.vx_mps[steady] / np.abs(run.yaw_rate_radps[steady])))
     if abs(driven - radius_m) <= settings.tolerance * radius_m:
         return []
     message = (
@@ -275,8 +290,9 @@ def radius_matches_curve(run: pd.DataFrame, steady: np.ndarray, radius_m: float,
 
 
 def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFrame, files: SessionFiles, settings: Plausibility) -> Checked:
-    """Every plausibility rule over one session's conditioned ``samples`` (with the per-sample
-    indices) and its valid questionnaire rows ``answers``; each finding filed by its rule's severity."""
+    """Every plausibility rule over one session's conditioned ``samples`` (runs as contiguous
+    blocks, with the per-sample indices) and its valid questionnaire rows ``answers``; each
+    finding filed by its rule's severity."""
     checked = Checked()
 
     def file_as(found: list[Failure], severity: str, runs: set[str]) -> None:
@@ -288,7 +304,11 @@ def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFram
             checked.failures.extend(found)
             checked.rejected |= runs
 
-    by_run = {str(run_id): run for run_id, run in samples.groupby("run_id", observed=True, sort=False)}
+    starts = np.append(run_blocks(samples), len(samples)) if len(samples) else np.array([0])
+    t = samples["t_s"].to_numpy(float)
+    columns = {name: samples[name].to_numpy(float) for name in ("vx_mps", "ay_mps2", "yaw_rate_radps", "yaw_acc_radps2")}
+    names = samples["run_id"].to_numpy()
+    by_run = {str(names[a]): RunSignals.of(t[a:b], {k: v[a:b] for k, v in columns.items()}) for a, b in zip(starts[:-1], starts[1:])}
     run_ids = [r.run_id for r in spec.runs if r.run_id in by_run]
     file_as(scale_use(answers[answers["run_id"].isin(run_ids)], spec.scale, files.questionnaire, settings.scale_use), settings.scale_use.severity, set(run_ids))
     ay_column = next(c.raw_name for c in spec.channels if c.canonical == "ay_mps2")
@@ -297,8 +317,8 @@ def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFram
             continue
         run = by_run[r.run_id]
         turning, steady = cornering(run, settings.steady)
-        steady = steady if duration_s(run, steady) >= settings.steady.min_duration_s else None
-        if duration_s(run, turning) >= settings.steady.min_duration_s:
+        steady = steady if steady.sum() * run.dt >= settings.steady.min_duration_s else None
+        if turning.sum() * run.dt >= settings.steady.min_duration_s:
             found = ay_matches_vx_r(run, turning, steady, files.runs[r.run_id], ay_column, r.run_id, settings.ay_matches_vx_r)
             file_as(found, settings.ay_matches_vx_r.severity, {r.run_id})
         file_as(speed_matches_target(run, r.target_speed_mps, files.session_toml, r.run_id, settings.speed_matches_target), settings.speed_matches_target.severity, {r.run_id})

@@ -16,6 +16,7 @@ the car drove, peaks at 0.64 m/s². Three steps, in this order, each defined onc
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Callable
 
@@ -79,7 +80,8 @@ def run_blocks(samples: pd.DataFrame) -> np.ndarray:
 
 
 def on_uniform_grid(t_s: np.ndarray, values: np.ndarray, operation: Callable[[np.ndarray, float], np.ndarray]) -> np.ndarray:
-    """``operation(values, dt)`` of a uniformly sampled signal, for a signal logged at ``t_s``.
+    """``operation(values, dt)`` of a uniformly sampled signal, for a signal logged at ``t_s``
+    (``values`` one signal, or one per column, each along the time axis 0).
 
     The signal is taken onto a uniform time base at its median interval (linear interpolation;
     the identity for a uniformly logged run), operated on, and read back at the logged times, so
@@ -90,11 +92,15 @@ def on_uniform_grid(t_s: np.ndarray, values: np.ndarray, operation: Callable[[np
     grid = t_s[0] + dt * np.arange(int(round((t_s[-1] - t_s[0]) / dt)) + 1)
     if len(grid) == len(t_s) and np.allclose(grid, t_s, rtol=0.0, atol=1e-6 * dt):
         return operation(values, dt)  # logged uniformly: nothing to resample
-    return np.interp(t_s, grid, operation(np.interp(grid, t_s, values), dt))
+
+    def interp(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
+        return np.interp(x, xp, fp) if fp.ndim == 1 else np.column_stack([np.interp(x, xp, column) for column in fp.T])
+
+    return interp(t_s, grid, operation(interp(grid, t_s, values), dt))
 
 
 def zero_phase_low_pass(values: np.ndarray, dt: float, cutoff_hz: float, order: int) -> np.ndarray:
-    """A Butterworth low-pass of ``order`` at ``cutoff_hz``, run forwards and backwards.
+    """A Butterworth low-pass of ``order`` at ``cutoff_hz``, run forwards and backwards along axis 0.
 
     The magnitude response is 1 / (1 + (f / cutoff_hz)^(2 order)) and the phase zero. A cut-off at
     or above the Nyquist frequency leaves the signal as it is (it holds nothing above it).
@@ -104,8 +110,17 @@ def zero_phase_low_pass(values: np.ndarray, dt: float, cutoff_hz: float, order: 
     values = np.asarray(values, float)
     if cutoff_hz >= 0.5 / dt or len(values) < 2:
         return values.copy()
-    sos = signal.butter(order, cutoff_hz, fs=1.0 / dt, output="sos")
-    return signal.sosfiltfilt(sos, values, padlen=min(3 * (2 * len(sos) + 1), len(values) - 1))
+    sos = _butterworth(order, cutoff_hz, dt)
+    return signal.sosfiltfilt(sos, values, axis=0, padlen=min(3 * (2 * len(sos) + 1), len(values) - 1))
+
+
+@functools.lru_cache(maxsize=64)
+def _butterworth(order: int, cutoff_hz: float, dt: float) -> np.ndarray:
+    """The filter's second-order sections, designed once per sample interval (the design takes
+    ten times as long as filtering a 20 s run)."""
+    from scipy import signal
+
+    return signal.butter(order, cutoff_hz, fs=1.0 / dt, output="sos")
 
 
 def mounting_rotation(roll_deg: float = 0.0, pitch_deg: float = 0.0, yaw_deg: float = 0.0) -> np.ndarray:
@@ -189,24 +204,27 @@ def gravity_removed(samples: pd.DataFrame) -> pd.DataFrame:
 
 
 def low_passed(samples: pd.DataFrame, settings: Conditioning) -> pd.DataFrame:
-    """``samples`` (runs as contiguous blocks) with :data:`LOW_PASSED` low-passed run by run."""
-    if not settings.low_pass or not len(samples):
+    """``samples`` (runs as contiguous blocks) with :data:`LOW_PASSED` low-passed run by run.
+
+    A signal a run lacks (missing throughout: an optional channel its file does not have) stays missing.
+    """
+    names = [n for n in LOW_PASSED if n in samples]
+    if not settings.low_pass or not len(samples) or not names:
         return samples
     out = samples.copy()
     t = samples["t_s"].to_numpy(float)
+    values = samples[names].to_numpy(float)
     bounds = np.append(run_blocks(samples), len(samples))
 
-    def low_pass(values: np.ndarray, dt: float) -> np.ndarray:
-        return zero_phase_low_pass(values, dt, settings.cutoff_hz, settings.order)
+    def low_pass(block: np.ndarray, dt: float) -> np.ndarray:
+        return zero_phase_low_pass(block, dt, settings.cutoff_hz, settings.order)
 
-    for name in (n for n in LOW_PASSED if n in samples):
-        values = samples[name].to_numpy(float)
-        pieces = []
-        for a, b in zip(bounds[:-1], bounds[1:]):
-            block = values[a:b]
-            known = np.isfinite(block)  # an optional signal a run lacks stays missing
-            pieces.append(on_uniform_grid(t[a:b], block, low_pass) if known.all() and b - a > 1 else block)
-        out[name] = np.concatenate(pieces)
+    filtered = values.copy()
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        present = np.isfinite(values[a:b]).all(axis=0)
+        if b - a > 1 and present.any():
+            filtered[a:b, present] = on_uniform_grid(t[a:b], values[a:b, present], low_pass)
+    out[names] = filtered
     return out
 
 
