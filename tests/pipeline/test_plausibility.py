@@ -220,3 +220,17 @@ def test_the_simulated_demo_sessions_pass_every_rule(demo_store):
 def test_a_severity_must_be_known(severity):
     with pytest.raises(ValueError, match="severity must be one of warning, quarantine, off"):
         ScaleUse(severity=severity)
+
+
+def test_the_ingest_summary_counts_and_prints_warnings(store):
+    from click.testing import CliRunner
+
+    from drivefeel.cli import main
+
+    document = closedform.session_document(n_runs=6)
+    closedform.write_session(store.raw, document, answers_between(document, 1, 7), folder_name="s1")
+    result = CliRunner().invoke(main, ["ingest", str(store.raw), "--store", str(store.out)])
+    assert result.exit_code == 0, result.output  # a warning quarantines nothing
+    assert "s1: ingested - 6 runs in, 0 quarantined, 1 warning(s)" in result.output
+    warning = next(line for line in result.output.splitlines() if line.strip().startswith("warning:"))
+    assert "questionnaire.csv" in warning and "[scale_use]" in warning
