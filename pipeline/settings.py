@@ -25,7 +25,7 @@ class IngestSettings:
         The smoothing differentiator for the per-sample lateral jerk and yaw acceleration.
     conditioning : Conditioning
         The low-pass applied to the canonical signals before the indices (``[ingest.conditioning]``,
-        default a 4th-order zero-phase Butterworth at 2 Hz).
+        default a 4th-order zero-phase Butterworth at 3 Hz).
     plausibility : Plausibility
         The rules that compare signals with each other and with the metadata
         (``[ingest.plausibility]``), their tolerances and severities.

@@ -49,19 +49,20 @@ class Conditioning:
         Low-pass the dynamic signals (:data:`LOW_PASSED`) before the per-sample indices and the
         run-level peaks (default on). Mounting and gravity are always applied where declared.
     cutoff_hz : float
-        The Butterworth cut-off, 2 Hz by default: the lateral motion of a manoeuvre lies below it
-        (a lane change at 60 km/h is a 0.3–0.6 Hz wave, a driver's steering stays under about
-        2 Hz), the vibration of road, wheels and engine above it (on the real log four fifths of
-        the lateral acceleration's variance lies above 5 Hz). On the simulated sessions it moves
-        the peak |a_y| by 0.5 % (median), on the real log it brings it from 5× to within 7 % of
-        v_x·r's.
+        The Butterworth cut-off, 3 Hz by default: where a car's lateral motion ends and the
+        vibration of body, wheels and engine begins. On the real log a_y follows v_x·r up to 2 Hz
+        (coherence 0.3–0.8) and no longer above 3 Hz (0.1–0.2, v_x·r's power 30–200× below
+        a_y's); at 3 Hz the filter keeps 96 % at 2 Hz and 2 % at 5 Hz. It brings the real log's
+        peak |a_y| from 5× v_x·r's to within 1 % of it and moves the simulated sessions' peak
+        |a_y| by 0.5 % (median); 2 Hz would cut the simulated 30 km/h lane change's true peak
+        lateral jerk by 40 % (3 Hz: 25 %), 5 Hz leave the real log's peak |a_y| at 1.6× v_x·r's.
     order : int
         The Butterworth order, 4: run forwards and backwards, the magnitude response is
         1 / (1 + (f / cutoff)^8), flat (> 99.6 %) to half the cut-off and 1/2 at the cut-off.
     """
 
     low_pass: bool = True
-    cutoff_hz: float = 2.0
+    cutoff_hz: float = 3.0
     order: int = 4
 
     def __post_init__(self):

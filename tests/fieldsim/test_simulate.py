@@ -28,7 +28,7 @@ from drivefeel.cli import main
 from fieldsim import drivers, logger, rater, sessions
 from fieldsim.settings import Rater, SimulationSettings
 from pipeline.ingest import ingest
-from tests.support import DEMO_RAW, REPO
+from tests.support import DEMO_RAW, REPO, as_logged
 from vehicle import footprint
 from vehicle.params import vehicle
 
@@ -155,8 +155,9 @@ def tick(frame: pd.DataFrame) -> np.ndarray:
 
 
 def test_ingested_signals_are_the_simulated_truth_in_si_units(small, tmp_path):
-    """Ingestion must undo the logger's km/h, g, deg, steering-wheel ratio and right-pointing IMU y axis."""
-    ingest(small, tmp_path)
+    """Ingestion must undo the logger's km/h, g, deg, steering-wheel ratio and right-pointing IMU y axis
+    (the signals as converted: the low-pass would take the simulated motion above its cut-off too)."""
+    ingest(small, tmp_path, as_logged())
     seen_formats = set()
     for planned in sessions.plan(1, SMALL):
         session_id = sessions.session_ids(SMALL_SEED)[planned.session]

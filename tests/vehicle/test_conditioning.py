@@ -63,7 +63,9 @@ def test_low_passed_works_run_by_run_on_a_jittered_time_base_and_leaves_a_missin
     out = low_passed(two, Conditioning())
     first, second = out.iloc[:600], out.iloc[600:]
     inner = (t > 1) & (t < 5)
-    assert np.abs(first["ay_mps2"].to_numpy() - np.sin(2 * math.pi * 0.5 * t))[inner].max() < 0.15  # the noise (0.3 sd) filtered
+    # white noise of 0.3 sd keeps about √(3 Hz / 50 Hz) ≈ 0.25 of its sd through the 3 Hz low-pass
+    residual = (first["ay_mps2"].to_numpy() - np.sin(2 * math.pi * 0.5 * t))[inner]
+    assert np.sqrt(np.mean(residual**2)) < 0.35 * 0.3
     np.testing.assert_allclose(second["ay_mps2"].to_numpy(), -first["ay_mps2"].to_numpy(), atol=1e-12)  # no run leaks into the other
     assert first["ax_mps2"].isna().all() and (second["ax_mps2"] == 0).all()
     np.testing.assert_array_equal(out["vx_mps"], two["vx_mps"])  # the speed stays as logged
