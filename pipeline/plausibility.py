@@ -104,9 +104,10 @@ class AyMatchesVxR:
     ----------
     ratio_tolerance : float
         The least-squares ratio k of a_y to v_x·r must lie within 1 ± this (0.3). Body roll
-        (g·sin φ, about 7 % at 4 m/s²), a road's crossfall and the sideslip rate left in "steady"
-        samples (k = 0.92 at worst on the simulated lane changes) stay inside; the smallest unit
-        confusion the unit table allows (mph for km/h, 1.61×) and g for m/s² (9.81×) do not.
+        (g·sin φ, about 7 % at 4 m/s² with a roll gradient of 4°/g), a road's crossfall and the
+        sideslip rate left in "steady" samples (k = 0.92 at worst on the simulated lane changes)
+        stay inside; the smallest unit confusion the unit table allows (mph for km/h, 1.61×) and
+        g for m/s² (9.81×) do not.
     min_correlation : float
         The uncentred correlation Σ a_y·v_x r / √(Σ a_y² Σ (v_x r)²) must reach this (0.8): the
         part of a_y that v_x·r does not explain keeps under 36 % of its energy. It is −1 for a
