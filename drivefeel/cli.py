@@ -123,10 +123,11 @@ def init_command(logs: tuple[Path, ...], session_dir: Path) -> None:
 
     from foundation.files import atomic_write
     from pipeline.init import InitError, skeleton
-    from pipeline.session import QUESTIONNAIRE_FILE, SESSION_FILE
+    from pipeline.session import QUESTIONNAIRE_FILES, SESSION_FILE
 
+    questionnaire = QUESTIONNAIRE_FILES[0]  # questionnaire.csv
     session_dir = _named(session_dir)
-    existing = [session_dir / name for name in (SESSION_FILE, QUESTIONNAIRE_FILE) if (session_dir / name).exists()]
+    existing = [session_dir / name for name in (SESSION_FILE, *QUESTIONNAIRE_FILES) if (session_dir / name).exists()]
     if existing:
         click.echo(f"error: {existing[0]} exists [session_exists]: drivefeel init never writes over a session; choose another --out, or edit the session and run `drivefeel check {session_dir}`", err=True)
         sys.exit(2)
@@ -144,11 +145,11 @@ def init_command(logs: tuple[Path, ...], session_dir: Path) -> None:
         if not target.exists():
             atomic_write(target, lambda tmp, log=log: shutil.copyfile(log, tmp))
             click.echo(f"copied {log} to {target}")
-    atomic_write(session_dir / QUESTIONNAIRE_FILE, lambda tmp: tmp.write_text(made.questionnaire_csv, encoding="utf-8"))
+    atomic_write(session_dir / questionnaire, lambda tmp: tmp.write_text(made.questionnaire_csv, encoding="utf-8"))
     atomic_write(session_dir / SESSION_FILE, lambda tmp: tmp.write_text(made.session_toml, encoding="utf-8"))
     guessed = sum(line.canonical is not None for line in made.channels)
     click.echo(f"wrote {session_dir / SESSION_FILE}: {len(made.channels)} channels, {guessed} guessed (marked REVIEW), {len(made.channels) - guessed} listed commented out; {len(made.files)} [[runs]] " + ("entry" if len(made.files) == 1 else "entries") + " to fill")
-    click.echo(f"wrote {session_dir / QUESTIONNAIRE_FILE}: the header only; add one row per run")
+    click.echo(f"wrote {session_dir / questionnaire}: the header only; add one row per run")
     click.echo(f"next: review and fill both, then run `drivefeel check {session_dir}`")
 
 
@@ -647,11 +648,15 @@ def _print_summary(result, out_dir: Path) -> None:
             line += f" - {o.runs_ingested} runs in, {o.runs_quarantined} quarantined"
             if o.interpolated_samples:
                 line += f", {o.interpolated_samples} missing samples interpolated"
+            if o.warnings:
+                line += f", {len(o.warnings)} warning(s)"
         click.echo(line)
         for failure in o.failures[:MAX_PRINTED_FAILURES]:
             click.echo(f"    {failure.describe()}")
         if len(o.failures) > MAX_PRINTED_FAILURES:
             click.echo(f"    ... {len(o.failures) - MAX_PRINTED_FAILURES} more")
+        for warning in o.warnings[:MAX_PRINTED_FAILURES]:
+            click.echo(f"    warning: {warning.describe()}")
         if o.report is not None:
             click.echo(f"    report: {o.report}")
     if current:

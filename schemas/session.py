@@ -43,6 +43,12 @@ QUESTIONNAIRE_SUFFIXES = (".csv", ".xlsx")
 #: channel's unit, s or ms), Unix epoch numbers ("unix", same units), or ISO-8601 date-times text.
 TIME_FORMATS = ("elapsed", "unix", "iso8601")
 WINDOW_KEYS = ("start_s", "end_s", "event_channel", "event_value")
+MOUNTING_ANGLES = ("roll", "pitch", "yaw")
+
+
+def is_mounting(value) -> bool:
+    """``[logger] imu_mounting_deg``: a table of some of roll, pitch and yaw, each a number of degrees."""
+    return isinstance(value, dict) and set(value) <= set(MOUNTING_ANGLES) and all(is_number(v) for v in value.values())
 
 
 @dataclass(frozen=True)
@@ -139,6 +145,13 @@ def session_fields_schema(folder_name: str, given=()) -> pa.DataFrameSchema:
             "questionnaire.sheet": optional(elementwise(is_text, "text", "must be a non-empty string")),
             **dialect_columns("questionnaire.", given, QUESTIONNAIRE_DIALECT_KEYS),
             **dialect_columns("format.", given),
+            "logger.imu_mounting_deg": optional(
+                elementwise(
+                    is_mounting,
+                    "imu_mounting",
+                    "must be a table {roll = …, pitch = …, yaw = …} of the IMU frame's angles to the vehicle's in degrees (a missing one is 0)",
+                )
+            ),
         },
         strict=True,
         name="session.toml",
