@@ -40,7 +40,7 @@ from foundation.files import (
 from pipeline import dataset
 from pipeline import report as readable
 from pipeline.failures import Failure
-from pipeline.plausibility import Checked, SessionFiles, check_session
+from pipeline.plausibility import Checked, SessionFiles, check_plausibility
 from pipeline.readers import DialectError, RawRun, read_csv, read_mdf, read_parquet
 from pipeline.runlog import canonical_runs, cut_runs
 from pipeline.session import (
@@ -322,7 +322,7 @@ def _conditioned_and_checked(
     ]
     questionnaire_file = next(iter(loaded.questionnaire_format))  # the one the spec was read with
     names = SessionFiles(toml, (folder / questionnaire_file).as_posix(), files)
-    checked = check_session(samples[~samples["run_id"].isin(lost)] if lost else samples, spec, loaded.questionnaire, names, settings.plausibility)
+    checked = check_plausibility(samples[~samples["run_id"].isin(lost)] if lost else samples, spec, loaded.questionnaire, names, settings.plausibility)
     return samples, Checked(checked.warnings, failures + checked.failures, checked.rejected | set(lost))
 
 

@@ -291,7 +291,7 @@ def radius_matches_curve(run: RunSignals, steady: np.ndarray, radius_m: float, f
     return [Failure(file, "radius_matches_curve", message, "curve_radius_m", value=radius_m, run_id=run_id)]
 
 
-def check_session(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFrame, files: SessionFiles, settings: Plausibility) -> Checked:
+def check_plausibility(samples: pd.DataFrame, spec: SessionSpec, answers: pd.DataFrame, files: SessionFiles, settings: Plausibility) -> Checked:
     """Every plausibility rule over one session's conditioned ``samples`` (runs as contiguous
     blocks, with the per-sample indices) and its valid questionnaire rows ``answers``; each
     finding filed by its rule's severity."""

@@ -54,6 +54,7 @@ from planner.scenario import (
 )
 from schemas.signals import INDEX_COLUMNS
 from vehicle import footprint
+from vehicle.conditioning import Conditioning, conditioned, settled_low_pass_samples
 from vehicle.indices import (
     DERIVED,
     DerivativeFilter,
@@ -145,35 +146,42 @@ def stitched_state(states: np.ndarray, times_s: np.ndarray, elapsed_s: float, me
     return measured
 
 
-def path_indices(log: pd.DataFrame) -> pd.DataFrame:
-    """The five indices at every point of an executed path, per sample as at ingestion: the two
-    derivatives from the ingestion's differentiator (a log without ``lateral_jerk_mps3`` gets it
-    the same way)."""
+def path_indices(log: pd.DataFrame, conditioning: Conditioning = Conditioning()) -> pd.DataFrame:
+    """The five indices at every point of an executed path, per sample as at ingestion: the
+    signals conditioned as the run logs were (the low-pass of ``[ingest.conditioning]``'s
+    defaults), then the two derivatives from the ingestion's differentiator. The log's own
+    ``lateral_jerk_mps3`` (of the unfiltered a_y, for the summary) is not this index."""
     t = log["t_s"].to_numpy()
-    frame = log[["vx_mps", "ay_mps2", "yaw_rate_radps"]].copy()
-    frame["lateral_jerk_mps3"] = log["lateral_jerk_mps3"] if "lateral_jerk_mps3" in log else _derivative(t, log["ay_mps2"].to_numpy())
-    frame["yaw_acc_radps2"] = _derivative(t, log["yaw_rate_radps"].to_numpy())
-    return frame[list(INDEX_COLUMNS)]
+    frame = conditioned(log[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].reset_index(drop=True), conditioning)
+    frame["lateral_jerk_mps3"] = _derivative(t, frame["ay_mps2"].to_numpy())
+    frame["yaw_acc_radps2"] = _derivative(t, frame["yaw_rate_radps"].to_numpy())
+    return frame[list(INDEX_COLUMNS)].set_axis(log.index)
 
 
 def _derivative(t_s: np.ndarray, values: np.ndarray) -> np.ndarray:
     return derivative(t_s, values, DerivativeFilter()) if len(values) > 3 else np.zeros(len(values))
 
 
-def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False) -> np.ndarray:
+def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False, conditioning: Conditioning = Conditioning()) -> np.ndarray:
     """The executed manoeuvre's aggregates (peaks) of ``names`` so far, as the training rows define
     them. While the run goes on (``finished=False``), a derived index counts only its settled
     samples (:func:`vehicle.indices.settled_samples`): the differentiator's edge at the newest
     sample is not yet what the finished run's derivative will be there (at 10 km/h it put
-    spurious peaks of lateral jerk into the planner's past, which then spent them)."""
+    spurious peaks of lateral jerk into the planner's past, which then spent them), nor, for
+    every index, the low-pass's (:func:`vehicle.conditioning.settled_low_pass_samples`).
+    ``conditioning`` is how the rows are conditioned first (the ingestion's, as the plant's
+    signals are raw; off for samples that were conditioned already)."""
     frame = pd.DataFrame(rows, columns=["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"])
-    indices = path_indices(frame)
-    settled = len(frame) if finished or len(frame) < 2 else settled_samples(len(frame), float(np.median(np.diff(frame["t_s"]))), DerivativeFilter())
+    indices = path_indices(frame, conditioning)
+    n = len(frame)
+    dt = float(np.median(np.diff(frame["t_s"]))) if n > 1 else 0.0
+    low_passed = n if finished or n < 2 else settled_low_pass_samples(n, dt, conditioning)
+    derived = n if finished or n < 2 else min(low_passed, settled_samples(n, dt, DerivativeFilter()))
     peaks = []
     for name in names:
         values = indices[name].to_numpy()
-        if name in DERIVED and not finished:
-            values = values[:settled]
+        if not finished:
+            values = values[: derived if name in DERIVED else low_passed]
         peaks.append(aggregate(values, getattr(aggregates, name)) if len(values) else 0.0)
     return np.array(peaks)
 

@@ -42,12 +42,15 @@ from planner.scenario import (
     load_bundled,
 )
 from planner.settings import PlannerSettings
+from schemas.signals import INDEX_COLUMNS
 from tests.support import COMMONROAD, labelled_indices
+from vehicle.conditioning import Conditioning, conditioned
 from vehicle.indices import (
     Aggregates,
     DerivativeFilter,
     running_indices,
     settled_samples,
+    with_sample_indices,
 )
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
@@ -263,23 +266,37 @@ def test_the_planner_side_aggregate_of_a_recorded_run_at_its_end_is_the_run_s_tr
     """What the closed loop hands the planner as the executed past (:func:`executed_peaks`), taken
     over a whole recorded run, is that run's row of runs.parquet: the same aggregates, the same
     differentiator. The epigraph carries these peaks exactly (no smooth maximum), so the only
-    difference allowed is rounding."""
+    difference allowed is rounding. The store's samples are conditioned already (the low-pass),
+    so they are read without conditioning them again."""
+    as_stored = Conditioning(low_pass=False)
     runs = pd.read_parquet(demo_store.runs)
     samples = pd.read_parquet(Store(demo_store.path).samples_dir)
     for (session, run_id), run in list(samples.groupby(["session_id", "run_id"], sort=False))[::7]:
         row = runs[(runs["session_id"] == session) & (runs["run_id"] == run_id)].iloc[0]
         rows = run[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].to_dict("records")
-        peaks = executed_peaks(rows, PEAK_INDICES, Aggregates(), finished=True)
+        peaks = executed_peaks(rows, PEAK_INDICES, Aggregates(), finished=True, conditioning=as_stored)
         assert peaks == pytest.approx(row[list(PEAK_INDICES)].to_numpy(dtype=float), rel=1e-9, abs=1e-12), (session, run_id)
         # while the run goes on, the past read at each sample is the finished run's running peak
         # over the settled samples: never more than the finished run's, equal up to them
-        finished = running_indices(path_indices(run.reset_index(drop=True)), Aggregates())
+        finished = running_indices(path_indices(run.reset_index(drop=True), as_stored), Aggregates())
         for k in (len(rows) // 3, len(rows) // 2, len(rows) - 1):
-            so_far = executed_peaks(rows[: k + 1], PEAK_INDICES, Aggregates())
+            so_far = executed_peaks(rows[: k + 1], PEAK_INDICES, Aggregates(), conditioning=as_stored)
             settled = settled_samples(k + 1, float(np.median(np.diff(run['t_s']))), DerivativeFilter())
             for j, name in enumerate(PEAK_INDICES):
                 last = k if name in ("ay_mps2", "yaw_rate_radps") else settled - 1
                 assert so_far[j] == pytest.approx(finished[name].iloc[last], rel=1e-9, abs=1e-12), (session, run_id, name, k)
+
+
+def test_an_executed_path_s_indices_are_the_ingestion_s_conditioned_indices_of_its_signals():
+    """The plant's raw signals go through the ingestion's conditioning and differentiator, as a
+    run log does, so the planner and the evaluation read the features the classifier learnt."""
+    log = run_closed_loop(load_bundled("single_obstacle_30kmh"), CAR, settings=FAST).log
+    raw = log[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].assign(interpolated=False)
+    ingested = with_sample_indices(conditioned(raw, Conditioning()), DerivativeFilter())
+    indices = path_indices(log)
+    assert np.allclose(indices.to_numpy(), ingested[list(INDEX_COLUMNS)].to_numpy(), rtol=0.0, atol=1e-12)
+    unfiltered = path_indices(log, Conditioning(low_pass=False))
+    assert not np.allclose(indices["lateral_jerk_mps3"], unfiltered["lateral_jerk_mps3"], atol=1e-3)
 
 
 def test_the_epigraph_carries_the_manoeuvre_s_peak_from_the_executed_past_through_the_horizon(fixture_champion):
