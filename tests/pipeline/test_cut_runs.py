@@ -220,7 +220,10 @@ def test_real_log_cut_into_three_runs(tmp_path):
         "IMU.gyro_z": {"canonical": "yaw_rate_radps", "unit": "rad/s", "sign": -1},
     }
     for run, (start, end) in zip(document["runs"], [(None, 20.0), (20.0, 40.0), (40.0, None)]):
-        run.update({"file": "runs/segment40.mf4", "target_speed_kmh": 100.0} | ({"start_s": start} if start is not None else {}) | ({"end_s": end} if end is not None else {}))
+        # a highway drive is neither test: declared as obstacle runs at its own speed (60 km/h)
+        run.pop("curve_radius_m", None)
+        run.update({"test": "obstacle_avoidance", "obstacle_x_m": 50.0, "obstacle_width_m": 1.8, "lane_width_m": 3.5})
+        run.update({"file": "runs/segment40.mf4", "target_speed_kmh": 60.0} | ({"start_s": start} if start is not None else {}) | ({"end_s": end} if end is not None else {}))
     raw = tmp_path / "raw"
     raw.mkdir()
     folder = closedform.write_session(raw, document)
