@@ -70,6 +70,8 @@ GUESSES: tuple[Guess, ...] = (
     Guess("ay_mps2", _words(ACCELERATION, "y lat lateral"), frozenset({"ay", "accy", "latacc", "ayg"}),
           note="; ISO 8855 is y left: add sign = -1 where the sensor's y points right"),
     Guess("ax_mps2", _words(ACCELERATION, "x lon long longitudinal"), frozenset({"ax", "accx", "longacc"})),
+    Guess("az_mps2", _words(ACCELERATION, "z vert vertical"), frozenset({"az", "accz", "vertacc"}),
+          note="; ISO 8855 is z up: add sign = -1 where the sensor's z points down"),
     Guess("yaw_rate_radps", _words("yaw", "rate"), frozenset({"yawrate", "wz", "gyroz", "gz"}),
           note="; positive counter-clockwise seen from above: add sign = -1 where the sensor's z points down"),
     Guess("yaw_rate_radps", _words("gyro gyr omega", "z"),

@@ -73,9 +73,9 @@ def test_the_edited_example_differs_from_the_skeleton_only_where_the_doc_says():
     skeleton_lines, edited_lines = doc_block("init").splitlines(), doc_block("edited").splitlines()
     assert len(skeleton_lines) == len(edited_lines)
     changed = {a.split(" = ")[0].lstrip("# ") for a, b in zip(skeleton_lines, edited_lines) if a != b}
-    assert changed == {"date", "track", "vehicle", "description", '"time"', '"CAN.speed"', '"CAN.steering_angle"', '"IMU.acc_x"', '"IMU.acc_y"', '"IMU.gyro_z"', "driver_id", "test", "target_speed_kmh", "obstacle_x_m", "obstacle_width_m", "lane_width_m"}
+    assert changed == {"date", "track", "vehicle", "description", '"time"', '"CAN.speed"', '"CAN.steering_angle"', '"IMU.acc_x"', '"IMU.acc_y"', '"IMU.acc_z"', '"IMU.gyro_z"', "driver_id", "test", "target_speed_kmh", "obstacle_x_m", "obstacle_width_m", "lane_width_m"}
     channels = tomllib.loads(doc_block("edited"))["channels"]
-    assert {raw for raw, c in channels.items() if c.get("sign") == -1} == {"IMU.acc_y", "IMU.gyro_z"}
+    assert {raw for raw, c in channels.items() if c.get("sign") == -1} == {"IMU.acc_y", "IMU.acc_z", "IMU.gyro_z"}
 
 
 @pytest.mark.parametrize(
@@ -96,7 +96,7 @@ def test_the_edited_example_differs_from_the_skeleton_only_where_the_doc_says():
         ("SteeringRate", "deg/s", None),
         ("Heading", "deg", "psi_rad"),
         ("PosX", "m", "x_m"),
-        ("IMU.acc_z", "m/s^2", None),
+        ("IMU.acc_z", "m/s^2", "az_mps2"),
         ("Speed [deg]", None, None),  # the name says speed, the unit an angle: not guessed
     ],
 )
