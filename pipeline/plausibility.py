@@ -27,6 +27,7 @@ from pipeline.session import SessionSpec
 from schemas.questionnaire import ITEMS
 from schemas.units import si_factor
 from vehicle.conditioning import run_blocks
+from vehicle.indices import kinematic_lateral_acceleration
 
 Severity = Literal["warning", "quarantine", "off"]
 SEVERITIES = ("warning", "quarantine", "off")
@@ -235,7 +236,7 @@ class RunSignals:
     @property
     def lateral_mps2(self) -> np.ndarray:
         """v_x·r: the lateral acceleration of the path driven, at a constant sideslip angle."""
-        return self.vx_mps * self.yaw_rate_radps
+        return kinematic_lateral_acceleration(self.vx_mps, self.yaw_rate_radps)
 
 
 def cornering(run: RunSignals, settings: SteadyCornering) -> tuple[np.ndarray, np.ndarray]:

@@ -24,6 +24,7 @@ import pandas as pd
 from foundation.files import atomic_write
 from schemas.signals import SIGNALS
 from schemas.units import KMH
+from vehicle.indices import kinematic_lateral_acceleration
 
 FIGURES = "figures"
 #: Resolution of the figures: legible on a screen, about 40 kB a figure.
@@ -34,11 +35,6 @@ STATUS_SAID = {
     "partial": "partly ingested: some runs are quarantined",
     "quarantined": "quarantined",
 }
-
-
-def kinematic_lateral_acceleration(vx_mps: np.ndarray, yaw_rate_radps: np.ndarray) -> np.ndarray:
-    """v_x·r: the lateral acceleration of steady cornering without side slip, from speed and yaw rate."""
-    return np.asarray(vx_mps, dtype=float) * np.asarray(yaw_rate_radps, dtype=float)
 
 
 def _cell(value) -> str:

@@ -26,6 +26,16 @@ SHARED_DATA = REPO.parent / "shared" / "data"
 DEMO_RAW = REPO / "data" / "raw"
 #: The shared CommonRoad reference files (tests that need them skip without ../shared/data).
 COMMONROAD = SHARED_DATA / "commonroad"
+#: The real comma2k19 drive and its channel map: sensor frame x forward, y right, z down
+#: (../shared/data/README.md), so ISO 8855 flips y and the yaw rate.
+REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
+REAL_LOG_CHANNELS = {
+    "time": {"canonical": "t_s", "unit": "s"},
+    "CAN.speed": {"canonical": "vx_mps", "unit": "m/s"},
+    "IMU.acc_y": {"canonical": "ay_mps2", "unit": "m/s^2", "sign": -1},
+    "IMU.gyro_z": {"canonical": "yaw_rate_radps", "unit": "rad/s", "sign": -1},
+    "IMU.acc_x": {"canonical": "ax_mps2", "unit": "m/s^2"},
+}
 
 
 def as_logged():

@@ -115,13 +115,16 @@ def zero_phase_low_pass(values: np.ndarray, dt: float, cutoff_hz: float, order: 
     return signal.sosfiltfilt(sos, values, axis=0, padlen=min(3 * (2 * len(sos) + 1), len(values) - 1))
 
 
+def settled_after_low_pass(n: int, dt: float, cutoff_hz: float) -> int:
+    """How many leading samples of an ``n``-sample signal a zero-phase low-pass at ``cutoff_hz``
+    of later samples leaves as they will be: all but the last three time constants of the
+    cut-off (0.16 s at 3 Hz)."""
+    return max(0, n - int(np.ceil(3.0 / (2 * np.pi * cutoff_hz * dt))))
+
+
 def settled_low_pass_samples(n: int, dt: float, settings: Conditioning) -> int:
-    """How many leading samples of an ``n``-sample signal the low-pass of later samples leaves
-    as they will be: all but the last three time constants of the cut-off (0.16 s at 3 Hz), as
-    :func:`vehicle.indices.settled_samples` counts the Butterworth differentiator's."""
-    if not settings.low_pass:
-        return n
-    return max(0, n - int(np.ceil(3.0 / (2 * np.pi * settings.cutoff_hz * dt))))
+    """:func:`settled_after_low_pass` for the conditioning's low-pass (all ``n`` when it is off)."""
+    return settled_after_low_pass(n, dt, settings.cutoff_hz) if settings.low_pass else n
 
 
 @functools.lru_cache(maxsize=64)

@@ -19,7 +19,12 @@ import numpy as np
 import pandas as pd
 
 from schemas.signals import INDEX_COLUMNS
-from vehicle.conditioning import on_uniform_grid, run_blocks, zero_phase_low_pass
+from vehicle.conditioning import (
+    on_uniform_grid,
+    run_blocks,
+    settled_after_low_pass,
+    zero_phase_low_pass,
+)
 
 #: Derived per-sample indices: name -> the canonical signal differentiated.
 DERIVED = {"lateral_jerk_mps3": "ay_mps2", "yaw_acc_radps2": "yaw_rate_radps"}
@@ -129,6 +134,11 @@ def derivative(t_s: np.ndarray, values: np.ndarray, settings: DerivativeFilter) 
     return on_uniform_grid(t_s, values, lambda uniform, dt: np.gradient(smooth(uniform, dt, settings), dt))
 
 
+def kinematic_lateral_acceleration(vx_mps: np.ndarray, yaw_rate_radps: np.ndarray) -> np.ndarray:
+    """v_x·r: the lateral acceleration of steady cornering without side slip, from speed and yaw rate."""
+    return np.asarray(vx_mps, dtype=float) * np.asarray(yaw_rate_radps, dtype=float)
+
+
 def settled_samples(n: int, dt: float, settings: DerivativeFilter) -> int:
     """How many leading samples of an ``n``-sample signal have a derivative that later samples
     cannot change: all but the last half window of Savitzky-Golay's (0.1 s by default) and the
@@ -138,7 +148,7 @@ def settled_samples(n: int, dt: float, settings: DerivativeFilter) -> int:
     derivative of the finished run at every sample it reads."""
     if settings.method == "savgol":
         return max(0, n - _window(n, dt, settings) // 2 - 1) if n > settings.polyorder + 1 else 0
-    return max(0, n - int(np.ceil(3.0 / (2 * np.pi * settings.cutoff_hz * dt))))
+    return settled_after_low_pass(n, dt, settings.cutoff_hz)
 
 
 def with_sample_indices(samples: pd.DataFrame, settings: DerivativeFilter) -> pd.DataFrame:

@@ -18,9 +18,8 @@ from asammdf import MDF, Signal
 import pipeline.ingest
 from fieldsim import closedform
 from pipeline.ingest import ingest
-from tests.support import SHARED_DATA
+from tests.support import REAL_LOG
 
-REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
 RATE_HZ = 100.0
 #: Three runs of one 18 s log, 6 s each: where each lies in the log.
 WINDOWS = {"r1": (0.0, 6.0), "r2": (6.0, 12.0), "r3": (12.0, 18.0)}

@@ -13,9 +13,8 @@ from click.testing import CliRunner
 
 from drivefeel.cli import main
 from pipeline.init import REVIEW, guess_channels, name_words, skeleton
-from tests.support import REPO, SHARED_DATA, tree_digest
+from tests.support import REAL_LOG, REPO, tree_digest
 
-REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
 DATA_FORMAT = REPO / "docs" / "data-format.md"
 
 

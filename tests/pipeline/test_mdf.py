@@ -18,9 +18,7 @@ from asammdf import MDF, Signal
 
 from fieldsim.closedform import questionnaire, session_document, write_session
 from pipeline.ingest import ingest
-from tests.support import SHARED_DATA, as_logged
-
-REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
+from tests.support import REAL_LOG, REAL_LOG_CHANNELS, as_logged
 
 # --------------------------------------------------------------------------- synthetic files
 
@@ -293,15 +291,7 @@ def test_session_of_only_unreadable_mdf_is_quarantined(tmp_path):
 
 # --------------------------------------------------------------------------- a real drive
 
-REAL_CHANNELS = {
-    "time": {"canonical": "t_s", "unit": "s"},
-    "CAN.speed": {"canonical": "vx_mps", "unit": "m/s"},
-    # Sensor frame x forward, y right, z down; ISO 8855 is y left, z up.
-    "IMU.acc_y": {"canonical": "ay_mps2", "unit": "m/s^2", "sign": -1},
-    "IMU.gyro_z": {"canonical": "yaw_rate_radps", "unit": "rad/s", "sign": -1},
-    "IMU.acc_x": {"canonical": "ax_mps2", "unit": "m/s^2"},
-    "CAN.steering_angle": {"canonical": "steering_wheel_rad", "unit": "deg"},
-}
+REAL_CHANNELS = {**REAL_LOG_CHANNELS, "CAN.steering_angle": {"canonical": "steering_wheel_rad", "unit": "deg"}}
 
 
 def moving_average(x: np.ndarray, n: int) -> np.ndarray:

@@ -15,17 +15,9 @@ import pytest
 
 from fieldsim.closedform import questionnaire, session_document, write_session
 from pipeline.ingest import ingest
-from tests.support import REPO, SHARED_DATA, as_logged
+from tests.support import REAL_LOG, REAL_LOG_CHANNELS, REPO, as_logged
 
-REAL_LOG = SHARED_DATA / "real" / "comma2k19_segment40.mf4"
-# Sensor frame x forward, y right, z down (../shared/data/README.md): ISO 8855 flips y and z.
-CHANNELS = {
-    "time": {"canonical": "t_s", "unit": "s"},
-    "CAN.speed": {"canonical": "vx_mps", "unit": "m/s"},
-    "IMU.acc_y": {"canonical": "ay_mps2", "unit": "m/s^2", "sign": -1},
-    "IMU.gyro_z": {"canonical": "yaw_rate_radps", "unit": "rad/s", "sign": -1},
-    "IMU.acc_x": {"canonical": "ax_mps2", "unit": "m/s^2"},
-}
+CHANNELS = REAL_LOG_CHANNELS
 
 
 @pytest.fixture
