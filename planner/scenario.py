@@ -169,6 +169,10 @@ class StaticObstacle:
         Heading; 0 lies along the road.
     name : str
         What reports call it.
+    outline_xy_m : tuple of (x, y) or None
+        The true shape where it is not this rectangle (a CommonRoad polygon or circle); the
+        rectangle then covers it, for the planner, and the outline is what collisions and
+        clearances are measured to.
     """
 
     x_m: float
@@ -177,11 +181,126 @@ class StaticObstacle:
     width_m: float
     psi_rad: float = 0.0
     name: str = "obstacle"
+    outline_xy_m: Points | None = None
 
     @functools.cached_property
     def polygon(self) -> shapely.Polygon:
-        """The obstacle's rectangle, for :func:`vehicle.footprint.clearance_m`."""
+        """The obstacle's shape (its outline, else its rectangle), for :func:`vehicle.footprint.clearance_m`."""
+        if self.outline_xy_m is not None:
+            return shapely.Polygon(self.outline_xy_m)
         return footprints([self.x_m], [self.y_m], [self.psi_rad], self.length_m, self.width_m)[0]
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Poses over time: a moving obstacle's path, as its file gives it or as predicted.
+
+    Attributes
+    ----------
+    t_s : tuple of float
+        Times from the scenario's start, strictly increasing; at least one.
+    x_m, y_m, psi_rad : tuple of float
+        The centre and heading at each time.
+
+    Between two times the pose is interpolated linearly (the heading along its shortest turn);
+    before the first time the obstacle is not there yet, and after the last it is gone
+    (CommonRoad's semantics: an obstacle exists over its trajectory's time interval only).
+    """
+
+    t_s: tuple[float, ...]
+    x_m: tuple[float, ...]
+    y_m: tuple[float, ...]
+    psi_rad: tuple[float, ...]
+
+    def __post_init__(self):
+        sizes = {len(self.t_s), len(self.x_m), len(self.y_m), len(self.psi_rad)}
+        if len(sizes) != 1 or not self.t_s:
+            raise ValueError(f"a trajectory needs as many times, x, y and headings, at least one; got {sorted(sizes)}")
+        if len(self.t_s) > 1 and not (np.diff(self.t_s) > 0).all():
+            raise ValueError("a trajectory's times must increase strictly")
+
+    @classmethod
+    def constant_velocity(cls, x_m: float, y_m: float, psi_rad: float, speed_mps: float, t0_s: float, t1_s: float, dt_s: float = 0.1) -> Trajectory:
+        """Straight on along ``psi_rad`` at ``speed_mps`` from ``t0_s`` to ``t1_s`` (the prediction
+        for an obstacle that has only an initial state)."""
+        t = np.append(np.arange(t0_s, t1_s, dt_s), t1_s) if t1_s > t0_s else np.array([t0_s])
+        d = speed_mps * (t - t0_s)
+        return cls(tuple(t), tuple(x_m + d * math.cos(psi_rad)), tuple(y_m + d * math.sin(psi_rad)), tuple(np.full(t.size, psi_rad)))
+
+    def present(self, t_s) -> np.ndarray:
+        """Whether the obstacle exists at each of ``t_s``."""
+        t = np.asarray(t_s, float)
+        return (t >= self.t_s[0] - 1e-9) & (t <= self.t_s[-1] + 1e-9)
+
+    def pose_at(self, t_s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(x, y, psi)`` at each of ``t_s``, clamped to the first and last pose outside the
+        interval (ask :meth:`present` whether it is there)."""
+        t = np.asarray(t_s, float)
+        times = np.asarray(self.t_s, float)
+        psi = np.unwrap(np.asarray(self.psi_rad, float))
+        return np.interp(t, times, self.x_m), np.interp(t, times, self.y_m), np.interp(t, times, psi)
+
+
+@dataclass(frozen=True)
+class MovingObstacle:
+    """A rectangle that moves along a :class:`Trajectory` (its centre and heading).
+
+    Attributes
+    ----------
+    trajectory : Trajectory
+    length_m, width_m : float
+        Size along and across its heading.
+    name : str
+        What reports call it.
+    predicted : bool
+        True where the trajectory is drivefeel's constant-velocity prediction from the initial
+        state, not the file's own.
+    """
+
+    trajectory: Trajectory
+    length_m: float
+    width_m: float
+    name: str = "moving obstacle"
+    predicted: bool = False
+
+    def polygons_at(self, t_s) -> np.ndarray:
+        """Its rectangle at each of ``t_s`` (None where it is not there)."""
+        x, y, psi = self.trajectory.pose_at(t_s)
+        shapes = footprints(np.atleast_1d(x), np.atleast_1d(y), np.atleast_1d(psi), self.length_m, self.width_m)
+        return np.where(self.trajectory.present(np.atleast_1d(t_s)), shapes, None)
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Where and when a run succeeds: CommonRoad's goal region of the planning problem.
+
+    Attributes
+    ----------
+    outline_xy_m : tuple of polylines
+        The region as one or more closed outlines; the ego's centre in any of them counts.
+    time_s : (float, float) or None
+        The time interval in which it must get there; None for any time.
+    speed_mps : (float, float) or None
+        The speed interval it must have there; None for any speed.
+    """
+
+    outline_xy_m: tuple[Points, ...]
+    time_s: tuple[float, float] | None = None
+    speed_mps: tuple[float, float] | None = None
+
+    @functools.cached_property
+    def region(self):
+        return shapely.union_all([shapely.Polygon(points) for points in self.outline_xy_m])
+
+    def reached(self, x_m, y_m, t_s, speed_mps) -> np.ndarray:
+        """Whether each sample is in the region, in the time interval and in the speed interval."""
+        x, y, t, v = np.broadcast_arrays(*(np.asarray(a, float) for a in (x_m, y_m, t_s, speed_mps)))
+        inside = shapely.covers(self.region, shapely.points(x.ravel(), y.ravel())).reshape(x.shape)
+        if self.time_s is not None:
+            inside &= (t >= self.time_s[0]) & (t <= self.time_s[1])
+        if self.speed_mps is not None:
+            inside &= (v >= self.speed_mps[0]) & (v <= self.speed_mps[1])
+        return inside
 
 
 @dataclass(frozen=True)
@@ -248,6 +367,10 @@ class Scenario:
         How long the closed loop runs.
     obstacles : tuple of StaticObstacle
     weights : Weights
+    moving : tuple of MovingObstacle
+        Obstacles that move, each over its own time interval.
+    goal : Goal or None
+        Where the run succeeds; None: it runs for ``duration_s``.
     description : str
         What happens in it.
     origin : str
@@ -263,6 +386,8 @@ class Scenario:
     weights: Weights = field(default_factory=Weights)
     description: str = ""
     origin: str = ""
+    moving: tuple[MovingObstacle, ...] = ()
+    goal: Goal | None = None
 
     @property
     def ego_lane(self) -> Lane:
