@@ -184,11 +184,12 @@ def features(speed_mps: float, peaks):
     return casadi.vertcat(*[speed_mps if name == "vx_mps" else peaks[PEAK_INDICES.index(name)] for name in INDEX_COLUMNS])
 
 
-def scene_cost(planner: PathPlanner, px, py, seen):
-    """S J_obstacle (each obstacle's field times its visibility) + L J_road at one point."""
-    s, v, w, sc = planner.settings, CAR, planner.scenario.weights, planner.scenario
-    obstacle = sum(seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(sc.obstacles))
-    return w.S * obstacle + w.L * fields.road_potential(py, planner.right_edge_y_m, planner.left_edge_y_m, v.width_m, s.fields)
+def scene_cost(planner: PathPlanner, px, py, seen, right, left):
+    """S J_obstacle (each obstacle's field times its visibility) + L J_road at one point, in the
+    planner's frame (``px, py`` as ``s, d``; the road's edges there ``right, left``)."""
+    s, v, w = planner.settings, CAR, planner.scenario.weights
+    obstacle = sum(seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(planner.obstacles))
+    return w.S * obstacle + w.L * fields.road_potential(py, right, left, v.width_m, s.fields)
 
 
 def limit_rows(planner: PathPlanner, indices, sideslip, vehicle_slack, comfort_slack) -> list:
@@ -218,23 +219,25 @@ class OptiIpopt:
     """
 
     def __init__(self, planner: PathPlanner, confidence=None):
-        s, v, w, sc = planner.settings, CAR, planner.scenario.weights, planner.scenario
-        n, n_obstacles = s.horizon_steps, len(sc.obstacles)
+        s, v, w = planner.settings, CAR, planner.scenario.weights
+        n, n_obstacles = s.horizon_steps, len(planner.obstacles)
         n_x = planner._x_index.shape[0]
         n_peaks = n_x - 6
         opti = casadi.Opti()
-        z, p = opti.variable(planner._n_z), opti.parameter(6 + n_peaks + 2 * (n + 1) + n_obstacles * (n + 1) + n_obstacles)
+        z, p = opti.variable(planner._n_z), opti.parameter(6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles)
         X = [z[planner._x_index[:, k].tolist()] for k in range(n + 1)]
         U = [z[int(planner._u_index[0, k])] for k in range(n)]
         S = [z[planner._slack_index[:, k].tolist()] for k in range(n + 1)]
         dts = np.asarray(planner.step_times_s)
-        steps = {dt: prediction.discrete(v, dt, planner.speed_mps, s.prediction) for dt in set(dts.tolist())}
+        steps = {dt: prediction.road_discrete(v, dt, planner.speed_mps, s.prediction) for dt in set(dts.tolist())}
         out = prediction.outputs(v)
         weights = dts / dts.mean()
         rest = p[6 + n_peaks :]
         onset, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
-        beside = casadi.reshape(rest[2 * n + 2 : 2 * n + 2 + n_obstacles * (n + 1)], n_obstacles, n + 1)
-        visible = rest[2 * n + 2 + n_obstacles * (n + 1) :]
+        right, left, curvature = rest[2 * n + 2 : 3 * n + 3], rest[3 * n + 3 : 4 * n + 4], rest[4 * n + 4 : 5 * n + 5]
+        step_curvature = rest[5 * n + 5 : 6 * n + 5]
+        beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
+        visible = rest[6 * n + 5 + n_obstacles * (n + 1) :]
         opti.subject_to(X[0][:6] == p[:6])
         if n_peaks:
             opti.subject_to(X[0][6:] >= p[6 : 6 + n_peaks])
@@ -242,22 +245,23 @@ class OptiIpopt:
         for k in range(n + 1):
             x, u, sl = X[k], (U[k] if k < n else 0), S[k]
             if k < n:
-                opti.subject_to(X[k + 1][:6] == steps[float(dts[k])](x[:6], u))
+                opti.subject_to(X[k + 1][:6] == steps[float(dts[k])](x[:6], u, step_curvature[k]))
                 if n_peaks:
                     opti.subject_to(X[k + 1][6:] == x[6:])
             indices, sideslip = out(x[:6], u, planner.speed_mps)
-            track = (x[1] - planner.lane_y_m) ** 2 + s.heading_weight * x[2] ** 2 + s.steer_rate_weight * u**2
-            cost += float(weights[min(k, n - 1)]) * (w.Q * track + scene_cost(planner, x[0], x[1], visible)) + penalty(planner, sl)
+            psi_steady, steer_steady = planner._heading_per_curvature * curvature[k], planner._steer_per_curvature * curvature[k]
+            track = x[1] ** 2 + s.heading_weight * (x[2] - psi_steady) ** 2 + s.steer_rate_weight * u**2
+            cost += float(weights[min(k, n - 1)]) * (w.Q * track + scene_cost(planner, x[0], x[1], visible, right[k], left[k])) + penalty(planner, sl)
             for value, bound, slack in limit_rows(planner, indices, sideslip, sl[0], sl[3]):
                 opti.subject_to(value - slack <= bound)
                 opti.subject_to(value + slack >= -bound)
             for corner in (v.length_m / 2 * x[2], -v.length_m / 2 * x[2]):
-                opti.subject_to(x[1] + v.width_m / 2 + corner - sl[1] <= planner.left_edge_y_m - s.fields.edge_margin_m)
-                opti.subject_to(x[1] - v.width_m / 2 - corner + sl[1] >= planner.right_edge_y_m + s.fields.edge_margin_m)
-            for i, o in enumerate(sc.obstacles):
+                opti.subject_to(x[1] + v.width_m / 2 + corner - sl[1] <= left[k] - s.fields.edge_margin_m)
+                opti.subject_to(x[1] - v.width_m / 2 - corner + sl[1] >= right[k] + s.fields.edge_margin_m)
+            for i, o in enumerate(planner.obstacles):
                 opti.subject_to(beside[i, k] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2] >= 0)
-            opti.subject_to(onset[k] * (planner.side * x[5] - s.onset_steer_rad) + sl[2] >= 0)
-            opti.subject_to(approach[k] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2] >= 0)
+            opti.subject_to(onset[k] * (planner.side * (x[5] - steer_steady) - s.onset_steer_rad) + sl[2] >= 0)
+            opti.subject_to(approach[k] * (planner.side * (x[2] - psi_steady) + s.approach_heading_tolerance_rad) + sl[2] >= 0)
             if n_peaks:
                 lateral = casadi.vertcat(*[indices[j] for j in PEAK_ROWS])
                 opti.subject_to(x[6:] - lateral >= 0)
@@ -302,11 +306,14 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
         import do_mpc
     except ImportError:
         return None
-    s, v, w, sc = planner.settings, CAR, planner.scenario.weights, planner.scenario
-    n, n_obstacles, n_slack = s.horizon_steps, len(sc.obstacles), len(SLACK_GROUPS)
+    s, v, w = planner.settings, CAR, planner.scenario.weights
+    n, n_obstacles, n_slack = s.horizon_steps, len(planner.obstacles), len(SLACK_GROUPS)
     dts = np.asarray(planner.step_times_s)
     if not np.allclose(dts, dts[0]):
         raise ValueError("do-mpc has one t_step: pose the uniform-step variant")
+    if np.abs(planner.frame.curvature_1pm).max() > 1e-9:
+        raise ValueError("the do-mpc restatement poses straight roads only (its edges are constants)")
+    right, left = (float(e) for e in planner.edges_at(0.0))
     n_peaks = len(PEAK_INDICES) if planner.uses_confidence else 0
     model = do_mpc.model.Model("discrete")
     x = model.set_variable("_x", "x", (6, 1))
@@ -318,8 +325,8 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
     step, out = prediction.discrete(v, float(dts[0]), planner.speed_mps, s.prediction), prediction.outputs(v)
     model.set_rhs("x", step(x, u))
     indices, sideslip = out(x, u, planner.speed_mps)
-    track = (x[1] - planner.lane_y_m) ** 2 + s.heading_weight * x[2] ** 2
-    scene = scene_cost(planner, x[0], x[1], seen)
+    track = x[1] ** 2 + s.heading_weight * x[2] ** 2
+    scene = scene_cost(planner, x[0], x[1], seen, right, left)
     model.set_expression("lterm", weight * (w.Q * (track + s.steer_rate_weight * u**2) + scene) + penalty(planner, sl))
     terminal = weight * (w.Q * track + scene)
     rows, bounds = [], []
@@ -328,8 +335,8 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
         bounds += [bound, bound]
     for corner in (v.length_m / 2 * x[2], -v.length_m / 2 * x[2]):
         rows += [x[1] + v.width_m / 2 + corner - sl[1], -(x[1] - v.width_m / 2 - corner + sl[1])]
-        bounds += [planner.left_edge_y_m - s.fields.edge_margin_m, -(planner.right_edge_y_m + s.fields.edge_margin_m)]
-    rows += [-(beside[i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2]) for i, o in enumerate(sc.obstacles)]
+        bounds += [left - s.fields.edge_margin_m, -(right + s.fields.edge_margin_m)]
+    rows += [-(beside[i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2]) for i, o in enumerate(planner.obstacles)]
     rows += [-(mask[0] * (planner.side * x[5] - s.onset_steer_rad) + sl[2]), -(mask[1] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2])]
     bounds += [0.0] * (n_obstacles + 2)
     if n_peaks:
@@ -379,8 +386,8 @@ def do_mpc_run(planner: PathPlanner, scenario, confidence=None) -> tuple[np.ndar
     mpc, current = built
     n, dt = planner.settings.horizon_steps, planner.step_times_s[0]
     weights = np.asarray(planner.step_times_s) / np.mean(planner.step_times_s)
-    step = prediction.discrete(CAR, dt, planner.speed_mps)
-    x, past = start_state(scenario), PastPeaks(planner.speed_mps)
+    step = prediction.discrete(CAR, dt, planner.speed_mps)  # on a straight road, the frame's step too
+    x, past = planner.to_frame(start_state(scenario)), PastPeaks(planner.speed_mps)
     mpc.x0 = np.concatenate([x, past.value]) if planner.uses_confidence else x
     mpc.set_initial_guess()
     states, times, previous = [x], [], None
@@ -404,7 +411,7 @@ def do_mpc_run(planner: PathPlanner, scenario, confidence=None) -> tuple[np.ndar
         past.add(x, u)
         x = np.array(step(x, u)).ravel()
         states.append(x)
-    return np.array(states), times
+    return planner.from_frame(np.array(states).T), times
 
 
 def tracker_step_times(plans: list, speed_mps: float) -> np.ndarray:

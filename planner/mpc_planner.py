@@ -44,12 +44,28 @@ Newton steps there are inexact, while its gradients, and so the optimum, are exa
 functions can be compiled to C (:mod:`planner.codegen`), which the planner does when
 ``PlannerSettings.compile`` is set, falling back to the interpreted functions whenever that fails.
 
+Road-aligned coordinates: the planner plans in the frame of the ego lane's centre line
+(:meth:`planner.reference.ReferencePath.road_line`, a smoothing spline with continuous
+curvature): arc length ``s``, offset ``d`` and heading error (:data:`planner.prediction.ROAD_STATES`),
+with the road's curvature entering the prediction (each step's mean curvature, from the warm
+start's positions along the road) and the tracking cost (the steady heading error a bend calls
+for, and the steady steering that the last point to steer is measured from). The road's edges are
+bounds on ``d`` at each predicted point's ``s`` (parameters of the solve), and the obstacles are
+placed by their centre's ``(s, d)`` and their heading relative to the road there
+(:meth:`PathPlanner.in_frame`), so the fields, keep-outs, sides and masks above read ``x`` as ``s``
+and ``y`` as ``d``. On a straight road along x this is the Cartesian problem: ``s = x - x_start``,
+``d = y - y_lane``. The plan's states come back in the plant's coordinates. Kept in the frame
+rather than Cartesian: the road edges and the lane stay linear bounds and squares in ``d`` on any
+bend, where in Cartesian coordinates each would need the projection onto the curve inside the NLP.
+
 This module is the planner alone; the closed loop with the path tracker and the plant comes with
 :mod:`drivefeel.experiments.closedloop`.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import os
 import subprocess
 import time
@@ -57,8 +73,11 @@ from dataclasses import dataclass, field
 
 import casadi
 import numpy as np
+import shapely
 
 from planner import codegen, fields, prediction
+from planner.mpc_tracker import steady_state_per_curvature
+from planner.reference import ReferencePath
 from planner.scenario import Scenario
 from planner.settings import PlannerSettings
 from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
@@ -109,7 +128,7 @@ class PathPlanner:
     Parameters
     ----------
     scenario : Scenario
-        Straight road along x (lane 0 centred on y = 0), static obstacles, ego speed, weights.
+        Road (straight or curved), static obstacles, ego speed, weights.
     vehicle : VehicleParams
         The prediction model's vehicle.
     confidence : models.export.ConfidenceModel or None
@@ -128,17 +147,50 @@ class PathPlanner:
             wrong = {name: getattr(confidence.aggregates, name) for name in PEAK_INDICES if getattr(confidence.aggregates, name) != "peak_abs"}
             if wrong:
                 raise ValueError(f"the planner reads a manoeuvre's lateral indices as peaks (peak_abs); the confidence model aggregates {', '.join(f'{k} as {v}' for k, v in wrong.items())}")
-        lane = scenario.road.lanes[scenario.ego.lane]
-        self.lane_y_m = float(lane.centre_xy_m[0][1])
-        self.right_edge_y_m = float(scenario.road.right_edge_xy_m[0][1])
-        self.left_edge_y_m = float(scenario.road.left_edge_xy_m[0][1])
-        self.obstacle_sides = np.array([self._passing_side(o) for o in scenario.obstacles])
-        in_the_way = [i for i, o in enumerate(scenario.obstacles) if self.in_the_way(o)]
-        first = min(in_the_way, key=lambda i: scenario.obstacles[i].x_m, default=None)
+        self.frame = ReferencePath.road_line(scenario.road.lanes[scenario.ego.lane].centre_xy_m)
+        self._edges_d_m = tuple(self._along_frame(edge) for edge in (scenario.road.right_edge_xy_m, scenario.road.left_edge_xy_m))
+        self.obstacles = tuple(self.in_frame(o) for o in scenario.obstacles)
+        steady = steady_state_per_curvature(vehicle, self.speed_mps)
+        self._heading_per_curvature, self._steer_per_curvature = float(steady[1]), float(steady[4])
+        self.obstacle_sides = np.array([self._passing_side(o) for o in self.obstacles])
+        in_the_way = [i for i, o in enumerate(self.obstacles) if self.in_the_way(o)]
+        first = min(in_the_way, key=lambda i: self.obstacles[i].x_m, default=None)
         self.side = float(self.obstacle_sides[first]) if first is not None else 1.0
         self._build(confidence)
         self._guess: tuple[np.ndarray, np.ndarray] | None = None
         self._multipliers: np.ndarray | None = None
+
+    def _along_frame(self, points_xy_m) -> tuple[np.ndarray, np.ndarray]:
+        """A road edge as offsets along the frame: ``(s, d)`` of its points, densified, by s."""
+        line = shapely.LineString(points_xy_m)
+        xy = shapely.get_coordinates(shapely.line_interpolate_point(line, np.linspace(0.0, line.length, max(2, int(line.length / 0.5) + 1))))
+        s, d = self.frame.to_frenet(xy[:, 0], xy[:, 1])
+        order = np.argsort(s)
+        return s[order], d[order]
+
+    def edges_at(self, s_m) -> tuple[np.ndarray, np.ndarray]:
+        """The road's right and left edges as offsets from the frame's line at arc lengths ``s_m``."""
+        return tuple(np.interp(s_m, s, d) for s, d in self._edges_d_m)
+
+    def in_frame(self, obstacle):
+        """``obstacle`` in the planner's frame: its centre as ``(s, d)`` in ``x_m, y_m`` and its
+        heading relative to the road's tangent there. On a curve the obstacle's rectangle is kept
+        as it is in these coordinates, which bend with the road: its sides along the road are
+        arcs, off the true sides by ``length^2 / (8 R)`` (6 cm for a 6 m obstacle on a 50 m bend)."""
+        s, d = self.frame.to_frenet(obstacle.x_m, obstacle.y_m)
+        relative = math.remainder(obstacle.psi_rad - float(self.frame.heading_at(s)), 2 * math.pi)
+        return dataclasses.replace(obstacle, x_m=float(s), y_m=float(d), psi_rad=relative)
+
+    def to_frame(self, state: np.ndarray) -> np.ndarray:
+        """A state of the prediction model (:data:`planner.prediction.STATES`) in the frame's coordinates (:data:`planner.prediction.ROAD_STATES`)."""
+        s, d = self.frame.to_frenet(state[0], state[1])
+        heading = math.remainder(state[2] - float(self.frame.heading_at(s)), 2 * math.pi)
+        return np.concatenate([[float(s), float(d), heading], state[3:6]])
+
+    def from_frame(self, X: np.ndarray) -> np.ndarray:
+        """Predicted states in the frame (6 x M) back in the plant's coordinates, as rows (M x 6)."""
+        x, y = self.frame.to_cartesian(X[0], X[1])
+        return np.column_stack([x, y, X[2] + self.frame.heading_at(X[0]), X[3:6].T])
 
     def _half_extents(self, obstacle) -> tuple[float, float]:
         """Half-extents along x and y of the space the ego's centre keeps out of beside ``obstacle``."""
@@ -149,18 +201,19 @@ class PathPlanner:
 
     def _passing_side(self, obstacle) -> float:
         """+1 (left) or -1 (right): the ego lane's side of an obstacle beside it; of one in the
-        way, the side with more room between the obstacle and the road edge."""
+        way, the side with more room between the obstacle and the road edge (in the frame)."""
         if not self.in_the_way(obstacle):
-            return 1.0 if self.lane_y_m > obstacle.y_m else -1.0
+            return 1.0 if obstacle.y_m < 0.0 else -1.0
         _, across = self._half_extents(obstacle)
-        room_left = self.left_edge_y_m - (obstacle.y_m + across)
-        room_right = (obstacle.y_m - across) - self.right_edge_y_m
+        right, left = self.edges_at(obstacle.x_m)
+        room_left = left - (obstacle.y_m + across)
+        room_right = (obstacle.y_m - across) - right
         return 1.0 if room_left >= room_right else -1.0
 
     def in_the_way(self, obstacle) -> bool:
-        """Whether ``obstacle`` overlaps the ego's lane-centre line, ego width included."""
+        """Whether ``obstacle`` (in the frame, :meth:`in_frame`) overlaps the ego lane's centre line, ego width included."""
         _, across = self._half_extents(obstacle)
-        return abs(obstacle.y_m - self.lane_y_m) < across - self.settings.fields.lateral_margin_m
+        return abs(obstacle.y_m) < across - self.settings.fields.lateral_margin_m
 
     def _build(self, confidence) -> None:
         """Assemble the NLP stage by stage and create its solver (see :attr:`backend`).
@@ -183,12 +236,12 @@ class PathPlanner:
         """
         s, v, w = self.settings, self.vehicle, self.scenario.weights
         n = s.horizon_steps
-        n_obstacles = len(self.scenario.obstacles)
+        n_obstacles = len(self.obstacles)
         n_slack = len(SLACK_GROUPS)
         n_peaks = len(PEAK_INDICES) if self.uses_confidence else 0
         n_x = 6 + n_peaks
         dts = np.asarray(self.step_times_s)
-        steps = {dt: prediction.discrete(v, dt, self.speed_mps, s.prediction) for dt in sorted(set(dts.tolist()))}
+        steps = {dt: prediction.road_discrete(v, dt, self.speed_mps, s.prediction) for dt in sorted(set(dts.tolist()))}
         out = prediction.outputs(v)
         stage_weights = dts / dts.mean()  # the stage costs as an integral over time, 1 on a uniform horizon
         comfort = s.comfort
@@ -197,11 +250,14 @@ class PathPlanner:
         xk, uk, sk = casadi.SX.sym("x", n_x), casadi.SX.sym("u", 1), casadi.SX.sym("slack", n_slack)
         onset_k, approach_k, beside_k, seen = casadi.SX.sym("onset"), casadi.SX.sym("approach"), casadi.SX.sym("beside", n_obstacles), casadi.SX.sym("seen", n_obstacles)
         weight_k = casadi.SX.sym("weight")
+        # the road where the stage is: its edges as offsets, and its curvature's steady heading and steering
+        right_k, left_k, kappa_k = casadi.SX.sym("right_edge_d"), casadi.SX.sym("left_edge_d"), casadi.SX.sym("curvature")
         indices, sideslip = out(xk[:6], uk, self.speed_mps)
-        px, py, psi = xk[0], xk[1], xk[2]
-        j_track = (py - self.lane_y_m) ** 2 + s.heading_weight * psi**2 + s.steer_rate_weight * uk**2
-        obstacle_field = sum((seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(self.scenario.obstacles)), casadi.SX(0))
-        j_scene = w.S * obstacle_field + w.L * fields.road_potential(py, self.right_edge_y_m, self.left_edge_y_m, v.width_m, s.fields)
+        px, py, psi = xk[0], xk[1], xk[2]  # s, d and the heading error (planner.prediction.ROAD_STATES)
+        psi_steady, steer_steady = self._heading_per_curvature * kappa_k, self._steer_per_curvature * kappa_k
+        j_track = py**2 + s.heading_weight * (psi - psi_steady) ** 2 + s.steer_rate_weight * uk**2
+        obstacle_field = sum((seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(self.obstacles)), casadi.SX(0))
+        j_scene = w.S * obstacle_field + w.L * fields.road_potential(py, right_k, left_k, v.width_m, s.fields)
         penalty = s.slack_weight * (casadi.sum1(sk[:3]) + casadi.sumsqr(sk[:3])) + comfort.slack_weight * (sk[3] + sk[3] ** 2)
         g, lbg, ubg = [], [], []
         # the slacks of the vehicle state and of comfort are in m/s^2 of lateral acceleration, scaled to each limit
@@ -218,13 +274,13 @@ class PathPlanner:
         # the footprint's half-width across the road, its corners included: w/2 + L/2 |psi|, at
         # least the true w/2 cos psi + L/2 |sin psi|; |psi| as two linear rows per edge
         for corner in (v.length_m / 2 * psi, -v.length_m / 2 * psi):
-            g += [py + v.width_m / 2 + corner - sk[1], py - v.width_m / 2 - corner + sk[1]]
-            lbg += [-casadi.inf, self.right_edge_y_m + s.fields.edge_margin_m]
-            ubg += [self.left_edge_y_m - s.fields.edge_margin_m, casadi.inf]
-        for i, o in enumerate(self.scenario.obstacles):
+            g += [py + v.width_m / 2 + corner - sk[1] - (left_k - s.fields.edge_margin_m), py - v.width_m / 2 - corner + sk[1] - (right_k + s.fields.edge_margin_m)]
+            lbg += [-casadi.inf, 0.0]
+            ubg += [0.0, casadi.inf]
+        for i, o in enumerate(self.obstacles):
             g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
-        g.append(onset_k * (self.side * xk[5] - s.onset_steer_rad) + sk[2])
-        g.append(approach_k * (self.side * psi + s.approach_heading_tolerance_rad) + sk[2])
+        g.append(onset_k * (self.side * (xk[5] - steer_steady) - s.onset_steer_rad) + sk[2])
+        g.append(approach_k * (self.side * (psi - psi_steady) + s.approach_heading_tolerance_rad) + sk[2])
         lbg += [0.0] * (n_obstacles + 2)
         ubg += [casadi.inf] * (n_obstacles + 2)
         if n_peaks:  # the epigraph of the manoeuvre's peaks
@@ -233,7 +289,7 @@ class PathPlanner:
             lbg += [0.0] * (2 * n_peaks)
             ubg += [casadi.inf] * (2 * n_peaks)
         cost = weight_k * (w.Q * j_track + j_scene) + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k, seen, weight_k], [cost, casadi.vertcat(*g)])
+        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k], [cost, casadi.vertcat(*g)])
         if n_peaks:
             # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
             # R weighs it on the scale of the other terms, which are sums over the points
@@ -249,12 +305,14 @@ class PathPlanner:
         width = n_x + 1 + n_slack
         n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + n_peaks + 2 * (n + 1) + n_obstacles * (n + 1) + n_obstacles)
+        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles)
         x0, past = p[:6], p[6 : 6 + n_peaks]
         rest = p[6 + n_peaks :]
         onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
-        beside = casadi.reshape(rest[2 * n + 2 : 2 * n + 2 + n_obstacles * (n + 1)], n_obstacles, n + 1)
-        visible = rest[2 * n + 2 + n_obstacles * (n + 1) :]
+        right_edge, left_edge, curvature = rest[2 * n + 2 : 3 * n + 3], rest[3 * n + 3 : 4 * n + 4], rest[4 * n + 4 : 5 * n + 5]
+        step_curvature = rest[5 * n + 5 : 6 * n + 5]  # each step's mean curvature: the road's turn over it by its length
+        beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
+        visible = rest[6 * n + 5 + n_obstacles * (n + 1) :]
         self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
         self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
         self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
@@ -264,7 +322,7 @@ class PathPlanner:
         objective, constraints, lower, upper = 0, [], [], []
         for k in range(n + 1):
             if k < n:
-                following = steps[float(dts[k])](X[k][:6], U[k])
+                following = steps[float(dts[k])](X[k][:6], U[k], step_curvature[k])
                 constraints.append(X[k + 1] - (casadi.vertcat(following, X[k][6:]) if n_peaks else following))
                 lower += [0.0] * n_x
                 upper += [0.0] * n_x
@@ -281,7 +339,7 @@ class PathPlanner:
             # which fatrop's stage structure cannot hold: with a confidence model it hit its
             # iteration limit on the first solve.
             weight = float(stage_weights[min(k, n - 1)])
-            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight)
+            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight, right_edge[k], left_edge[k], curvature[k])
             objective += cost_k
             constraints.append(g_k)
             lower += lbg
@@ -342,14 +400,14 @@ class PathPlanner:
         """1 at the first predicted point at or past the last point to steer, while steering has not begun."""
         n, s = self.settings.horizon_steps, self.settings
         mask = np.zeros(n + 1)
-        if self.side * (state[1] - self.lane_y_m) > 0.1:  # already moving over: onset is behind us
+        if self.side * state[1] > 0.1:  # already moving over: onset is behind us
             return mask
         front = state[0] + self.vehicle.length_m / 2 + self.speed_mps * self.times_s
-        for o, seen in zip(self.scenario.obstacles, self._visible(state)):
+        for o, seen in zip(self.obstacles, self._visible(state)):
             if not self.in_the_way(o) or not seen:
                 continue
             near_face = o.x_m - o.length_m / 2
-            offset = lateral_offset_needed_m(o.y_m, o.width_m, self.lane_y_m, self.vehicle.width_m, s.limits.clearance_m)
+            offset = lateral_offset_needed_m(o.y_m, o.width_m, 0.0, self.vehicle.width_m, s.limits.clearance_m)
             onset = near_face - required_onset_m(self.speed_mps, offset, s.limits)
             due = np.flatnonzero((front >= onset) & (front < near_face))
             if len(due):
@@ -359,11 +417,11 @@ class PathPlanner:
     def _visible(self, state: np.ndarray) -> np.ndarray:
         """1 for each obstacle within the perception range (its near face from the car's front), or beside or behind the car."""
         front = state[0] + self.vehicle.length_m / 2
-        return np.array([o.x_m - o.length_m / 2 - front <= self.settings.perception_range_m for o in self.scenario.obstacles], float)
+        return np.array([o.x_m - o.length_m / 2 - front <= self.settings.perception_range_m for o in self.obstacles], float)
 
     def _beside(self, predicted_x_m: np.ndarray) -> np.ndarray:
         """1 where a predicted point's position along the road lies beside an obstacle (obstacles x points)."""
-        rows = [np.abs(predicted_x_m - o.x_m) <= self._half_extents(o)[0] for o in self.scenario.obstacles]
+        rows = [np.abs(predicted_x_m - o.x_m) <= self._half_extents(o)[0] for o in self.obstacles]
         return np.array(rows, float).reshape(len(rows), predicted_x_m.size)
 
     def _approach(self, predicted_x_m: np.ndarray, visible: np.ndarray) -> np.ndarray:
@@ -374,7 +432,7 @@ class PathPlanner:
         meet the onset constraint with a wiggle (away, then back at the last point to steer).
         """
         mask = np.zeros(predicted_x_m.size)
-        for o, seen in zip(self.scenario.obstacles, visible):
+        for o, seen in zip(self.obstacles, visible):
             if self.in_the_way(o) and seen:
                 mask = np.maximum(mask, predicted_x_m < o.x_m - self._half_extents(o)[0])
         mask[0] = 0.0
@@ -385,8 +443,8 @@ class PathPlanner:
         n = self.settings.horizon_steps
         X = np.zeros((6, n + 1))
         X[0] = state[0] + self.speed_mps * self.times_s
-        target = self.lane_y_m + self.side * self.scenario.road.lanes[self.scenario.ego.lane].width_m
-        in_the_way = any(self.in_the_way(o) and seen for o, seen in zip(self.scenario.obstacles, self._visible(state)))
+        target = self.side * self.scenario.road.lanes[self.scenario.ego.lane].width_m
+        in_the_way = any(self.in_the_way(o) and seen for o, seen in zip(self.obstacles, self._visible(state)))
         X[1] = np.linspace(state[1], target if in_the_way else state[1], n + 1)
         return X, np.zeros((1, n))
 
@@ -400,7 +458,9 @@ class PathPlanner:
         return X_next, U_next
 
     def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None) -> Plan:
-        """Solve from ``state`` (the prediction model's six states); never raises on a solver failure.
+        """Solve from ``state`` (the prediction model's six states, :data:`planner.prediction.STATES`);
+        never raises on a solver failure. The plan's states are in the same coordinates; the solve's
+        are the frame's (:meth:`to_frame`).
 
         ``past_peaks``: the executed manoeuvre's peaks of :data:`PEAK_INDICES` so far (zeros if
         not given), from which the confidence term's epigraph starts. A failed solve (the
@@ -409,23 +469,31 @@ class PathPlanner:
         before the solver sees it: fatrop does not fail on NaN data, it loops.
         """
         state = np.asarray(state, float)
+        if not np.isfinite(state).all():
+            X, U = self._guess if self._guess is not None else (np.zeros((6, self.settings.horizon_steps + 1)), np.zeros((1, self.settings.horizon_steps)))
+            return Plan(np.full((X.shape[1], 6), np.nan), U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
+        state = self.to_frame(state)
         n_peaks = self._x_index.shape[0] - 6
         past = np.zeros(n_peaks) if past_peaks is None or not n_peaks else np.abs(np.asarray(past_peaks, float))
         if self._guess is None:
             X, U = self._initial_guess(state)
         else:
             X, U = self._guess
-        if not np.isfinite(state).all() or not np.isfinite(past).all():
-            return Plan(X[:6].T, U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
+        if not np.isfinite(past).all():
+            return Plan(self.from_frame(X[:6]), U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
         if n_peaks:  # the epigraph's start: at least the past's peaks
             peaks = np.maximum(X[6:, 0], past) if len(X) > 6 else past
             X = np.vstack([X[:6], np.repeat(peaks[:, None], X.shape[1], axis=1)])
         z0 = np.zeros(self._n_z)
         z0[self._x_index], z0[self._u_index] = X, U
-        predicted_x = X[0] - X[0, 0] + state[0]  # the warm start's progress, from where the car is now
+        predicted_x = X[0] - X[0, 0] + state[0]  # the warm start's progress along the road, from where the car is now
         visible = self._visible(state)
         beside = self._beside(predicted_x) * visible[:, None]
-        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), beside.ravel(order="F"), visible])
+        right, left = self.edges_at(predicted_x)
+        heading = self.frame.heading_at(predicted_x)
+        step_curvature = np.diff(heading) / np.maximum(np.diff(predicted_x), 1e-9)
+        road = [right, left, self.frame.curvature_at(predicted_x), step_curvature]
+        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible])
         arguments = {"x0": z0, "p": p, "lbx": self._lbx, "ubx": self._ubx, "lbg": self._lbg, "ubg": self._ubg}
         if self._multipliers is not None:
             arguments["lam_g0"] = self._multipliers
@@ -442,7 +510,7 @@ class PathPlanner:
                 result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"
         elapsed = time.perf_counter() - start
         if result is None:
-            return Plan(X[:6].T, U.ravel(), False, status, 0, elapsed, float("nan"))
+            return Plan(self.from_frame(X[:6]), U.ravel(), False, status, 0, elapsed, float("nan"))
         z = np.array(result["x"]).ravel()
         X, U = z[self._x_index], z[self._u_index]
         success = self._succeeded(result, stats)
@@ -450,7 +518,7 @@ class PathPlanner:
             self._guess = self._shifted(X, U)
             self._multipliers = np.array(result["lam_g"]).ravel()
         comfort = float(z[self._slack_index[SLACK_GROUPS.index("comfort")]].max())
-        return Plan(X[:6].T, U.ravel(), success, status, int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())
+        return Plan(self.from_frame(X[:6]), U.ravel(), success, status, int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())
 
     @staticmethod
     def _solve(solver, arguments: dict):

@@ -52,13 +52,14 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import casadi
 import numpy as np
 import scipy.linalg
 
 from planner.prediction import INPUTS, STATES, continuous
+from planner.reference import ReferencePath
 from planner.settings import TrackerSettings
 from vehicle.params import VehicleParams
 
@@ -76,67 +77,6 @@ _ERROR_ROWS = slice(STATES.index("y_m"), len(STATES))
 _E_PSI = ERROR_STATES.index("e_psi_rad")
 
 
-
-
-@dataclass(frozen=True, eq=False)
-class ReferencePath:
-    """A path sampled along its arc length: what the planner hands to the tracker.
-
-    Parameters
-    ----------
-    x_m, y_m : array
-        Points of the path in the plant's frame, a fraction of a metre to a few metres apart.
-    psi_rad : array
-        Heading of the path's tangent at each point, continuous (not wrapped to +-pi).
-    curvature_1pm : array
-        Curvature at each point, positive to the left.
-
-    The arc length ``s_m`` is the running sum of the chords. Between samples the path is linear
-    in ``s``; beyond its ends the end values hold.
-    """
-
-    x_m: np.ndarray
-    y_m: np.ndarray
-    psi_rad: np.ndarray
-    curvature_1pm: np.ndarray
-    s_m: np.ndarray = field(init=False)
-
-    def __post_init__(self):
-        arrays = [np.asarray(a, dtype=float) for a in (self.x_m, self.y_m, self.psi_rad, self.curvature_1pm)]
-        if len({a.shape for a in arrays}) != 1 or arrays[0].ndim != 1 or arrays[0].size < 2:
-            raise ValueError("a reference path needs x, y, psi and curvature as 1-D arrays of one length, at least 2")
-        if not all(np.isfinite(a).all() for a in arrays):
-            raise ValueError("a reference path must be finite")
-        chords = np.hypot(np.diff(arrays[0]), np.diff(arrays[1]))
-        if not (chords > 0).all():
-            raise ValueError("a reference path's points must be distinct, one after the other")
-        if np.abs(np.diff(arrays[2])).max() >= math.pi / 2:
-            raise ValueError("a reference path's heading must be continuous (unwrapped) and finely sampled")
-        for name, a in zip(("x_m", "y_m", "psi_rad", "curvature_1pm"), arrays):
-            object.__setattr__(self, name, a)
-        object.__setattr__(self, "s_m", np.concatenate([[0.0], np.cumsum(chords)]))
-
-    def frenet(self, x_m: float, y_m: float, psi_rad: float) -> tuple[float, float, float]:
-        """``(s, e_y, e_psi)`` of a pose: the arc length of its foot on the path, and its errors.
-
-        The foot lies on one of the two chords at the path's nearest sample. ``e_y`` is the offset
-        along the path's left normal there, and ``e_psi`` is the heading relative to the path, in
-        [-pi, pi].
-        """
-        i = int(np.argmin((self.x_m - x_m) ** 2 + (self.y_m - y_m) ** 2))
-        feet = []
-        for j in {max(i - 1, 0), min(i, self.s_m.size - 2)}:
-            dx, dy = self.x_m[j + 1] - self.x_m[j], self.y_m[j + 1] - self.y_m[j]
-            t = min(1.0, max(0.0, ((x_m - self.x_m[j]) * dx + (y_m - self.y_m[j]) * dy) / (dx * dx + dy * dy)))
-            feet.append(((x_m - self.x_m[j] - t * dx) ** 2 + (y_m - self.y_m[j] - t * dy) ** 2, j, t))
-        _, j, t = min(feet)
-        foot_x, foot_y, psi_path, s = (a[j] + t * (a[j + 1] - a[j]) for a in (self.x_m, self.y_m, self.psi_rad, self.s_m))
-        e_y = -math.sin(psi_path) * (x_m - foot_x) + math.cos(psi_path) * (y_m - foot_y)
-        return float(s), float(e_y), math.remainder(psi_rad - psi_path, 2 * math.pi)
-
-    def curvature_at(self, s_m: np.ndarray) -> np.ndarray:
-        """Curvature at the arc lengths ``s_m``."""
-        return np.interp(s_m, self.s_m, self.curvature_1pm)
 
 
 #: Condensed predictions kept per tracker (one per speed, to the mm/s); a braking run passes through

@@ -22,13 +22,16 @@ jerk is the time derivative of ``a_y`` along the dynamics, ``d(a_y)/dx . x'``. T
 exactly, so it needs no finite differences. ``a_y`` does not depend on the input, so this
 derivative has no input-rate term. The steering rate enters it through ``delta' = u``.
 
-Discretisation (:func:`discrete`, what the planner uses): exact for the linear part and a
+Discretisation (:func:`road_discrete`, what the planner uses, and :func:`discrete`, the same on a straight road): exact for the linear part and a
 quadrature for the rest. At a held speed the heading, the lateral velocity, the yaw rate and the
 steering angle form a linear system driven by the steering rate, held over each step, so their
 step is the matrix exponential of that system (exact at any step length, stable at any speed);
 the position integrates ``x'`` and ``y'`` along them by composite Simpson's rule, the lateral
 states at each node again from the matrix exponential, with nodes at most
-``quadrature_step_s`` apart. It replaced RK4 substeps when the horizon grew coarse steps (0.25 s
+``quadrature_step_s`` apart. The planner plans in road-aligned coordinates
+(:data:`ROAD_STATES`, :mod:`planner.reference`), so :func:`road_discrete` integrates the position as
+progress along a road of curvature ``kappa`` (held over the step) and offset from it; on a
+straight road the two are the same. It replaced RK4 substeps when the horizon grew coarse steps (0.25 s
 at 60 km/h, 0.4 s at 10 km/h): RK4 needed up to 23 substeps per step there, each four
 evaluations of the model.
 
@@ -55,6 +58,10 @@ from vehicle.params import VehicleParams
 
 #: The prediction model's states, in order.
 STATES = ("x_m", "y_m", "psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
+#: The same states in road-aligned coordinates (what the planner's :func:`road_discrete` steps): the arc
+#: length along the road's reference line, the offset to its left and the heading relative to its
+#: tangent, in place of ``x, y, psi``; on a straight road along x they are ``x, y - y_line, psi``.
+ROAD_STATES = ("s_m", "d_m", "heading_error_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
 #: Its input.
 INPUTS = ("steer_rate_radps",)
 #: RK4 is stable for |h lambda| up to this value on the negative real axis. It is a property of
@@ -167,8 +174,30 @@ def linear_part(vehicle: VehicleParams, speed_mps: float) -> tuple[np.ndarray, n
 
 
 def discrete(vehicle: VehicleParams, dt_s: float, speed_mps: float, settings: PredictionSettings = PredictionSettings()) -> casadi.Function:
-    """``(x, u) -> x_next`` at a speed fixed when it is built: the linear part by its matrix
-    exponential, the position by Simpson's rule (see the module)."""
+    """``(x, u) -> x_next`` in the plant's coordinates (:data:`STATES`): :func:`road_discrete` on
+    a straight road along x."""
+    x = casadi.SX.sym("x", len(STATES))
+    u = casadi.SX.sym("u", len(INPUTS))
+    return casadi.Function("prediction_discrete", [x, u], [road_discrete(vehicle, dt_s, speed_mps, settings)(x, u, 0.0)], ["x", "u"], ["x_next"])
+
+
+def road_discrete(vehicle: VehicleParams, dt_s: float, speed_mps: float, settings: PredictionSettings = PredictionSettings()) -> casadi.Function:
+    """``(x, u, curvature_1pm) -> x_next`` in road-aligned coordinates (:data:`ROAD_STATES`), at a
+    speed fixed when it is built: the linear part by its matrix exponential, the progress along the
+    road and the offset from it by Simpson's rule (see the module and :data:`ROAD_STATES`).
+
+    The road's curvature ``kappa`` is held over the step. The car's heading relative to the road's
+    tangent at the step's start, ``phi``, follows the linear part (``phi' = r``); the heading error
+    at a node is ``phi - kappa sigma``, where the road has turned by ``kappa sigma`` over the
+    progress ``sigma ~ v tau / (1 - kappa d(tau))`` (the offset carried on from the step's start
+at its starting rate), and the
+    Frenet kinematics ``s' = (v cos e - vy sin e) / (1 - kappa d)``, ``d' = v sin e + vy cos e``
+    are integrated over the nodes; the step's heading error is ``phi(dt) - kappa Delta s``. With
+    ``kappa = 0`` this is the Cartesian model on a road along x (``s = x``, ``d = y``,
+    ``e = psi``), term for term. Against the Cartesian model measured on an exact circle, one step
+    from 1-1.5 m off the line errs by at most 0.4 % of the distance travelled along the road
+    (1.4 cm in a 0.4 s step at 30 km/h on a 30 m bend), 0.06 % across it and 0.5 mrad in heading.
+    """
     import scipy.linalg
 
     if not speed_mps > 0:
@@ -182,18 +211,23 @@ def discrete(vehicle: VehicleParams, dt_s: float, speed_mps: float, settings: Pr
     weights = np.ones(nodes.size)
     weights[1:-1:2], weights[2:-1:2] = 4.0, 2.0
     weights *= (nodes[1] - nodes[0]) / 3
-    x = casadi.SX.sym("x", len(STATES))
+    x = casadi.SX.sym("x", len(ROAD_STATES))
     u = casadi.SX.sym("u", len(INPUTS))
+    kappa = casadi.SX.sym("curvature_1pm")
     start = casadi.vertcat(*[x[i] for i in LINEAR], u)
-    px, py = x[0], x[1]
+    drift = speed_mps * casadi.sin(x[2]) + x[3] * casadi.cos(x[2])  # d' at the step's start
+    ds, dd = 0, 0
     for tau, weight in zip(nodes, weights):
         heading_and_vy = casadi.mtimes(casadi.DM(scipy.linalg.expm(augmented * tau)[:2, :]), start)  # LINEAR's first two
-        psi, vy = heading_and_vy[0], heading_and_vy[1]
-        px += weight * (speed_mps * casadi.cos(psi) - vy * casadi.sin(psi))
-        py += weight * (speed_mps * casadi.sin(psi) + vy * casadi.cos(psi))
+        # ds/d(arc of the car's foot) at the node, the offset carried on at its starting rate
+        stretch = 1 / (1 - kappa * (x[1] + drift * tau))
+        e = heading_and_vy[0] - kappa * speed_mps * tau * stretch
+        vy = heading_and_vy[1]
+        ds += weight * (speed_mps * casadi.cos(e) - vy * casadi.sin(e)) * stretch
+        dd += weight * (speed_mps * casadi.sin(e) + vy * casadi.cos(e))
     after = casadi.mtimes(casadi.DM(scipy.linalg.expm(augmented * dt_s)[:n, :]), start)
-    x_next = casadi.vertcat(px, py, after)
-    return casadi.Function("prediction_discrete", [x, u], [x_next], ["x", "u"], ["x_next"])
+    x_next = casadi.vertcat(x[0] + ds, x[1] + dd, after[0] - kappa * ds, after[1:])
+    return casadi.Function("prediction_road_discrete", [x, u, kappa], [x_next], ["x", "u", "curvature_1pm"], ["x_next"])
 
 
 def discrete_parametric(vehicle: VehicleParams, dt_s: float, min_speed_mps: float, settings: PredictionSettings = PredictionSettings()) -> casadi.Function:

@@ -414,55 +414,6 @@ def load_scenario(path: Path | str) -> Scenario:
     return _Reader(path).scenario(read_toml(path, ScenarioError))
 
 
-def along_straight_road(scenario: Scenario, tolerance_m: float = 0.05, source: Path | str | None = None) -> Scenario:
-    """The scenario turned about the origin so that its road runs straight along +x.
-
-    The planner's fields and constraints (:mod:`planner.mpc_planner`) are written for a straight
-    road along x, each lane at one ``y``. A bundled scenario already is one and comes back as it
-    is; a straight road in another direction (a CommonRoad file's global frame) is turned, with
-    its obstacles and the ego, by minus the heading of the ego's lane. A road that bends is
-    refused: a :class:`ScenarioError` with rule ``straight_road`` says how far its lines stray
-    from straight.
-
-    Parameters
-    ----------
-    scenario : Scenario
-    tolerance_m : float
-        How far any lane's centre line or road edge may stray from a line along x.
-    source : path, optional
-        The file to name in the error (default the scenario's name).
-    """
-    start, end = (np.asarray(p, float) for p in (scenario.ego_lane.centre_xy_m[0], scenario.ego_lane.centre_xy_m[-1]))
-    heading = math.atan2(end[1] - start[1], end[0] - start[0])
-    c, s = math.cos(-heading), math.sin(-heading)
-
-    def turned(points: Points) -> Points:
-        return tuple((c * x - s * y, s * x + c * y) for x, y in points)
-
-    road = scenario.road
-    lines = {f"lanes[{i}]": turned(lane.centre_xy_m) for i, lane in enumerate(road.lanes)}
-    lines |= {"right edge": turned(road.right_edge_xy_m), "left edge": turned(road.left_edge_xy_m)}
-    for name, points in lines.items():
-        ys = np.array(points)[:, 1]
-        if ys.max() - ys.min() > tolerance_m:
-            raise ScenarioError(
-                source or scenario.name,
-                f"road/{name}",
-                "straight_road",
-                f"the planner needs a straight road, and this {name.split('[')[0].rstrip('s')} strays {ys.max() - ys.min():.2f} m from a straight line (tolerance {tolerance_m} m); bends are not supported",
-            )
-    if heading == 0.0:
-        return scenario
-    x, y = c * scenario.ego.x_m - s * scenario.ego.y_m, s * scenario.ego.x_m + c * scenario.ego.y_m
-    obstacles = tuple(dataclasses.replace(o, x_m=c * o.x_m - s * o.y_m, y_m=s * o.x_m + c * o.y_m, psi_rad=o.psi_rad - heading) for o in scenario.obstacles)
-    return dataclasses.replace(
-        scenario,
-        road=Road(tuple(Lane(lines[f"lanes[{i}]"], lane.width_m) for i, lane in enumerate(road.lanes)), lines["right edge"], lines["left edge"]),
-        ego=dataclasses.replace(scenario.ego, x_m=x, y_m=y, psi_rad=scenario.ego.psi_rad - heading),
-        obstacles=obstacles,
-    )
-
-
 def bundled() -> list[Path]:
     """The scenario files that ship with drivefeel, by name."""
     return sorted(SCENARIO_DIR.glob("*.toml"))

@@ -48,7 +48,6 @@ from planner.mpc_tracker import PathTracker, ReferencePath
 from planner.scenario import (
     Scenario,
     ScenarioError,
-    along_straight_road,
     load_bundled,
     load_scenario,
 )
@@ -369,10 +368,10 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     else:
         back_s = None
     onset = {"steering_onset_m": None, "psychological_last_point_m": None, "physical_last_point_m": None}
-    x_m = log["x_m"].to_numpy()
-    offset_m = lane.lateral_offset_m(x_m, log["y_m"].to_numpy())
+    x_m, _ = planner.frame.to_frenet(log["x_m"].to_numpy(), log["y_m"].to_numpy())  # along the road: the planner's frame's arc length
+    offset_m = lane.lateral_offset_m(log["x_m"].to_numpy(), log["y_m"].to_numpy())
     manoeuvre_onset = None
-    ahead = [o for o in scenario.obstacles if planner.in_the_way(o)]
+    ahead = [o for o in planner.obstacles if planner.in_the_way(o)]  # in the frame: x_m along the road, y_m across
     speed = scenario.ego.speed_mps
     if ahead:
         first = min(ahead, key=lambda o: o.x_m)
@@ -381,7 +380,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         if steering.any():
             onset["steering_onset_m"] = float(near_face - (x_m[np.argmax(steering)] + vehicle.length_m / 2))
         manoeuvre_onset = judges.manoeuvre_onset_m(x_m, offset_m, planner.side, near_face, vehicle.length_m / 2)
-        offset = lateral_offset_needed_m(first.y_m, first.width_m, planner.lane_y_m, vehicle.width_m, settings.planner.limits.clearance_m)
+        offset = lateral_offset_needed_m(first.y_m, first.width_m, 0.0, vehicle.width_m, settings.planner.limits.clearance_m)
         try:
             onset["psychological_last_point_m"] = psychological_last_point_to_steer_m(speed)
         except ValueError:  # outside the paper's table (10-80 km/h)
@@ -423,19 +422,17 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
 
 
 def resolve_scenario(name_or_path: str) -> Scenario:
-    """A scenario from a bundled name, a TOML file or a CommonRoad XML file, along a straight road.
+    """A scenario from a bundled name, a TOML file or a CommonRoad XML file.
 
     Raises :class:`~planner.scenario.ScenarioError` naming the file, the key and the rule.
     """
     from pathlib import Path
 
-
     path = Path(name_or_path)
     if path.suffix.lower() == ".xml":
-
-        return along_straight_road(read_commonroad(path), source=path)
+        return read_commonroad(path)
     if path.suffix.lower() == ".toml" or path.exists():
-        return along_straight_road(load_scenario(path), source=path)
+        return load_scenario(path)
     try:
         return load_bundled(name_or_path)
     except ScenarioError as error:

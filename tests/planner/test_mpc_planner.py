@@ -48,20 +48,20 @@ def test_no_collision_no_road_edge_and_back_in_the_original_lane(run):
     for obstacle in scenario.obstacles:
         assert footprint.clearance_m(shapes, obstacle.polygon).min() > 0.3
     assert footprint.road_margin_m(shapes, scenario.road.polygon).min() > 0.0
-    assert abs(states[-1, 1] - planner.lane_y_m) < 0.3  # back near its lane's centre
+    assert abs(planner.to_frame(states[-1])[1]) < 0.3  # back near its lane's centre
     lane = scenario.road.lanes[scenario.ego.lane].polygon
     assert footprint.road_margin_m(shapes[-1:], lane)[0] > 0.0  # with the whole footprint inside the lane
 
 
 def test_steering_starts_no_later_than_the_larger_last_point_to_steer(run):
     scenario, planner, states, _ = run
-    ahead = [o for o in scenario.obstacles if abs(o.y_m - planner.lane_y_m) < (o.width_m + CAR.width_m) / 2]
+    ahead = [o for o in planner.obstacles if abs(o.y_m) < (o.width_m + CAR.width_m) / 2]  # in the frame: along, across the lane
     near_face = min(o.x_m - o.length_m / 2 for o in ahead)
     first = min(ahead, key=lambda o: o.x_m)
-    offset = lateral_offset_needed_m(first.y_m, first.width_m, planner.lane_y_m, CAR.width_m, planner.settings.limits.clearance_m)
+    offset = lateral_offset_needed_m(first.y_m, first.width_m, 0.0, CAR.width_m, planner.settings.limits.clearance_m)
     required = required_onset_m(scenario.ego.speed_mps, offset, planner.settings.limits)
     steering = planner.side * states[:, 5] >= planner.settings.onset_steer_rad
-    onset_front_x = states[np.argmax(steering), 0] + CAR.length_m / 2
+    onset_front_x = planner.to_frame(states[np.argmax(steering)])[0] + CAR.length_m / 2
     assert steering.any()
     assert near_face - onset_front_x >= required - scenario.ego.speed_mps * planner.settings.dt_s  # within one step
 

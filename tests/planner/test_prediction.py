@@ -23,6 +23,7 @@ from planner.prediction import (
     discrete_parametric,
     outputs,
     rk4,
+    road_discrete,
     stiffest_mode_1ps,
     substeps,
 )
@@ -310,3 +311,32 @@ def test_the_model_refuses_a_speed_that_is_not_positive_and_rk4_without_substeps
         discrete(vehicle(), DT_S, 0.0)
     with pytest.raises(ValueError, match="at least one substep"):
         rk4(vehicle(), DT_S, 0)
+
+
+def circle_frenet(x_m: float, y_m: float, psi_rad: float, radius_m: float) -> tuple[float, float, float]:
+    """``(s, d, e)`` on a left circle of ``radius_m`` through the origin heading +x (centre (0, R))."""
+    angle = math.atan2(x_m, radius_m - y_m)
+    return radius_m * angle, radius_m - math.hypot(x_m, radius_m - y_m), math.remainder(psi_rad - angle, 2 * math.pi)
+
+
+@pytest.mark.parametrize("speed_kmh, radius_m, dt_s", [(30, 30.0, 0.1), (30, 30.0, 0.4), (60, 50.0, 0.25), (80, 200.0, 0.25)])
+def test_road_step_on_a_bend_agrees_with_the_cartesian_model_measured_against_the_circle(speed_kmh, radius_m, dt_s):
+    """One step in road coordinates from a pose off the road's line, against the Cartesian model
+    (RK4, 400 substeps) whose end pose is measured against the exact circle."""
+    car, speed = vehicle(), speed_kmh * KMH
+    for d0, e0, vy0, r0, steer0, u in [(0.0, 0.0, 0.0, speed / radius_m, 0.05, 0.0), (1.5, 0.05, -0.1, 0.3, 0.08, 0.2), (-1.0, -0.08, 0.2, 0.1, -0.02, -0.3)]:
+        # at s = 0 the circle's frame is the plant's: x = s, y = d, psi = e
+        cartesian = np.array(rk4(car, dt_s, 400)(casadi.DM([0.0, d0, e0, vy0, r0, steer0]), u, speed)).ravel()
+        s1, d1, e1 = circle_frenet(cartesian[0], cartesian[1], cartesian[2], radius_m)
+        road = np.array(road_discrete(car, dt_s, speed)(casadi.DM([0.0, d0, e0, vy0, r0, steer0]), u, 1 / radius_m)).ravel()
+        travelled = speed * dt_s
+        assert road[0] == pytest.approx(s1, abs=5e-3 * travelled)
+        assert road[1] == pytest.approx(d1, abs=1e-3 * travelled)
+        assert road[2] == pytest.approx(e1, abs=1e-3)
+        np.testing.assert_allclose(road[3:], cartesian[3:], atol=1e-9)
+
+
+def test_road_step_on_a_straight_road_is_the_cartesian_step():
+    car = vehicle()
+    x = casadi.DM([3.0, 0.4, 0.05, 0.1, 0.2, 0.03])
+    np.testing.assert_array_equal(np.array(road_discrete(car, 0.25, 15.0)(x, 0.1, 0.0)), np.array(discrete(car, 0.25, 15.0)(x, 0.1)))

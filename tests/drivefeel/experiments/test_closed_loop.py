@@ -34,10 +34,13 @@ from models import export
 from models.classifiers import CLASSIFIERS
 from planner import prediction
 from planner.mpc_planner import PEAK_INDICES, PathPlanner
+from planner.reference import ReferencePath
 from planner.scenario import (
-    ScenarioError,
+    EgoStart,
+    Lane,
+    Road,
+    Scenario,
     StaticObstacle,
-    along_straight_road,
     bundled,
     load_bundled,
 )
@@ -208,31 +211,65 @@ def test_planner_b_at_10_kmh_stays_on_the_road_and_executes_its_plans_unwinding(
 
 
 @needs_commonroad
-def test_a_straight_commonroad_road_runs_and_a_bend_is_refused_by_rule():
+def test_a_straight_commonroad_road_in_its_global_frame_runs():
     tutorial = resolve_scenario(str(COMMONROAD / "ZAM_Tutorial-1_2_T-1.xml"))
     s = run_closed_loop(dataclasses.replace(tutorial, duration_s=3.0), CAR, settings=FAST).summary
     assert s["status"] == "completed" and not s["collision"] and not s["left_road"]
-    with pytest.raises(ScenarioError) as error:
-        resolve_scenario(str(COMMONROAD / "ZAM_Over-1_1.xml"))
-    assert error.value.rule == "straight_road" and "ZAM_Over-1_1.xml" in str(error.value)
 
 
-def test_a_straight_road_in_another_direction_is_turned_along_x():
-    base = load_bundled("single_obstacle_30kmh")
-    angle = 0.6
+def turned(points, angle: float):
     c, s = np.cos(angle), np.sin(angle)
+    return tuple((c * x - s * y, s * x + c * y) for x, y in np.asarray(points).tolist())
 
-    def turn(points):
-        return tuple((c * x - s * y, s * x + c * y) for x, y in points)
 
-    road = dataclasses.replace(base.road, lanes=tuple(dataclasses.replace(lane, centre_xy_m=turn(lane.centre_xy_m)) for lane in base.road.lanes), right_edge_xy_m=turn(base.road.right_edge_xy_m), left_edge_xy_m=turn(base.road.left_edge_xy_m))
+def test_a_road_turned_in_the_plane_is_driven_the_same_way_turned():
+    """The planner plans along the road, not along x: the same scenario turned by 0.6 rad gives
+    the same path, turned, to a centimetre."""
+    base = dataclasses.replace(load_bundled("single_obstacle_30kmh"), duration_s=8.0)
+    angle = 0.6
+    road = dataclasses.replace(
+        base.road,
+        lanes=tuple(dataclasses.replace(lane, centre_xy_m=turned(lane.centre_xy_m, angle)) for lane in base.road.lanes),
+        right_edge_xy_m=turned(base.road.right_edge_xy_m, angle),
+        left_edge_xy_m=turned(base.road.left_edge_xy_m, angle),
+    )
     (o,) = base.obstacles
-    turned = dataclasses.replace(base, road=road, obstacles=(dataclasses.replace(o, x_m=c * o.x_m - s * o.y_m, y_m=s * o.x_m + c * o.y_m, psi_rad=angle),), ego=dataclasses.replace(base.ego, psi_rad=angle))
-    back = along_straight_road(turned)
-    assert back.obstacles[0].x_m == pytest.approx(o.x_m) and back.obstacles[0].y_m == pytest.approx(o.y_m, abs=1e-9)
-    assert back.obstacles[0].psi_rad == pytest.approx(0.0) and back.ego.psi_rad == pytest.approx(0.0)
-    assert np.allclose(back.road.left_edge_xy_m, base.road.left_edge_xy_m)
-    assert along_straight_road(base) is base
+    ((ox, oy),) = turned([(o.x_m, o.y_m)], angle)
+    ((ex, ey),) = turned([(base.ego.x_m, base.ego.y_m)], angle)
+    moved = dataclasses.replace(base, road=road, obstacles=(dataclasses.replace(o, x_m=ox, y_m=oy, psi_rad=angle),), ego=dataclasses.replace(base.ego, x_m=ex, y_m=ey, psi_rad=angle))
+    straight, rotated = (run_closed_loop(s, CAR, settings=FAST).log for s in (base, moved))
+    back = np.array(turned(np.column_stack([rotated["x_m"], rotated["y_m"]]), -angle))
+    assert len(straight) == len(rotated)
+    assert np.abs(back[:, 1] - straight["y_m"]).max() < 0.01 and np.abs(back[:, 0] - straight["x_m"]).max() < 0.01
+    assert straight["y_m"].max() > 2.0  # it did avoid
+
+
+def bend(radius_m: float, speed_kmh: float, obstacle_s_m: float | None) -> Scenario:
+    """Two 3.5 m lanes: 60 m straight, a 90 degree left bend of ``radius_m``, 80 m straight; an
+    obstacle in the ego's lane ``obstacle_s_m`` along its centre line."""
+    angles = np.linspace(0.0, np.pi / 2, 200)
+    arc = np.column_stack([radius_m * np.sin(angles), radius_m * (1 - np.cos(angles))])
+    line = ReferencePath.road_line(np.vstack([[[-60.0, 0.0]], arc, arc[-1] + [[0.0, 80.0]]]), tolerance_m=1e-4)
+
+    def offset(d_m: float):
+        return tuple(zip(*(c.tolist() for c in line.to_cartesian(line.s_m, d_m))))
+
+    road = Road((Lane(offset(0.0), 3.5), Lane(offset(3.5), 3.5)), offset(-1.75), offset(5.25))
+    obstacles = ()
+    if obstacle_s_m is not None:
+        x, y = line.to_cartesian(obstacle_s_m, 0.0)
+        obstacles = (StaticObstacle(float(x), float(y), 4.0, 1.8, float(line.heading_at(obstacle_s_m)), "obstacle in the bend"),)
+    speed = speed_kmh / 3.6
+    return Scenario(f"bend_{radius_m:g}m", road, EgoStart(0, -50.0, 0.0, speed), (line.length_m - 40.0) / speed, obstacles)
+
+
+@pytest.mark.parametrize("radius_m, speed_kmh", [(30.0, 30.0), (50.0, 40.0)])
+def test_an_obstacle_in_a_bend_is_passed_on_the_road_and_the_car_returns_to_its_lane(radius_m, speed_kmh):
+    scenario = bend(radius_m, speed_kmh, obstacle_s_m=60.0 + radius_m * np.pi / 4)  # in the bend's middle
+    s = run_closed_loop(scenario, CAR, settings=FAST).summary
+    assert s["status"] == "completed" and not s["collision"] and not s["left_road"] and s["fallbacks"] == 0, s
+    assert s["min_clearance_m"] > 0.5 and abs(s["final_lateral_offset_m"]) < 0.1
+    assert s["steering_onset_m"] is not None  # it steered out before the obstacle, measured along the bend
 
 
 def test_simulate_command_writes_the_log_and_summary(tmp_path):

@@ -1,0 +1,65 @@
+"""The road's reference line and the Frenet frame: against exact circles and straight lines."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from planner.reference import ReferencePath
+
+
+def bend(radius_m: float, turn_rad: float = math.pi / 2, lead_m: float = 30.0, every_m: float = 2.0) -> np.ndarray:
+    """Points of a straight lead, a left arc of ``radius_m`` and a straight exit, ``every_m`` apart (a file's polyline)."""
+    lead = np.column_stack([np.arange(-lead_m, 0.0, every_m), np.zeros(int(lead_m / every_m))])
+    angles = np.linspace(0.0, turn_rad, max(3, int(radius_m * turn_rad / every_m)))
+    arc = np.column_stack([radius_m * np.sin(angles), radius_m * (1 - np.cos(angles))])
+    exit_ = arc[-1] + np.outer(np.arange(every_m, lead_m, every_m), [math.cos(turn_rad), math.sin(turn_rad)])
+    return np.vstack([lead, arc, exit_])
+
+
+@pytest.mark.parametrize("radius_m", [30.0, 50.0])
+def test_road_line_follows_the_arc_with_its_curvature_and_continuous_curvature(radius_m):
+    line = ReferencePath.road_line(bend(radius_m))
+    mid_s = 30.0 + radius_m * math.pi / 4  # the arc's middle
+    x, y = line.to_cartesian(mid_s, 0.0)
+    assert math.hypot(x, y - radius_m) == pytest.approx(radius_m, abs=0.03)
+    assert line.curvature_at(mid_s) == pytest.approx(1 / radius_m, rel=0.05)
+    assert line.curvature_at(10.0) == pytest.approx(0.0, abs=2e-3)  # on the lead
+    # continuous: the polyline's jump from 0 to 1/R at the arc's start is spread over at least 2 m
+    assert np.abs(np.diff(line.curvature_1pm)).max() < (1 / radius_m) * line.s_m[1] / 2.0
+    assert line.heading_at(line.length_m) == pytest.approx(math.pi / 2, abs=0.01)
+
+
+def test_a_straight_polyline_gives_a_straight_line_with_x_as_arc_length():
+    line = ReferencePath.road_line([(-20.0, 3.5), (0.0, 3.5), (180.0, 3.5)])
+    assert np.abs(line.curvature_1pm).max() < 1e-12 and np.abs(line.psi_rad).max() < 1e-12
+    s, d = line.to_frenet([-20.0, 50.0, 200.0], [3.5, 4.7, 2.0])
+    np.testing.assert_allclose(s, [0.0, 70.0, 220.0], atol=1e-9)  # past the end: along the line extended
+    np.testing.assert_allclose(d, [0.0, 1.2, -1.5], atol=1e-9)
+
+
+@pytest.mark.parametrize("radius_m", [30.0, 50.0])
+def test_to_frenet_inverts_to_cartesian_and_measures_the_offset_from_the_arc(radius_m):
+    line = ReferencePath.road_line(bend(radius_m))
+    s = np.linspace(-5.0, line.length_m + 5.0, 101)
+    d = np.linspace(-3.0, 3.0, 101)
+    x, y = line.to_cartesian(s, d)
+    s_back, d_back = line.to_frenet(x, y)
+    np.testing.assert_allclose(d_back, d, atol=1e-5)
+    np.testing.assert_allclose(s_back, s, atol=5e-3)  # the chords' normals jump by 1.7 mrad at each sample
+    on_arc = (s > 32.0) & (s < 28.0 + radius_m * math.pi / 2)
+    np.testing.assert_allclose(np.hypot(x, y - radius_m)[on_arc], radius_m - d[on_arc], atol=0.03)
+
+
+def test_frenet_gives_the_pose_relative_to_the_path():
+    line = ReferencePath.road_line(bend(30.0))
+    x, y = line.to_cartesian(40.0, 0.5)
+    s, e_y, e_psi = line.frenet(float(x), float(y), float(line.heading_at(40.0)) + 0.1)
+    assert (s, e_y, e_psi) == (pytest.approx(40.0, abs=1e-3), pytest.approx(0.5, abs=1e-6), pytest.approx(0.1, abs=1e-9))
+
+
+def test_a_road_line_needs_two_distinct_points():
+    with pytest.raises(ValueError, match="two distinct"):
+        ReferencePath.road_line([(1.0, 1.0), (1.0, 1.0)])
