@@ -1,55 +1,78 @@
 """CommonRoad scenario files (XML, 2018b and 2020a) read into a :class:`~planner.scenario.Scenario`.
 
-drivefeel reads the XML itself with :mod:`xml.etree.ElementTree`: ``commonroad-io`` pins
-``protobuf==3.20.2`` and mlflow needs ``protobuf>=5``, so the two cannot share an environment.
-Only what a closed-loop run needs is read:
+drivefeel reads the XML itself with :mod:`xml.etree.ElementTree`. The CommonRoad libraries do not
+fit one environment with mlflow (which pins ``protobuf`` 7 here, and needs ``protobuf>=5``):
+``commonroad-io`` 2026.1 requires ``protobuf==3.20.2``; ``commonroad-route-planner`` 2025.1.0 and
+``commonroad-clcs`` 2025.2.0 both require ``commonroad-io`` (and the route planner also
+``commonroad-clcs``), so they bring the same pin. ``docs/commonroad.md`` says more. What a
+closed-loop run needs is read:
 
-Lanelets -> :class:`~planner.scenario.Road`
-    The road is the row of lanelets side by side with the ego's: the lanelet under the ego and
-    those reached from it through ``adjacentLeft`` / ``adjacentRight``. Each lanelet is one lane;
-    predecessors and successors are not joined, so a lane is as long as its lanelet. Lanelets not
-    in the row are skipped (and listed in :attr:`CommonRoadScenario.skipped_other`).
+Route -> :class:`~planner.scenario.Road`
+    The route starts at the lanelet under the ego (the one heading most nearly its way). With a
+    goal on the network it is the shortest chain, breadth-first, of successors and lane changes
+    (to an ``adjacentLeft`` / ``adjacentRight`` running the same way) from there to a lanelet the
+    goal lies on; without one it follows the first successor to the network's end (or to a
+    lanelet it has passed already). The route is cut into sections where it steps to a
+    successor; each section's row is its lanelet and those beside it, through the adjacencies,
+    from the ego's right to its left. The rows are lined up by the route's steps, and a lane is a
+    position that has a lanelet in every row, each the successor of the one before: the road is
+    the widest band of such lanes around the ego's, so it runs the whole route. Lanelets of a
+    row outside the band (a lane that starts or ends part-way) are left out and listed in
+    :attr:`CommonRoadScenario.skipped_other`; a route that itself needs such a lane (the ego's
+    lane ends and the route changes lanes before it does) is refused (rule ``lane_continuity``).
 
-    Directions are the ego's: the ego's lanelet runs the way the ego heads, and a neighbour with
-    ``drivingDir="opposite"`` is read backwards. Its bound points are reversed and its left and
-    right bounds swap (its left bound lies on the ego's right), and the walk to the ego's right
-    continues through its ``adjacentLeft``. Lanes are ordered from the ego's right (index 0) to its
-    left. A lane's centre line is the mean of its two bounds, point by point (bounds with different
-    numbers of points are first resampled to the same fractions of their lengths), run in the ego's
-    direction; its width is the mean distance between the bounds' points. The road's right edge is
-    the rightmost lane's right bound and its left edge the leftmost lane's left bound, both run in
-    the ego's direction.
+    Directions are the ego's: a lanelet running against the ego (``drivingDir="opposite"``) is read
+    backwards: its points reversed, its left and right bounds swapped, its predecessors taken as
+    its successors. A lane's bounds are its lanelets' bounds joined end to start (the joint's
+    second point dropped; the ends must meet within :data:`JOINT_TOLERANCE_M`, rule
+    ``lanelet_joint``); its centre line is the mean of its bounds point by point (bounds with
+    different numbers of points are resampled to the same fractions of their lengths), its width
+    the mean distance between them, which may vary along the lane by at most
+    :data:`WIDTH_SPREAD_TOLERANCE_M` (rule ``lane_width``). The road's edges are the outer bounds
+    of its outermost lanes. The road may bend: the planner works along the lanes' centre lines.
 
-Static obstacles -> :class:`~planner.scenario.StaticObstacle`
-    2018b ``<obstacle>`` with ``<role>static</role>`` and 2020a ``<staticObstacle>``. The shape
-    must be one ``<rectangle>``; its optional ``<center>`` and ``<orientation>`` are in the
-    obstacle's own frame, so the rectangle's centre is the initial state's position plus its
-    ``center`` turned by the state's orientation, and its heading the state's orientation plus the
-    rectangle's. The name is ``"obstacle <id>"``. Dynamic obstacles (2018b ``<role>dynamic</role>``,
-    2020a ``<dynamicObstacle>``) are not read: :attr:`CommonRoadScenario.skipped_dynamic_obstacles`
-    lists their ids. Environment and phantom obstacles are skipped likewise
-    (:attr:`CommonRoadScenario.skipped_other`).
+Obstacles
+    Static: 2018b ``<obstacle>`` with ``<role>static</role>`` and 2020a ``<staticObstacle>``.
+    Dynamic: 2018b ``<role>dynamic</role>`` and 2020a ``<dynamicObstacle>`` become
+    :class:`~planner.scenario.MovingObstacle`: the initial state (2018b files may give none: then
+    the trajectory's first state is it) and the ``<trajectory>`` states as a
+    :class:`~planner.scenario.Trajectory`; times are steps of the file's ``timeStepSize``,
+    converted once to seconds. A state's value may be exact or an interval (its midpoint is
+    taken). Without a trajectory, the initial state's ``velocity`` is held:
+    :meth:`Trajectory.constant_velocity` to the end of the run, marked ``predicted``. An
+    ``occupancySet`` (a set-based prediction) is refused (rule ``obstacle_prediction``) rather
+    than dropped, so that no run is planned as if the road were empty.
 
-Planning problem -> :class:`~planner.scenario.EgoStart`
+    Shapes: a ``<shape>`` holds one or more ``<rectangle>``, ``<circle>`` and ``<polygon>`` (more
+    than one is a shape group), in the obstacle's own frame: placed at the state's position and
+    turned by its orientation. The planner needs a rectangle: one ``<rectangle>`` is taken as it
+    is; anything else gets its covering rectangle (a circle's square, else shapely's minimum
+    rotated rectangle, turned the way nearest the obstacle's heading), and a static obstacle keeps
+    the true shape in :attr:`~planner.scenario.StaticObstacle.outline_xy_m` (a circle as a 64-gon
+    inside it, 0.12 % of the radius short of it; a group's union, or the union's convex hull where
+    the parts do not touch) for collisions and clearances. A moving obstacle is its covering
+    rectangle only (:class:`~planner.scenario.MovingObstacle` has no outline).
+
+Planning problem -> :class:`~planner.scenario.EgoStart` and :class:`~planner.scenario.Goal`
     The first ``<planningProblem>``'s ``initialState``: ``position/point``, ``orientation/exact``
-    and ``velocity/exact``. The position is taken as the centre of gravity, where
-    :mod:`vehicle.params` centres the footprint (CommonRoad places a vehicle's shape at its
-    reference point). The ego's lane is the lane whose polygon contains its position.
+    and ``velocity/exact`` (zero, a start at rest, is accepted). The position is taken as the
+    centre of gravity, where :mod:`vehicle.params` centres the footprint. Its first
+    ``<goalState>``: the position (rectangles, circles, polygons, or lanelet references, whose
+    lanelets' areas are the region; without one, the whole road), the time interval (steps ->
+    seconds) and the velocity interval; a missing interval is None. The goal's orientation
+    interval is not kept (:class:`~planner.scenario.Goal` has none; it is listed in
+    ``skipped_other``).
 
 Duration
-    By default the time to drive, at the initial speed, the ego lane's centre line from the ego's
-    start to its end (the road ahead of the ego, so that the run stays on the road, as
-    :func:`planner.scenario.load_scenario` demands with its ``road_length`` rule). An explicit
-    ``duration_s`` must be positive and must not take the ego past that end either.
+    By default the goal's latest time, where it gives one, but never longer than the time to drive
+    the road ahead of the ego at its initial speed (so that the run stays on the road, as
+    :func:`planner.scenario.load_scenario` demands with its ``road_length`` rule); without a goal
+    time, that time to the road's end. An explicit ``duration_s`` must be positive and must not
+    take the ego past that end either.
 
 Frame: the geometry stays in the file's global frame (ISO 8855 seen from above, x east, y north,
-headings counter-clockwise from global +x). :mod:`planner.scenario`'s bundled roads are straight
-along +x, so there "x along the road, y to the left" holds; here it does not: x is not the distance
-along the road and a heading of 0 is not "along the road" but along global +x. Everything built
-on polylines works unchanged (:meth:`Lane.lateral_offset_m` is measured square to the centre
-line, positive to the ego's left; :attr:`Road.polygon` is the area between the edges); code that
-reads the distance along the road from x (such as ``right_edge_xy_m[-1][0]`` as the road's end)
-must measure along the lane's centre line instead, as :func:`distance_ahead_m` does.
+headings counter-clockwise from global +x). Code that reads the distance along the road must
+measure along a lane's centre line, as :func:`distance_ahead_m` does.
 
 Anything that does not fit is a :class:`~planner.scenario.ScenarioError` naming the file, the
 element (XPath-like: ``obstacle[@id='1402']/shape/rectangle/length``) and the rule it breaks.
@@ -60,6 +83,7 @@ from __future__ import annotations
 import math
 import re
 import xml.etree.ElementTree as ET
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 from typing import NoReturn
@@ -69,19 +93,37 @@ import shapely
 
 from planner.scenario import (
     EgoStart,
+    Goal,
     Lane,
+    MovingObstacle,
     Points,
     Road,
     Scenario,
     ScenarioError,
     StaticObstacle,
+    Trajectory,
     Weights,
 )
+from vehicle.footprint import footprints
 
 _NAME_CHARACTER = re.compile(r"[^A-Za-z0-9_-]")
 
 #: The weights a CommonRoad scenario gets unless told otherwise (CommonRoad has none): Weights()'s.
 DEFAULT_WEIGHTS = Weights()
+
+#: How far apart the ends of a lanelet's bounds and the starts of its successor's may lie. 0.1 m:
+#: maps converted to CommonRoad are rounded to centimetres, and a step of 0.1 m in a road edge is
+#: well inside the margins the planner keeps; a larger gap is a break in the road.
+JOINT_TOLERANCE_M = 0.1
+
+#: How much a lane's width may vary along the route (largest minus smallest). A lane is one width
+#: (:class:`~planner.scenario.Lane`), so its edges then lie within half of this, 0.1 m (the joint
+#: tolerance), of the file's bounds; beyond it the lane and its neighbours no longer line up.
+WIDTH_SPREAD_TOLERANCE_M = 0.2
+
+#: Segments a circle's outline gets per quarter turn (shapely's ``quad_segs``): a 64-gon, whose
+#: edges fall short of the circle by r (1 - cos(pi / 64)) = 0.12 % of the radius.
+CIRCLE_QUAD_SEGMENTS = 16
 
 
 @dataclass(frozen=True)
@@ -96,23 +138,27 @@ class CommonRoadScenario(Scenario):
         The file's ``benchmarkID`` (it may differ from the file's name, which names the scenario).
     commonroad_version : str
         The file's ``commonRoadVersion``, e.g. ``"2018b"``.
-    lanelet_ids : tuple of str
-        The lanelet behind each lane, from the right (lane 0) to the left.
+    time_step_s : float or None
+        The file's ``timeStepSize``, the length of one of its time steps (None where absent).
+    route_lanelet_ids : tuple of str
+        The lanelets the route runs through, from the ego's to the goal's (lane changes included).
+    lane_lanelet_ids : tuple of tuple of str
+        Each lane's lanelets along the route, from the right (lane 0) to the left.
     opposite_lanelet_ids : tuple of str
         The lanelets that run against the ego's direction and were read backwards.
-    skipped_dynamic_obstacles : tuple of str
-        Ids of the dynamic obstacles, which are not read.
     skipped_other : tuple of str
-        Other elements not read, e.g. ``"lanelet 7"`` (not beside the ego's lanelet),
-        ``"environmentObstacle 3"``, ``"planningProblem 2"`` (only the first is read).
+        What was not read, each with its reason where it is not plain, e.g. ``"lanelet 7"``
+        (not on the route), ``"environmentObstacle 3"``, ``"planningProblem 2"`` (only the first
+        is read).
     """
 
     source: str = ""
     benchmark_id: str = ""
     commonroad_version: str = ""
-    lanelet_ids: tuple[str, ...] = ()
+    time_step_s: float | None = None
+    route_lanelet_ids: tuple[str, ...] = ()
+    lane_lanelet_ids: tuple[tuple[str, ...], ...] = ()
     opposite_lanelet_ids: tuple[str, ...] = ()
-    skipped_dynamic_obstacles: tuple[str, ...] = ()
     skipped_other: tuple[str, ...] = ()
 
 
@@ -124,7 +170,7 @@ def read_commonroad(path: Path | str, duration_s: float | None = None, weights: 
     path : path
         The ``.xml`` file.
     duration_s : float, optional
-        How long the closed loop runs; by default the time to reach the end of the ego's lane.
+        How long the closed loop runs; by default the goal's latest time, capped by the road ahead.
     weights : Weights
         The planner's cost weights (CommonRoad has none); by default ``Weights()``.
     """
@@ -153,7 +199,7 @@ def distance_ahead_m(lane: Lane, x_m: float, y_m: float) -> float:
 
 
 def summary(scenario: Scenario) -> str:
-    """A plain-text account of any scenario (bundled TOML or CommonRoad): road, ego, obstacles, run.
+    """A plain-text account of any scenario (bundled TOML or CommonRoad): road, ego, obstacles, goal, run.
 
     It needs nothing but the scenario: no files, no CLI, no logging.
     """
@@ -165,13 +211,17 @@ def summary(scenario: Scenario) -> str:
         lines.append(f"  description: {scenario.description}")
     road = scenario.road
     lines.append(f"  road: {len(road.lanes)} lane(s), {road_length_m(road):.1f} m long, {road.polygon.area:.0f} m^2")
-    lanelet_ids = getattr(scenario, "lanelet_ids", ())
+    route = getattr(scenario, "route_lanelet_ids", ())
+    if route:
+        lines.append(f"  route: lanelets {' -> '.join(route)}")
+    lane_lanelets = getattr(scenario, "lane_lanelet_ids", ())
     opposite = set(getattr(scenario, "opposite_lanelet_ids", ()))
     for index, lane in enumerate(road.lanes):
         start, end = lane.centre_xy_m[0], lane.centre_xy_m[-1]
         notes = []
-        if index < len(lanelet_ids):
-            notes.append(f"lanelet {lanelet_ids[index]}" + (", read backwards" if lanelet_ids[index] in opposite else ""))
+        if index < len(lane_lanelets):
+            ids = lane_lanelets[index]
+            notes.append(f"lanelet{'s' if len(ids) > 1 else ''} {', '.join(ids)}" + (", read backwards" if opposite & set(ids) else ""))
         if index == ego.lane:
             notes.append("ego's lane")
         note = f" ({'; '.join(notes)})" if notes else ""
@@ -184,15 +234,29 @@ def summary(scenario: Scenario) -> str:
         f"{scenario.ego_lane.lateral_offset_m(ego.x_m, ego.y_m):+.3f} m from its lane's centre"
     )
     lines.append(f"  static obstacles: {len(scenario.obstacles)}")
+    start_point = shapely.Point(ego.x_m, ego.y_m)
     for obstacle in scenario.obstacles:
         where = "on the road" if road.polygon.covers(obstacle.polygon) else "partly or wholly off the road"
+        shape = "" if obstacle.outline_xy_m is None else f", true outline of {len(obstacle.outline_xy_m)} points inside it"
         lines.append(
             f"    {obstacle.name}: {obstacle.length_m:g} x {obstacle.width_m:g} m at ({obstacle.x_m:.3f}, {obstacle.y_m:.3f}) m, "
-            f"heading {obstacle.psi_rad:.5f} rad, {where}, {shapely.distance(obstacle.polygon, shapely.Point(ego.x_m, ego.y_m)):.1f} m from the ego's start"
+            f"heading {obstacle.psi_rad:.5f} rad{shape}, {where}, {shapely.distance(obstacle.polygon, start_point):.1f} m from the ego's start"
         )
-    skipped_dynamic = getattr(scenario, "skipped_dynamic_obstacles", ())
-    if skipped_dynamic:
-        lines.append(f"  skipped: {len(skipped_dynamic)} dynamic obstacle(s) ({', '.join(skipped_dynamic)})")
+    lines.append(f"  moving obstacles: {len(scenario.moving)}")
+    for moving in scenario.moving:
+        t, (x, y, _) = moving.trajectory.t_s, moving.trajectory.pose_at(list(moving.trajectory.t_s[:: len(moving.trajectory.t_s) - 1 or 1]))
+        kind = "predicted at constant velocity from its initial state" if moving.predicted else f"{len(t)} states from the file"
+        lines.append(
+            f"    {moving.name}: {moving.length_m:g} x {moving.width_m:g} m, from ({x[0]:.2f}, {y[0]:.2f}) m at {t[0]:.2f} s "
+            f"to ({x[-1]:.2f}, {y[-1]:.2f}) m at {t[-1]:.2f} s, {kind}"
+        )
+    goal = scenario.goal
+    if goal is not None:
+        region = goal.region
+        parts = [f"{region.area:.0f} m^2 around ({region.centroid.x:.2f}, {region.centroid.y:.2f}) m"]
+        parts.append("at any time" if goal.time_s is None else f"from {goal.time_s[0]:.2f} to {goal.time_s[1]:.2f} s")
+        parts.append("at any speed" if goal.speed_mps is None else f"at {goal.speed_mps[0]:.2f} to {goal.speed_mps[1]:.2f} m/s")
+        lines.append(f"  goal: {', '.join(parts)}")
     skipped_other = getattr(scenario, "skipped_other", ())
     if skipped_other:
         lines.append(f"  skipped: {', '.join(skipped_other)}")
@@ -212,12 +276,46 @@ class _Lanelet:
     left: np.ndarray  # (n, 2), in the lanelet's own direction
     right: np.ndarray
     adjacent: dict  # "left" / "right" -> (ref, drivingDir) or absent
+    successors: tuple[str, ...]
+    predecessors: tuple[str, ...]
 
     def centre(self) -> np.ndarray:
         return (self.left + self.right) / 2
 
     def polygon(self) -> shapely.Polygon:
         return shapely.Polygon(np.vstack([self.left, self.right[::-1]]))
+
+    def bounds(self, flipped: bool) -> tuple[np.ndarray, np.ndarray]:
+        """``(left, right)`` in the ego's direction: read backwards, reversed and swapped."""
+        return (self.right[::-1], self.left[::-1]) if flipped else (self.left, self.right)
+
+
+#: A lanelet as the ego sees it: its id and whether it runs against the ego (read backwards).
+_Node = tuple[str, bool]
+
+
+@dataclass(frozen=True)
+class _Shape:
+    """A shape in its obstacle's own frame: the planner's rectangle and the true outline."""
+
+    x_m: float
+    y_m: float
+    psi_rad: float
+    length_m: float
+    width_m: float
+    outline: shapely.Polygon | None  # None: the rectangle is the shape
+
+    def placed(self, x_m: float, y_m: float, psi_rad: float) -> tuple[float, float, float]:
+        """The rectangle's centre and heading for an obstacle at ``(x_m, y_m)`` heading ``psi_rad``."""
+        cos, sin = math.cos(psi_rad), math.sin(psi_rad)
+        return x_m + cos * self.x_m - sin * self.y_m, y_m + sin * self.x_m + cos * self.y_m, psi_rad + self.psi_rad
+
+    def outline_at(self, x_m: float, y_m: float, psi_rad: float) -> Points | None:
+        if self.outline is None:
+            return None
+        local = np.asarray(self.outline.exterior.coords)[:-1]
+        cos, sin = math.cos(psi_rad), math.sin(psi_rad)
+        return tuple((float(x_m + cos * x - sin * y), float(y_m + sin * x + cos * y)) for x, y in local)
 
 
 def _heading_of(points: np.ndarray, x_m: float, y_m: float) -> float:
@@ -247,11 +345,34 @@ def _without_repeats(points: np.ndarray) -> Points:
     return tuple((float(x), float(y)) for x, y in points[keep])
 
 
+def _joined(parts: list[np.ndarray]) -> np.ndarray:
+    """Polylines joined end to start, each joint's second point dropped."""
+    return np.vstack([parts[0], *(part[1:] for part in parts[1:])])
+
+
+def _covering_rectangle(shape: shapely.Polygon) -> tuple[float, float, float, float, float]:
+    """``(x, y, psi, length, width)`` of the minimum rotated rectangle around ``shape``, its length
+    along the side whose direction lies nearest to 0 (the obstacle's own heading)."""
+    corners = np.asarray(shapely.oriented_envelope(shape).exterior.coords)[:4]
+    sides = [corners[1] - corners[0], corners[2] - corners[1]]
+    lengths = [float(np.hypot(*side)) for side in sides]
+    candidates = []
+    for i, side in enumerate(sides):
+        angle = math.atan2(side[1], side[0])
+        for turn in (0.0, math.pi):
+            candidates.append((abs(math.remainder(angle + turn, math.tau)), math.remainder(angle + turn, math.tau), lengths[i], lengths[1 - i]))
+    _, psi, length, width = min(candidates)
+    centre = corners.mean(axis=0)
+    return float(centre[0]), float(centre[1]), psi, length, width
+
+
 class _Reader:
     """Reading of one file; each failure names the file, the element and the rule."""
 
     def __init__(self, path: Path):
         self.path = path
+        self.time_step_s: float | None = None
+        self.time_step_key = "commonRoad/@timeStepSize"
 
     def fail(self, key: str, rule: str, message: str) -> NoReturn:
         raise ScenarioError(self.path, key, rule, message)
@@ -265,7 +386,7 @@ class _Reader:
         return found
 
     def number(self, element: ET.Element, tag: str, key: str, rule: str | None = None) -> float:
-        """The finite number in ``element/tag``; ``rule`` ``positive`` bounds it."""
+        """The finite number in ``element/tag``; ``rule`` ``positive`` or ``non_negative`` bounds it."""
         found = element.find(tag)
         if found is None:
             self.fail(f"{key}/{tag}", "required_element", f"missing <{tag.split('/')[-1]}>")
@@ -278,6 +399,8 @@ class _Reader:
             self.fail(f"{key}/{tag}", "number", f"must be a finite number, got {text!r}")
         if rule == "positive" and not value > 0:
             self.fail(f"{key}/{tag}", rule, f"must be > 0, got {value:g}")
+        if rule == "non_negative" and not value >= 0:
+            self.fail(f"{key}/{tag}", rule, f"must be >= 0, got {value:g}")
         return value
 
     def optional_number(self, element: ET.Element, tag: str, key: str, default: float) -> float:
@@ -289,6 +412,30 @@ class _Reader:
         if value.find("exact") is None:
             self.fail(f"{key}/{tag}/exact", "exact_value", f"<{tag}> must hold an exact value, not an interval or a set")
         return self.number(state, f"{tag}/exact", key, rule)
+
+    def interval(self, element: ET.Element, tag: str, key: str) -> tuple[float, float]:
+        """``<tag>``'s ``intervalStart`` and ``intervalEnd``, or its ``exact`` value twice."""
+        value = self.child(element, tag, key)
+        if value.find("exact") is not None:
+            exact = self.number(value, "exact", f"{key}/{tag}")
+            return exact, exact
+        start, end = self.number(value, "intervalStart", f"{key}/{tag}"), self.number(value, "intervalEnd", f"{key}/{tag}")
+        if end < start:
+            self.fail(f"{key}/{tag}", "interval_order", f"intervalEnd {end:g} lies before intervalStart {start:g}")
+        return start, end
+
+    def value(self, element: ET.Element, tag: str, key: str) -> float:
+        """An obstacle state's value: ``exact``, or the midpoint of its interval."""
+        start, end = self.interval(element, tag, key)
+        return (start + end) / 2
+
+    def seconds(self, steps: float, key: str) -> float:
+        """A time in the file's steps, in seconds (``timeStepSize`` must be there)."""
+        if self.time_step_s is None:
+            self.fail(self.time_step_key, "time_step_size", f"{key} gives a time in steps, and the root <commonRoad> has no timeStepSize to turn it into seconds")
+        if steps < 0:
+            self.fail(key, "non_negative", f"a time must be >= 0 steps, got {steps:g}")
+        return steps * self.time_step_s
 
     def point(self, state: ET.Element, key: str) -> tuple[float, float]:
         position = self.child(state, "position", key)
@@ -302,6 +449,51 @@ class _Reader:
         if len(points) < 2:
             self.fail(f"{key}/{tag}", "bound_points", f"needs at least 2 points, has {len(points)}")
         return np.array([(self.number(p, "x", f"{key}/{tag}/point[{i}]"), self.number(p, "y", f"{key}/{tag}/point[{i}]")) for i, p in enumerate(points, 1)])
+
+    # -- shapes --
+
+    def parts(self, shape: ET.Element, key: str, rule: str) -> list[tuple[str, shapely.Polygon, tuple | None]]:
+        """The shapes in ``shape`` (a ``<shape>`` or a goal's ``<position>``), each as its tag, its
+        polygon and, for a rectangle or a circle, ``(x, y, psi, length, width)`` of its rectangle."""
+        parts = []
+        for index, element in enumerate(shape, 1):
+            where = f"{key}/{element.tag}"
+            if element.tag == "rectangle":
+                length_m = self.number(element, "length", where, "positive")
+                width_m = self.number(element, "width", where, "positive")
+                psi = self.optional_number(element, "orientation", where, 0.0)
+                x, y = self.optional_number(element, "center/x", where, 0.0), self.optional_number(element, "center/y", where, 0.0)
+                parts.append(("rectangle", footprints([x], [y], [psi], length_m, width_m)[0], (x, y, psi, length_m, width_m)))
+            elif element.tag == "circle":
+                radius = self.number(element, "radius", where, "positive")
+                x, y = self.optional_number(element, "center/x", where, 0.0), self.optional_number(element, "center/y", where, 0.0)
+                parts.append(("circle", shapely.Point(x, y).buffer(radius, quad_segs=CIRCLE_QUAD_SEGMENTS), (x, y, 0.0, 2 * radius, 2 * radius)))
+            elif element.tag == "polygon":
+                points = element.findall("point")
+                if len(points) < 3:
+                    self.fail(f"{where}[{index}]", rule, f"a <polygon> needs at least 3 points, has {len(points)}")
+                polygon = shapely.Polygon([(self.number(p, "x", f"{where}[{index}]/point[{i}]"), self.number(p, "y", f"{where}[{index}]/point[{i}]")) for i, p in enumerate(points, 1)])
+                if not polygon.is_valid or not polygon.area > 0:
+                    reason = "encloses no area" if polygon.is_valid else shapely.is_valid_reason(polygon)
+                    self.fail(f"{where}[{index}]", rule, f"the <polygon> is not a simple polygon with an area: {reason}")
+                parts.append(("polygon", shapely.orient_polygons(polygon), None))
+            else:
+                self.fail(where, rule, f"<{element.tag}> is not a shape drivefeel reads; a shape is <rectangle>, <circle> or <polygon>")
+        if not parts:
+            self.fail(key, rule, "holds no <rectangle>, <circle> or <polygon>")
+        return parts
+
+    def obstacle_shape(self, element: ET.Element, key: str) -> _Shape:
+        """An obstacle's ``<shape>`` in its own frame: the planner's rectangle and the true outline."""
+        parts = self.parts(self.child(element, "shape", key), f"{key}/shape", "obstacle_shape")
+        if len(parts) == 1 and parts[0][0] == "rectangle":
+            return _Shape(*parts[0][2], outline=None)
+        if len(parts) == 1 and parts[0][0] == "circle":
+            return _Shape(*parts[0][2], outline=parts[0][1])
+        union = shapely.union_all([polygon for _, polygon, _ in parts])
+        outline = union if isinstance(union, shapely.Polygon) else union.convex_hull
+        outline = shapely.Polygon(outline.exterior)  # holes filled: nothing drives through them
+        return _Shape(*_covering_rectangle(outline), outline=outline)
 
     # -- elements --
 
@@ -333,22 +525,30 @@ class _Reader:
                 if direction not in ("same", "opposite"):
                     self.fail(f"{key}/{tag}", "driving_dir", f'drivingDir must be "same" or "opposite", got {direction!r}')
                 adjacent[side] = (ref, direction)
-            lanelets[id_] = _Lanelet(id_, key, left, right, adjacent)
+            links = {}
+            for tag in ("successor", "predecessor"):
+                refs = [found.get("ref") for found in element.findall(tag)]
+                if not all(refs):
+                    self.fail(f"{key}/{tag}", "lanelet_ref", "has no ref")
+                links[tag] = tuple(refs)
+            lanelets[id_] = _Lanelet(id_, key, left, right, adjacent, links["successor"], links["predecessor"])
         for lanelet in lanelets.values():
             for side, (ref, _) in lanelet.adjacent.items():
                 if ref not in lanelets:
                     self.fail(f"{lanelet.key}/adjacent{side.title()}", "adjacent_ref", f"refers to lanelet {ref}, which the file does not have")
+            for tag, refs in (("successor", lanelet.successors), ("predecessor", lanelet.predecessors)):
+                for ref in refs:
+                    if ref not in lanelets:
+                        self.fail(f"{lanelet.key}/{tag}[@ref='{ref}']", "lanelet_ref", f"refers to lanelet {ref}, which the file does not have")
         return lanelets
 
     def planning_problem(self, root: ET.Element) -> tuple[ET.Element, str, list[str]]:
         problems = root.findall("planningProblem")
         if not problems:
             self.fail("planningProblem", "has_planning_problem", "the file has no <planningProblem>, so no ego start")
-        first = problems[0]
-        key = f"planningProblem[@id='{first.get('id', '')}']"
-        return self.child(first, "initialState", key), f"{key}/initialState", [f"planningProblem {p.get('id', '?')}" for p in problems[1:]]
+        return problems[0], f"planningProblem[@id='{problems[0].get('id', '')}']", [f"planningProblem {p.get('id', '?')}" for p in problems[1:]]
 
-    def ego_lanelet(self, lanelets: dict[str, _Lanelet], x_m: float, y_m: float, psi_rad: float, key: str) -> tuple[_Lanelet, bool]:
+    def ego_lanelet(self, lanelets: dict[str, _Lanelet], x_m: float, y_m: float, psi_rad: float, key: str) -> _Node:
         """The lanelet under the ego (the one heading most nearly its way) and whether it runs backwards."""
         point = shapely.Point(x_m, y_m)
         under = [lanelet for lanelet in lanelets.values() if lanelet.polygon().buffer(1e-9).covers(point)]
@@ -356,158 +556,345 @@ class _Reader:
             self.fail(f"{key}/position", "ego_on_lanelet", f"the ego at ({x_m:g}, {y_m:g}) m is on no lanelet")
         turns = [_angle_between(_heading_of(lanelet.centre(), x_m, y_m), psi_rad) for lanelet in under]
         best = int(np.argmin([min(turn, math.pi - turn) for turn in turns]))
-        return under[best], turns[best] > math.pi / 2
+        return under[best].id, turns[best] > math.pi / 2
 
-    def row(self, lanelets: dict[str, _Lanelet], start: _Lanelet, backwards: bool) -> list[tuple[_Lanelet, bool]]:
-        """The lanelets beside ``start``, from the ego's right to its left, each with whether it runs backwards."""
-        row, seen = [(start, backwards)], {start.id}
+    # -- the route --
+
+    @staticmethod
+    def forward(lanelets: dict[str, _Lanelet], node: _Node) -> list[_Node]:
+        """The lanelets that follow ``node`` in the ego's direction (its predecessors when read
+        backwards), from its own list and from the others' lists pointing at it."""
+        id_, flipped = node
+        ahead = lanelets[id_].predecessors if flipped else lanelets[id_].successors
+        behind_of_others = [other.id for other in lanelets.values() if id_ in (other.successors if flipped else other.predecessors)]
+        return [(ref, flipped) for ref in dict.fromkeys([*ahead, *behind_of_others])]
+
+    @staticmethod
+    def beside(lanelets: dict[str, _Lanelet], node: _Node, towards: str) -> _Node | None:
+        """The lanelet to the ego's ``towards`` side of ``node`` ("left" or "right"), if any."""
+        id_, flipped = node
+        side = towards if not flipped else {"left": "right", "right": "left"}[towards]
+        if side not in lanelets[id_].adjacent:
+            return None
+        ref, direction = lanelets[id_].adjacent[side]
+        return ref, flipped != (direction == "opposite")
+
+    def row(self, lanelets: dict[str, _Lanelet], start: _Node) -> list[_Node]:
+        """The lanelets beside ``start``, from the ego's right to its left."""
+        row, seen = [start], {start[0]}
         for towards in ("right", "left"):
-            lanelet, flipped = start, backwards
-            while True:
-                side = towards if not flipped else {"left": "right", "right": "left"}[towards]
-                if side not in lanelet.adjacent:
-                    break
-                ref, direction = lanelet.adjacent[side]
-                if ref in seen:
-                    break
-                lanelet, flipped = lanelets[ref], flipped != (direction == "opposite")
-                seen.add(ref)
-                if towards == "right":
-                    row.insert(0, (lanelet, flipped))
-                else:
-                    row.append((lanelet, flipped))
+            node = start
+            while (node := self.beside(lanelets, node, towards)) is not None and node[0] not in seen:
+                seen.add(node[0])
+                row.insert(0, node) if towards == "right" else row.append(node)
         return row
 
-    def road(self, row: list[tuple[_Lanelet, bool]]) -> Road:
-        lanes = []
-        for lanelet, flipped in row:
-            width = float(np.mean(np.hypot(*(lanelet.left - lanelet.right).T)))
-            if not width > 0:
-                self.fail(lanelet.key, "positive_width", "its bounds coincide")
-            centre = lanelet.centre()[::-1] if flipped else lanelet.centre()
-            centre_xy = _without_repeats(centre)
+    def route(self, lanelets: dict[str, _Lanelet], start: _Node, goal_ids: set[str] | None, goal_key: str) -> list[list[_Node]]:
+        """The route's sections (a new one at each step to a successor), each the lanelets it
+        passes in order (more than one where it changes lanes)."""
+        if goal_ids is None:
+            path, seen = [start], {start[0]}
+            while (ahead := self.forward(lanelets, path[-1])) and ahead[0][0] not in seen:
+                path.append(ahead[0])
+                seen.add(ahead[0][0])
+            return [[node] for node in path]
+        parents: dict[_Node, tuple[_Node, bool] | None] = {start: None}
+        queue = deque([start])
+        while queue:
+            node = queue.popleft()
+            if node[0] in goal_ids:
+                break
+            steps = [(n, True) for n in self.forward(lanelets, node)]
+            steps += [(n, False) for n in (self.beside(lanelets, node, "left"), self.beside(lanelets, node, "right")) if n is not None and n[1] == start[1]]
+            for step, ahead in steps:
+                if step not in parents:
+                    parents[step] = (node, ahead)
+                    queue.append(step)
+        else:
+            self.fail(goal_key, "goal_reachable", f"no chain of successors and lane changes from the ego's lanelet {start[0]} reaches the goal's lanelets ({', '.join(sorted(goal_ids))})")
+        sections = [[node]]
+        while parents[node] is not None:
+            node, ahead = parents[node]
+            if ahead:
+                sections.insert(0, [node])
+            else:
+                sections[0].insert(0, node)
+        return sections
+
+    def lanes(self, lanelets: dict[str, _Lanelet], sections: list[list[_Node]]) -> tuple[list[list[_Node]], int, set[str]]:
+        """The lanes that run the whole route, right to left, each its lanelets along the route;
+        the ego's lane among them; the ids of the rows' lanelets left out."""
+        rows = [self.row(lanelets, section[0]) for section in sections]
+        offsets = [0]
+        for i in range(1, len(rows)):
+            offsets.append(offsets[-1] + rows[i - 1].index(sections[i - 1][-1]) - rows[i].index(sections[i][0]))
+
+        def at(i: int, position: int) -> _Node | None:
+            index = position - offsets[i]
+            return rows[i][index] if 0 <= index < len(rows[i]) else None
+
+        def breaks(position: int) -> str | None:
+            """Why the lane at ``position`` does not run the whole route (None where it does)."""
+            for i in range(len(rows)):
+                node = at(i, position)
+                if node is None:
+                    return f"has no lanelet beside lanelet {sections[i][0][0]}"
+                if i > 0 and node not in self.forward(lanelets, at(i - 1, position)):
+                    return f"goes from lanelet {at(i - 1, position)[0]} to lanelet {node[0]}, which is not its successor"
+            return None
+
+        ego = rows[0].index(sections[0][0])
+        route_positions = {p for i, section in enumerate(sections) for p in (rows[i].index(n) + offsets[i] for n in section)}
+        for position in sorted(route_positions):
+            reason = breaks(position)
+            if reason is not None:
+                node = at(0, position) or sections[0][0]
+                self.fail(
+                    lanelets[node[0]].key,
+                    "lane_continuity",
+                    f"the route needs the lane of lanelet {node[0]}, and that lane {reason}: a lane that starts or ends part-way (a merge, a lane drop) is not read",
+                )
+        low, high = min(route_positions), max(route_positions)
+        while breaks(low - 1) is None:
+            low -= 1
+        while breaks(high + 1) is None:
+            high += 1
+        kept = [[at(i, position) for i in range(len(rows))] for position in range(low, high + 1)]
+        in_lanes = {node for lane in kept for node in lane}
+        return kept, ego - low, {node[0] for row in rows for node in row if node not in in_lanes}
+
+    def road(self, lanelets: dict[str, _Lanelet], lanes: list[list[_Node]]) -> Road:
+        edges = []
+        built = []
+        for lane in lanes:
+            bounds = [lanelets[id_].bounds(flipped) for id_, flipped in lane]
+            for (before, (left, right)), after in zip(zip(lane, bounds), lane[1:]):
+                next_left, next_right = lanelets[after[0]].bounds(after[1])
+                gap = max(float(np.hypot(*(left[-1] - next_left[0]))), float(np.hypot(*(right[-1] - next_right[0]))))
+                if gap > JOINT_TOLERANCE_M:
+                    self.fail(
+                        lanelets[before[0]].key,
+                        "lanelet_joint",
+                        f"its end and the start of its successor lanelet {after[0]} lie {gap:.3f} m apart (tolerance {JOINT_TOLERANCE_M} m): the lanelets do not meet",
+                    )
+            left, right = _joined([b[0] for b in bounds]), _joined([b[1] for b in bounds])
+            widths = np.hypot(*(left - right).T)
+            ids = ", ".join(id_ for id_, _ in lane)
+            if not widths.mean() > 0:
+                self.fail(lanelets[lane[0][0]].key, "positive_width", "its bounds coincide")
+            if widths.max() - widths.min() > WIDTH_SPREAD_TOLERANCE_M:
+                self.fail(
+                    lanelets[lane[int(np.argmax([np.ptp(np.hypot(*(b[0] - b[1]).T)) for b in bounds]))][0]].key,
+                    "lane_width",
+                    f"the lane of lanelets {ids} is {widths.min():.2f} to {widths.max():.2f} m wide along the route (tolerance {WIDTH_SPREAD_TOLERANCE_M} m): a lane has one width, so its neighbours would no longer line up",
+                )
+            centre_xy = _without_repeats((left + right) / 2)
             if len(centre_xy) < 2:
-                self.fail(lanelet.key, "bound_points", "its centre line has no length")
-            lanes.append(Lane(centre_xy, width))
-
-        def edge(lanelet: _Lanelet, flipped: bool, side: str) -> Points:
-            # in the ego's direction, the lanelet's own side, or the other one when read backwards
-            own = {"left": lanelet.left, "right": lanelet.right}[side if not flipped else {"left": "right", "right": "left"}[side]]
-            return _without_repeats(own[::-1] if flipped else own)
-
-        road = Road(lanes=tuple(lanes), right_edge_xy_m=edge(*row[0], "right"), left_edge_xy_m=edge(*row[-1], "left"))
+                self.fail(lanelets[lane[0][0]].key, "bound_points", "its centre line has no length")
+            built.append(Lane(centre_xy, float(widths.mean())))
+            edges.append((left, right))
+        road = Road(lanes=tuple(built), right_edge_xy_m=_without_repeats(edges[0][1]), left_edge_xy_m=_without_repeats(edges[-1][0]))
         if not road.polygon.is_valid:
-            ids = ", ".join(lanelet.id for lanelet, _ in row)
+            ids = ", ".join(id_ for lane in lanes for id_, _ in lane)
             self.fail("lanelet", "road_polygon", f"the area between the road's edges (lanelets {ids}) is not a simple polygon: {shapely.is_valid_reason(road.polygon)}")
         return road
 
-    def ego(self, road: Road, x_m: float, y_m: float, speed_mps: float, psi_rad: float, key: str) -> EgoStart:
-        point = shapely.Point(x_m, y_m)
-        containing = [i for i, lane in enumerate(road.lanes) if lane.polygon.covers(point)]
-        if not containing:
-            self.fail(f"{key}/position", "in_lane", f"the ego at ({x_m:g}, {y_m:g}) m is in no lane's polygon")
-        lane = min(containing, key=lambda i: abs(float(road.lanes[i].lateral_offset_m(x_m, y_m))))
-        return EgoStart(lane=lane, x_m=x_m, y_m=y_m, speed_mps=speed_mps, psi_rad=psi_rad)
+    # -- the goal --
 
-    def obstacles(self, root: ET.Element) -> tuple[list[StaticObstacle], list[str], list[str]]:
-        static, dynamic, other = [], [], []
+    def goal(self, problem: ET.Element, key: str) -> tuple[ET.Element | None, str, list[str]]:
+        """The first ``<goalState>`` and its key, and the others as skipped."""
+        goals = problem.findall("goalState")
+        if not goals:
+            return None, key, []
+        return goals[0], f"{key}/goalState[1]", [f"goalState {i} of {key} (only the first is read)" for i in range(2, len(goals) + 1)]
+
+    def goal_region(self, lanelets: dict[str, _Lanelet], goal: ET.Element, key: str) -> tuple[tuple[Points, ...] | None, set[str] | None]:
+        """The goal's outlines and the lanelets it lies on (None, None: no position)."""
+        position = goal.find("position")
+        if position is None:
+            return None, None
+        refs = position.findall("lanelet")
+        if refs:
+            ids = [ref.get("ref") for ref in refs]
+            for i, id_ in enumerate(ids, 1):
+                if id_ not in lanelets:
+                    self.fail(f"{key}/position/lanelet[{i}]", "lanelet_ref", f"refers to lanelet {id_}, which the file does not have")
+            outlines = tuple(tuple(map(tuple, np.asarray(lanelets[id_].polygon().exterior.coords)[:-1].tolist())) for id_ in ids)
+            return outlines, set(ids)
+        if position.find("point") is not None:
+            self.fail(f"{key}/position/point", "goal_shape", "a goal's position is a region (<rectangle>, <circle>, <polygon> or <lanelet>), not a <point>")
+        parts = self.parts(position, f"{key}/position", "goal_shape")
+        region = shapely.union_all([polygon for _, polygon, _ in parts])
+        on = {lanelet.id for lanelet in lanelets.values() if lanelet.polygon().intersection(region).area > 0}
+        if not on:
+            c = region.centroid
+            self.fail(f"{key}/position", "goal_reachable", f"the goal region around ({c.x:.2f}, {c.y:.2f}) m lies on no lanelet")
+        outlines = tuple(tuple((float(x), float(y)) for x, y in np.asarray(polygon.exterior.coords)[:-1]) for _, polygon, _ in parts)
+        return outlines, on
+
+    # -- obstacles --
+
+    def obstacles(self, root: ET.Element, duration_s: float) -> tuple[list[StaticObstacle], list[MovingObstacle], list[str]]:
+        static, moving, other = [], [], []
         for element in root:
             id_ = element.get("id", "?")
             if element.tag == "obstacle":  # 2018b
+                key = f"obstacle[@id='{id_}']"
                 role = (element.findtext("role") or "").strip()
                 if role == "static":
-                    static.append(self.obstacle(element, f"obstacle[@id='{id_}']"))
+                    static.append(self.static_obstacle(element, key))
                 elif role == "dynamic":
-                    dynamic.append(id_)
+                    moving.append(self.moving_obstacle(element, key, duration_s))
                 else:
-                    self.fail(f"obstacle[@id='{id_}']/role", "obstacle_role", f'must be "static" or "dynamic", got {role!r}')
+                    self.fail(f"{key}/role", "obstacle_role", f'must be "static" or "dynamic", got {role!r}')
             elif element.tag == "staticObstacle":  # 2020a
-                static.append(self.obstacle(element, f"staticObstacle[@id='{id_}']"))
+                static.append(self.static_obstacle(element, f"staticObstacle[@id='{id_}']"))
             elif element.tag == "dynamicObstacle":
-                dynamic.append(id_)
+                moving.append(self.moving_obstacle(element, f"dynamicObstacle[@id='{id_}']", duration_s))
             elif element.tag in ("environmentObstacle", "phantomObstacle"):
                 other.append(f"{element.tag} {id_}")
-        return static, dynamic, other
+        return static, moving, other
 
-    def obstacle(self, element: ET.Element, key: str) -> StaticObstacle:
-        shape = self.child(element, "shape", key)
-        shapes = list(shape)
-        if len(shapes) != 1 or shapes[0].tag != "rectangle":
-            found = ", ".join(f"<{s.tag}>" for s in shapes) or "nothing"
-            self.fail(f"{key}/shape", "rectangle_shape", f"the shape must be one <rectangle>, got {found}")
-        rectangle, rkey = shapes[0], f"{key}/shape"
-        length_m = self.number(rectangle, "length", f"{rkey}/rectangle", "positive")
-        width_m = self.number(rectangle, "width", f"{rkey}/rectangle", "positive")
-        local_psi = self.optional_number(rectangle, "orientation", f"{rkey}/rectangle", 0.0)
-        local_x = self.optional_number(rectangle, "center/x", f"{rkey}/rectangle", 0.0)
-        local_y = self.optional_number(rectangle, "center/y", f"{rkey}/rectangle", 0.0)
+    def static_obstacle(self, element: ET.Element, key: str) -> StaticObstacle:
+        shape = self.obstacle_shape(element, key)
         state_key = f"{key}/initialState"
         state = self.child(element, "initialState", key)
         x_m, y_m = self.point(state, state_key)
-        psi_rad = self.exact(state, "orientation", state_key)
-        cos, sin = math.cos(psi_rad), math.sin(psi_rad)
+        psi_rad = self.value(state, "orientation", state_key)
+        x, y, psi = shape.placed(x_m, y_m, psi_rad)
         return StaticObstacle(
-            x_m=x_m + cos * local_x - sin * local_y,
-            y_m=y_m + sin * local_x + cos * local_y,
-            length_m=length_m,
-            width_m=width_m,
-            psi_rad=psi_rad + local_psi,
-            name=f"obstacle {element.get('id', '?')}",
+            x_m=x, y_m=y, length_m=shape.length_m, width_m=shape.width_m, psi_rad=psi, name=f"obstacle {element.get('id', '?')}", outline_xy_m=shape.outline_at(x_m, y_m, psi_rad)
         )
+
+    def moving_obstacle(self, element: ET.Element, key: str, duration_s: float) -> MovingObstacle:
+        shape = self.obstacle_shape(element, key)
+        name = f"obstacle {element.get('id', '?')}"
+        if element.find("occupancySet") is not None:
+            self.fail(f"{key}/occupancySet", "obstacle_prediction", "a set-based prediction (<occupancySet>) is not read; give the obstacle a <trajectory>, or only its initial state with a velocity")
+        states = []  # (element, key)
+        if element.find("initialState") is not None:
+            states.append((element.find("initialState"), f"{key}/initialState"))
+        trajectory = element.find("trajectory")
+        if trajectory is not None:
+            states += [(state, f"{key}/trajectory/state[{i}]") for i, state in enumerate(trajectory.findall("state"), 1)]
+        if not states:
+            self.fail(f"{key}/initialState", "required_element", "missing <initialState> (and no <trajectory> to start from)")
+        poses = []
+        for state, state_key in states:
+            x_m, y_m = self.point(state, state_key)
+            t_s = self.seconds(self.value(state, "time", state_key), f"{state_key}/time")
+            poses.append((t_s, *shape.placed(x_m, y_m, self.value(state, "orientation", state_key))))
+        for (t0, *_), (t1, *_), (_, state_key) in zip(poses, poses[1:], states[1:]):
+            if not t1 > t0:
+                self.fail(f"{state_key}/time", "trajectory_times", f"the states' times must increase, and this one, {t1:g} s, follows {t0:g} s")
+        if poses[0][0] > duration_s:
+            self.fail(f"{states[0][1]}/time", "trajectory_in_time", f"the obstacle first appears at {poses[0][0]:g} s, after the run ends at {duration_s:g} s")
+        if len(poses) > 1:
+            t, x, y, psi = (tuple(column) for column in zip(*poses))
+            return MovingObstacle(Trajectory(t, x, y, psi), shape.length_m, shape.width_m, name=name)
+        state, state_key = states[0]
+        speed_mps = self.value(state, "velocity", state_key)
+        t0, x, y, psi = poses[0]
+        return MovingObstacle(Trajectory.constant_velocity(x, y, psi, speed_mps, t0, duration_s, self.time_step_s), shape.length_m, shape.width_m, name=name, predicted=True)
+
+    # -- the whole --
 
     def scenario(self, root: ET.Element, duration_s: float | None, weights: Weights) -> CommonRoadScenario:
         if root.tag != "commonRoad":
             self.fail(root.tag, "commonroad_root", f"the root element must be <commonRoad>, got <{root.tag}>")
+        step = root.get("timeStepSize")
+        if step is not None:
+            try:
+                self.time_step_s = float(step)
+            except ValueError:
+                self.time_step_s = math.nan
+            if not (math.isfinite(self.time_step_s) and self.time_step_s > 0):
+                self.fail(self.time_step_key, "time_step_size", f"must be a number > 0 (seconds per step), got {step!r}")
         lanelets = self.lanelets(root)
-        state, key, other_problems = self.planning_problem(root)
+        problem, problem_key, other_problems = self.planning_problem(root)
+        key = f"{problem_key}/initialState"
+        state = self.child(problem, "initialState", problem_key)
         x_m, y_m = self.point(state, key)
         psi_rad = self.exact(state, "orientation", key)
-        speed_mps = self.exact(state, "velocity", key, "positive")
+        speed_mps = self.exact(state, "velocity", key, "non_negative")
 
-        start, backwards = self.ego_lanelet(lanelets, x_m, y_m, psi_rad, key)
-        row = self.row(lanelets, start, backwards)
-        road = self.road(row)
-        ego = self.ego(road, x_m, y_m, speed_mps, psi_rad, key)
+        goal_state, goal_key, other_goals = self.goal(problem, problem_key)
+        outlines, goal_ids = (None, None) if goal_state is None else self.goal_region(lanelets, goal_state, goal_key)
+        start = self.ego_lanelet(lanelets, x_m, y_m, psi_rad, key)
+        sections = self.route(lanelets, start, goal_ids, f"{goal_key}/position")
+        lanes, ego_lane, left_out = self.lanes(lanelets, sections)
+        road = self.road(lanelets, lanes)
+        if not road.lanes[ego_lane].polygon.covers(shapely.Point(x_m, y_m)):
+            self.fail(f"{key}/position", "in_lane", f"the ego at ({x_m:g}, {y_m:g}) m is not in its lane's polygon")
+        ego = EgoStart(lane=ego_lane, x_m=x_m, y_m=y_m, speed_mps=speed_mps, psi_rad=psi_rad)
 
-        static, dynamic, other = self.obstacles(root)
-        point = shapely.Point(x_m, y_m)
-        for obstacle in static:
-            if obstacle.polygon.covers(point):
-                self.fail(f"{key}/position", "ego_clear", f"the ego starts inside {obstacle.name}")
+        goal, skipped_goal = None, []
+        if goal_state is not None:
+            time_s = None
+            if goal_state.find("time") is not None:
+                steps = self.interval(goal_state, "time", goal_key)
+                time_s = (self.seconds(steps[0], f"{goal_key}/time"), self.seconds(steps[1], f"{goal_key}/time"))
+            speed = self.interval(goal_state, "velocity", goal_key) if goal_state.find("velocity") is not None else None
+            if outlines is None:
+                outlines = (road.polygon.exterior.coords[:-1],)
+            goal = Goal(outline_xy_m=tuple(tuple(map(tuple, o)) for o in outlines), time_s=time_s, speed_mps=speed)
+            if goal_state.find("orientation") is not None:
+                low, high = self.interval(goal_state, "orientation", goal_key)
+                skipped_goal.append(f"the goal's orientation interval [{low:g}, {high:g}] rad (not checked)")
 
         ahead_m = distance_ahead_m(road.lanes[ego.lane], x_m, y_m)
+        to_road_end_s = ahead_m / speed_mps if speed_mps > 0 else math.inf
         if duration_s is None:
-            duration_s = ahead_m / speed_mps
+            duration_s = min(goal.time_s[1], to_road_end_s) if goal is not None and goal.time_s is not None else to_road_end_s
+            if not math.isfinite(duration_s):
+                self.fail(f"{key}/velocity/exact", "duration_known", "the ego starts at rest and the goal gives no time, so the run's length is unknown: give duration_s")
         elif not (isinstance(duration_s, (int, float)) and not isinstance(duration_s, bool) and math.isfinite(duration_s) and duration_s > 0):
             self.fail("duration_s", "positive", f"must be a finite number > 0, got {duration_s!r}")
         elif speed_mps * duration_s > ahead_m * (1 + 1e-12):
             self.fail("duration_s", "road_length", f"at {speed_mps:g} m/s for {duration_s:g} s the ego drives {speed_mps * duration_s:.1f} m, past its lane's end {ahead_m:.1f} m ahead")
+        duration_s = float(duration_s)
 
-        in_row = {lanelet.id for lanelet, _ in row}
-        other = [f"lanelet {id_}" for id_ in lanelets if id_ not in in_row] + other + other_problems
+        static, moving, other = self.obstacles(root, duration_s)
+        point = shapely.Point(x_m, y_m)
+        for obstacle in static:
+            if obstacle.polygon.covers(point):
+                self.fail(f"{key}/position", "ego_clear", f"the ego starts inside {obstacle.name}")
+        for obstacle in moving:
+            (shape,) = obstacle.polygons_at([0.0])
+            if shape is not None and shape.covers(point):
+                self.fail(f"{key}/position", "ego_clear", f"the ego starts inside {obstacle.name}")
+
+        on_road = {id_ for lane in lanes for id_, _ in lane}
+        route_ids = [id_ for section in sections for id_, _ in section]
+        other = [f"lanelet {id_}" + (" (its lane does not run the route's length)" if id_ in left_out else "") for id_ in lanelets if id_ not in on_road] + other + other_problems + other_goals + skipped_goal
         version, benchmark = root.get("commonRoadVersion", "?"), root.get("benchmarkID", "")
         name = _NAME_CHARACTER.sub("_", self.path.stem).lstrip("_-") or "commonroad"
         origin = f"CommonRoad {version} file {self.path.name}" + (f" (benchmarkID {benchmark})" if benchmark else "")
-        origin += "; road, static obstacles and ego start as in the file, in its global frame; dynamic obstacles left out"
+        origin += "; road along the planning problem's route, obstacles, ego start and goal as in the file, in its global frame"
+        predicted = sum(m.predicted for m in moving)
         description = (
-            f"{len(road.lanes)} lane(s) from lanelets {', '.join(l.id for l, _ in row)}, {len(static)} static obstacle(s); "
-            f"the ego starts in lane {ego.lane} at {speed_mps:g} m/s; {len(dynamic)} dynamic obstacle(s) not read"
+            f"{len(road.lanes)} lane(s) along lanelets {' -> '.join(route_ids)}, {len(static)} static and {len(moving)} moving obstacle(s)"
+            + (f" ({predicted} predicted at constant velocity)" if predicted else "")
+            + f"; the ego starts in lane {ego.lane} at {speed_mps:g} m/s"
+            + ("; no goal" if goal is None else "; the goal is the planning problem's")
         )
         return CommonRoadScenario(
             name=name,
             road=road,
             ego=ego,
-            duration_s=float(duration_s),
+            duration_s=duration_s,
             obstacles=tuple(static),
             weights=weights,
             description=description,
             origin=origin,
+            moving=tuple(moving),
+            goal=goal,
             source=str(self.path),
             benchmark_id=benchmark,
             commonroad_version=version,
-            lanelet_ids=tuple(lanelet.id for lanelet, _ in row),
-            opposite_lanelet_ids=tuple(lanelet.id for lanelet, flipped in row if flipped),
-            skipped_dynamic_obstacles=tuple(dynamic),
+            time_step_s=self.time_step_s,
+            route_lanelet_ids=tuple(route_ids),
+            lane_lanelet_ids=tuple(tuple(id_ for id_, _ in lane) for lane in lanes),
+            opposite_lanelet_ids=tuple(dict.fromkeys(id_ for lane in lanes for id_, flipped in lane if flipped)),
             skipped_other=tuple(other),
         )
-

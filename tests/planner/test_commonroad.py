@@ -1,6 +1,7 @@
 """CommonRoad files: the two shared reference files read back to their documented values, small
 hand-written files for the geometry rules (opposite lanelets, a rectangle's own centre), and bad
-files failing with the file, the element and the rule.
+files failing with the file, the element and the rule. The builders of hand-written documents
+here serve the other ``test_commonroad_*`` files too.
 
 The documented values are written out here, as the files' own text states them, rather than taken
 from the reader, so that a reader that misreads cannot agree with itself.
@@ -50,6 +51,9 @@ def assert_ego_starts_on_the_road_in_its_lane_clear_of_obstacles(scenario):
     assert scenario.ego_lane.polygon.contains(shape[0])
     for obstacle in scenario.obstacles:
         assert clearance_m(shape, obstacle.polygon)[0] > 0
+    for moving in scenario.moving:
+        (at_start,) = moving.polygons_at([0.0])
+        assert at_start is None or clearance_m(shape, at_start)[0] > 0
 
 
 # --- the shared reference files --------------------------------------------------------------
@@ -71,19 +75,22 @@ def tutorial() -> CommonRoadScenario:
 
 @needs_files
 def test_zam_over_has_two_lanes_of_3_25_m_on_a_200_m_curve(over):
-    assert over.name == "ZAM_Over-1_1" and over.commonroad_version == "2018b"
+    assert over.name == "ZAM_Over-1_1" and over.commonroad_version == "2018b" and over.time_step_s == 0.1
     assert len(over.road.lanes) == 2
     assert all(lane.width_m == pytest.approx(3.25, abs=CM) for lane in over.road.lanes)
     # ~197 m along x, 200 m along the curve, which turns left by about 10 m over the road
     assert road_length_m(over.road) == pytest.approx(200.0, abs=0.1)
     assert over.road.polygon.bounds == pytest.approx((0.0, -3.25, 197.199, 35.707))
     assert over.road.polygon.is_valid and over.road.polygon.area == pytest.approx(2 * 3.25 * 200.0, rel=1e-3)
+    # the ego lane's 101st point is the mean of lanelet 1000's bounds' 101st points, (99.6907, 6.5639) and (100.1755, 3.3503)
+    assert over.road.lanes[0].centre_xy_m[100] == pytest.approx((99.9331, 4.9571))
 
 
 @needs_files
-def test_zam_over_reads_the_opposite_lanelet_backwards_on_the_egos_left(over):
-    # lanelet 1001 runs towards -x with its left and right swapped; seen from the ego it is the left lane
-    assert over.lanelet_ids == ("1000", "1001") and over.opposite_lanelet_ids == ("1001",)
+def test_zam_over_follows_its_route_of_one_lanelet_and_reads_the_opposite_one_backwards(over):
+    # the network is lanelet 1000 and, beside it, 1001 running towards -x; the goal lies on 1000
+    assert over.route_lanelet_ids == ("1000",)
+    assert over.lane_lanelet_ids == (("1000",), ("1001",)) and over.opposite_lanelet_ids == ("1001",)
     assert over.ego.lane == 0
     right, left = over.road.lanes
     for lane in over.road.lanes:  # both run the ego's way, from x = 0
@@ -102,9 +109,9 @@ def test_zam_over_reads_the_opposite_lanelet_backwards_on_the_egos_left(over):
 
 
 @needs_files
-def test_zam_over_obstacle_and_ego_are_where_the_file_puts_them(over):
+def test_zam_over_obstacle_ego_and_goal_are_where_the_file_puts_them(over):
     (obstacle,) = over.obstacles
-    assert obstacle.name == "obstacle 1402"
+    assert obstacle.name == "obstacle 1402" and obstacle.outline_xy_m is None
     assert (obstacle.x_m, obstacle.y_m, obstacle.psi_rad) == pytest.approx((59.948, 0.48323, 0.07759))
     assert (obstacle.length_m, obstacle.width_m) == (6.0, 3.5)
     # it blocks the ego's lane, centred in it; 3.5 m wide in a 3.25 m lane, it juts off the road by 13 cm
@@ -114,14 +121,25 @@ def test_zam_over_obstacle_and_ego_are_where_the_file_puts_them(over):
     assert (ego.x_m, ego.y_m, ego.psi_rad, ego.speed_mps) == pytest.approx((29.9948, -1.1501, 0.03495, 20.0))
     assert float(over.ego_lane.lateral_offset_m(ego.x_m, ego.y_m)) == pytest.approx(0.0, abs=CM)
     assert_ego_starts_on_the_road_in_its_lane_clear_of_obstacles(over)
-    assert over.skipped_dynamic_obstacles == () and over.skipped_other == ()
+    assert over.moving == ()
+    # the goal: a rectangle 11.7 x 2.925 m at (87.8, 3.3) turned by 0.12648 rad, time steps 0 to 30 of 0.1 s
+    goal = over.goal
+    (outline,) = goal.outline_xy_m
+    expected = footprints([87.8], [3.3], [0.12648], 11.7, 2.925)[0]
+    assert shapely.Polygon(outline).symmetric_difference(expected).area < 1e-9
+    assert goal.time_s == pytest.approx((0.0, 3.0)) and goal.speed_mps is None
+    assert "the goal's orientation interval [-0.5, 0.5] rad (not checked)" in over.skipped_other
+    # the run lasts to the goal's latest time; the goal lies in the ego's lane, 58 m ahead
+    assert over.duration_s == pytest.approx(3.0)
+    assert float(over.ego_lane.lateral_offset_m(87.8, 3.3)) == pytest.approx(0.0, abs=0.02)
+    assert bool(goal.reached(87.8, 3.3, 2.9, 20.0)) and not bool(goal.reached(87.8, 3.3, 3.1, 20.0))
 
 
 @needs_files
-def test_zam_tutorial_has_three_straight_lanes_a_parked_car_and_two_skipped_dynamic_obstacles(tutorial):
+def test_zam_tutorial_has_three_straight_lanes_a_parked_car_and_a_lanelet_goal(tutorial):
     assert tutorial.name == "ZAM_Tutorial-1_2_T-1" and tutorial.commonroad_version == "2020a"
     assert tutorial.benchmark_id == "ZAM_Tutorial-1_1_T-1"  # the file says 1_1 inside; its name says 1_2
-    assert len(tutorial.road.lanes) == 3 and tutorial.lanelet_ids == ("1", "2", "3") and tutorial.opposite_lanelet_ids == ()
+    assert tutorial.route_lanelet_ids == ("1",) and tutorial.lane_lanelet_ids == (("1",), ("2",), ("3",)) and tutorial.opposite_lanelet_ids == ()
     assert all(lane.width_m == pytest.approx(3.5, abs=CM) for lane in tutorial.road.lanes)
     assert road_length_m(tutorial.road) == pytest.approx(199.0, abs=CM)
     assert tutorial.road.polygon.bounds == pytest.approx((0.0, -1.75, 199.0, 8.75))
@@ -134,15 +152,39 @@ def test_zam_tutorial_has_three_straight_lanes_a_parked_car_and_two_skipped_dyna
     assert (ego.x_m, ego.y_m, ego.psi_rad, ego.speed_mps) == pytest.approx((15.0, 0.0, 0.0, 22.0))
     assert ego.lane == 0
     assert_ego_starts_on_the_road_in_its_lane_clear_of_obstacles(tutorial)
-    assert len(tutorial.skipped_dynamic_obstacles) == 2 and set(tutorial.skipped_dynamic_obstacles) == {"42", "44"}
+    # the goal: lanelet 1 (0 to 199 m, y -1.75 to 1.75), time steps 35 to 40 of 0.1 s
+    (outline,) = tutorial.goal.outline_xy_m
+    assert shapely.Polygon(outline).symmetric_difference(shapely.box(0.0, -1.75, 199.0, 1.75)).area < 1e-6
+    assert tutorial.goal.time_s == pytest.approx((3.5, 4.0)) and tutorial.goal.speed_mps is None
+    assert tutorial.duration_s == pytest.approx(4.0)
 
 
 @needs_files
-def test_the_default_run_ends_at_the_end_of_the_egos_lane_and_an_explicit_one_is_checked(over, tutorial):
+def test_zam_tutorial_moving_cars_follow_their_trajectories_in_seconds(tutorial):
+    cut_in, ahead = tutorial.moving
+    assert (cut_in.name, cut_in.length_m, cut_in.width_m, cut_in.predicted) == ("obstacle 42", 4.5, 2.0, False)
+    assert (ahead.name, ahead.length_m, ahead.width_m, ahead.predicted) == ("obstacle 44", 4.3, 1.8, False)
+    for car in (cut_in, ahead):  # the initial state at step 0 and the trajectory's steps 1 to 40
+        assert car.trajectory.t_s == pytest.approx(tuple(0.1 * i for i in range(41)))
+    # values as the file writes them: obstacle 42 at steps 0, 1 and 40
+    t = cut_in.trajectory
+    assert (t.x_m[0], t.y_m[0], t.psi_rad[0]) == (2.25, 3.5, 0.0)
+    assert (t.x_m[1], t.y_m[1], t.psi_rad[1]) == (4.5499419, 3.4939953, -0.010443472)
+    assert (t.x_m[40], t.y_m[40]) == (94.250233, 0.34999995)
+    # obstacle 44 at steps 0, 1 and 40: straight on at 22 m/s, heading 0.02
+    t = ahead.trajectory
+    assert (t.x_m[0], t.y_m[0], t.psi_rad[0]) == (50.0, 0.0, 0.02) and (t.x_m[1], t.x_m[40]) == (52.2, 138.0)
+    x, y, psi = ahead.trajectory.pose_at([0.05])
+    assert (x[0], y[0], psi[0]) == pytest.approx((51.1, 0.0, 0.02))
+    # each exists over its trajectory's interval only
+    assert list(cut_in.trajectory.present([0.0, 4.0, 4.1])) == [True, True, False]
+
+
+@needs_files
+def test_the_default_run_ends_at_the_goals_latest_time_and_an_explicit_one_is_checked(over, tutorial):
     for scenario in (over, tutorial):
         ahead_m = distance_ahead_m(scenario.ego_lane, scenario.ego.x_m, scenario.ego.y_m)
-        assert scenario.ego.speed_mps * scenario.duration_s == pytest.approx(ahead_m)
-    assert tutorial.duration_s == pytest.approx((199.0 - 15.0) / 22.0)
+        assert scenario.duration_s == pytest.approx(scenario.goal.time_s[1]) and scenario.duration_s < ahead_m / scenario.ego.speed_mps
     shorter = read_commonroad(TUTORIAL, duration_s=5.0, weights=Weights(S=20.0))
     assert shorter.duration_s == 5.0 and shorter.weights == Weights(S=20.0)
     assert shorter.road == tutorial.road and shorter.obstacles == tutorial.obstacles and shorter.ego == tutorial.ego
@@ -155,52 +197,98 @@ def test_the_default_run_ends_at_the_end_of_the_egos_lane_and_an_explicit_one_is
 @needs_files
 def test_the_summary_states_the_values_read(over, tutorial):
     text = summary(over)
-    for part in ("ZAM_Over-1_1", "2 lane(s)", "3.250 m wide", "lanelet 1001, read backwards", "(29.995, -1.150)", "20.00 m/s", "obstacle 1402", "6 x 3.5 m"):
+    for part in ("ZAM_Over-1_1", "2 lane(s)", "route: lanelets 1000", "3.250 m wide", "lanelet 1001, read backwards", "(29.995, -1.150)", "20.00 m/s", "obstacle 1402", "6 x 3.5 m", "from 0.00 to 3.00 s", "run: 3.00 s"):
         assert part in text
     text = summary(tutorial)
-    for part in ("3 lane(s)", "3.500 m wide", "199.0 m", "obstacle 43", "2 dynamic obstacle(s) (42, 44)", "22.00 m/s"):
+    for part in ("3 lane(s)", "3.500 m wide", "199.0 m", "obstacle 43", "moving obstacles: 2", "obstacle 42: 4.5 x 2 m, from (2.25, 3.50) m at 0.00 s to (94.25, 0.35) m at 4.00 s, 41 states", "22.00 m/s", "from 3.50 to 4.00 s"):
         assert part in text
 
 
 def test_the_summary_works_for_a_bundled_scenario_too():
     text = summary(load_bundled("single_obstacle_60kmh"))
-    assert "scenario single_obstacle_60kmh" in text and "2 lane(s)" in text and "skipped" not in text
+    assert "scenario single_obstacle_60kmh" in text and "2 lane(s)" in text and "skipped" not in text and "goal" not in text
 
 
-# --- hand-written files: the geometry rules --------------------------------------------------
+# --- hand-written files: builders ------------------------------------------------------------
 
 
 def points(xs, ys) -> str:
     return "".join(f"<point><x>{x}</x><y>{y}</y></point>" for x, y in zip(xs, ys))
 
 
-def lanelet(id_, left_y, right_y, forward=True, adjacent="") -> str:
-    """A straight lanelet from x = 0 to 100 (or back), its bounds at ``left_y`` and ``right_y``."""
-    xs = [0.0, 50.0, 100.0] if forward else [100.0, 50.0, 0.0]
-    return (
-        f'<lanelet id="{id_}"><leftBound>{points(xs, [left_y] * 3)}</leftBound>'
-        f"<rightBound>{points(xs, [right_y] * 3)}</rightBound>{adjacent}</lanelet>"
-    )
+def lanelet_of(id_, left, right, links="") -> str:
+    """A lanelet with the given bounds (sequences of (x, y)) and links (successors, adjacents)."""
+    return f'<lanelet id="{id_}"><leftBound>{points(*zip(*left))}</leftBound><rightBound>{points(*zip(*right))}</rightBound>{links}</lanelet>'
 
 
-def problem(x=10.0, y=1.75, psi=0.0, speed=10.0) -> str:
+def lanelet(id_, left_y, right_y, forward=True, adjacent="", x0=0.0, x1=100.0) -> str:
+    """A straight lanelet from x0 to x1 (or back), its bounds at ``left_y`` and ``right_y``."""
+    xs = list(np.linspace(x0, x1, 3)) if forward else list(np.linspace(x1, x0, 3))
+    return lanelet_of(id_, [(x, left_y) for x in xs], [(x, right_y) for x in xs], adjacent)
+
+
+def links(successors=(), predecessors=(), left=None, right=None) -> str:
+    """``left`` / ``right``: (ref, drivingDir)."""
+    text = "".join(f'<predecessor ref="{r}"/>' for r in predecessors) + "".join(f'<successor ref="{r}"/>' for r in successors)
+    if left:
+        text += f'<adjacentLeft ref="{left[0]}" drivingDir="{left[1]}"/>'
+    if right:
+        text += f'<adjacentRight ref="{right[0]}" drivingDir="{right[1]}"/>'
+    return text
+
+
+def rectangle_xml(length, width, x=None, y=None, orientation=None) -> str:
+    centre = "" if x is None else f"<center><x>{x}</x><y>{y}</y></center>"
+    turn = "" if orientation is None else f"<orientation>{orientation}</orientation>"
+    return f"<rectangle><length>{length}</length><width>{width}</width>{turn}{centre}</rectangle>"
+
+
+def goal_state(position="", time=(0, 50), velocity=None, orientation=None) -> str:
+    parts = [f"<position>{position}</position>"] if position else []
+    if time is not None:
+        parts.append(f"<time><intervalStart>{time[0]}</intervalStart><intervalEnd>{time[1]}</intervalEnd></time>")
+    if velocity is not None:
+        parts.append(f"<velocity><intervalStart>{velocity[0]}</intervalStart><intervalEnd>{velocity[1]}</intervalEnd></velocity>")
+    if orientation is not None:
+        parts.append(f"<orientation><intervalStart>{orientation[0]}</intervalStart><intervalEnd>{orientation[1]}</intervalEnd></orientation>")
+    return f"<goalState>{''.join(parts)}</goalState>"
+
+
+def problem(x=10.0, y=1.75, psi=0.0, speed=10.0, goals="") -> str:
     return (
         f'<planningProblem id="7"><initialState><position><point><x>{x}</x><y>{y}</y></point></position>'
         f"<orientation><exact>{psi}</exact></orientation><velocity><exact>{speed}</exact></velocity>"
-        f"<time><exact>0</exact></time></initialState></planningProblem>"
+        f"<time><exact>0</exact></time></initialState>{goals}</planningProblem>"
     )
 
 
-def static_obstacle(id_="5", x=50.0, y=1.75, psi=0.0, rectangle="<length>4</length><width>2</width>") -> str:
+def static_obstacle(id_="5", x=50.0, y=1.75, psi=0.0, rectangle="<length>4</length><width>2</width>", shape=None) -> str:
+    shape = f"<rectangle>{rectangle}</rectangle>" if shape is None else shape
     return (
-        f'<staticObstacle id="{id_}"><type>parkedVehicle</type><shape><rectangle>{rectangle}</rectangle></shape>'
+        f'<staticObstacle id="{id_}"><type>parkedVehicle</type><shape>{shape}</shape>'
         f"<initialState><position><point><x>{x}</x><y>{y}</y></point></position>"
         f"<orientation><exact>{psi}</exact></orientation><time><exact>0</exact></time></initialState></staticObstacle>"
     )
 
 
-def document(*parts: str) -> str:
-    return f'<?xml version="1.0" encoding="utf-8"?><commonRoad commonRoadVersion="2020a" benchmarkID="ZAM_Test-1_1_T-1">{"".join(parts)}</commonRoad>'
+def state_xml(tag, x, y, psi, time, speed=None) -> str:
+    velocity = "" if speed is None else f"<velocity><exact>{speed}</exact></velocity>"
+    return (
+        f"<{tag}><position><point><x>{x}</x><y>{y}</y></point></position><orientation><exact>{psi}</exact></orientation>"
+        f"<time><exact>{time}</exact></time>{velocity}</{tag}>"
+    )
+
+
+def dynamic_obstacle(id_="8", initial=(30.0, -1.75, 0.0, 0, 5.0), states=(), shape=None) -> str:
+    """A 2020a dynamic obstacle: its initial state (x, y, psi, step, speed) and trajectory states (x, y, psi, step)."""
+    shape = rectangle_xml(4, 2) if shape is None else shape
+    trajectory = f"<trajectory>{''.join(state_xml('state', *s) for s in states)}</trajectory>" if states else ""
+    return f'<dynamicObstacle id="{id_}"><type>car</type><shape>{shape}</shape>{state_xml("initialState", *initial)}{trajectory}</dynamicObstacle>'
+
+
+def document(*parts: str, time_step="0.1") -> str:
+    step = "" if time_step is None else f' timeStepSize="{time_step}"'
+    return f'<?xml version="1.0" encoding="utf-8"?><commonRoad commonRoadVersion="2020a" benchmarkID="ZAM_Test-1_1_T-1"{step}>{"".join(parts)}</commonRoad>'
 
 
 # two lanes: "10" along +x (y 0 to 3.5) and "20" along -x (y -3.5 to 0) to its right
@@ -216,20 +304,37 @@ def write(tmp_path: Path, text: str, name: str = "scenario.xml") -> Path:
     return path
 
 
+def read(tmp_path: Path, *parts: str, **options) -> CommonRoadScenario:
+    return read_commonroad(write(tmp_path, document(*parts, **options)))
+
+
+def refusal(tmp_path: Path, *parts: str, **options) -> ScenarioError:
+    """The error reading the document fails with; it names the file, its key and its rule."""
+    path = write(tmp_path, document(*parts, **options))
+    with pytest.raises(ScenarioError) as caught:
+        read_commonroad(path)
+    error = caught.value
+    assert str(path) in str(error) and error.key in str(error) and f"(rule {error.rule})" in str(error)
+    return error
+
+
+# --- hand-written files: the geometry rules --------------------------------------------------
+
+
 def test_an_opposite_lanelet_on_the_right_becomes_lane_0(tmp_path: Path):
-    scenario = read_commonroad(write(tmp_path, document(*OPPOSITE_ON_THE_RIGHT, problem())))
-    assert scenario.lanelet_ids == ("20", "10") and scenario.opposite_lanelet_ids == ("20",) and scenario.ego.lane == 1
+    scenario = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, problem())
+    assert scenario.lane_lanelet_ids == (("20",), ("10",)) and scenario.opposite_lanelet_ids == ("20",) and scenario.ego.lane == 1
     assert scenario.road.lanes[0].centre_xy_m == ((0.0, -1.75), (50.0, -1.75), (100.0, -1.75))
     assert scenario.road.right_edge_xy_m == ((0.0, -3.5), (50.0, -3.5), (100.0, -3.5))
     assert scenario.road.left_edge_xy_m == ((0.0, 3.5), (50.0, 3.5), (100.0, 3.5))
     assert scenario.road.polygon.equals(shapely.box(0.0, -3.5, 100.0, 3.5))
-    assert scenario.duration_s == pytest.approx(90.0 / 10.0)
+    assert scenario.duration_s == pytest.approx(90.0 / 10.0) and scenario.goal is None
 
 
 def test_an_ego_in_the_opposite_lanelet_reads_the_road_its_own_way(tmp_path: Path):
     # the ego in lanelet 20 heading -x: lanelet 20 runs its way, lanelet 10 is on its right, backwards
-    scenario = read_commonroad(write(tmp_path, document(*OPPOSITE_ON_THE_RIGHT, problem(x=90.0, y=-1.75, psi=math.pi))))
-    assert scenario.lanelet_ids == ("10", "20") and scenario.opposite_lanelet_ids == ("10",) and scenario.ego.lane == 1
+    scenario = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, problem(x=90.0, y=-1.75, psi=math.pi))
+    assert scenario.lane_lanelet_ids == (("10",), ("20",)) and scenario.opposite_lanelet_ids == ("10",) and scenario.ego.lane == 1
     assert scenario.road.lanes[0].centre_xy_m == ((100.0, 1.75), (50.0, 1.75), (0.0, 1.75))
     assert scenario.road.right_edge_xy_m[0] == (100.0, 3.5) and scenario.road.left_edge_xy_m[0] == (100.0, -3.5)
     assert float(scenario.road.lanes[1].lateral_offset_m(50.0, -1.0)) == pytest.approx(-0.75)  # +y is the ego's right
@@ -239,8 +344,8 @@ def test_an_ego_in_the_opposite_lanelet_reads_the_road_its_own_way(tmp_path: Pat
 def test_an_ego_heading_against_its_lanelet_reads_that_lanelet_backwards(tmp_path: Path):
     # the ego in lanelet 10 (which runs +x) heading -x: lanelet 10 is read backwards and is now the
     # right lane, lanelet 20 runs the ego's way on its left
-    scenario = read_commonroad(write(tmp_path, document(*OPPOSITE_ON_THE_RIGHT, problem(x=90.0, y=1.75, psi=math.pi))))
-    assert scenario.lanelet_ids == ("10", "20") and scenario.opposite_lanelet_ids == ("10",) and scenario.ego.lane == 0
+    scenario = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, problem(x=90.0, y=1.75, psi=math.pi))
+    assert scenario.lane_lanelet_ids == (("10",), ("20",)) and scenario.opposite_lanelet_ids == ("10",) and scenario.ego.lane == 0
     assert scenario.road.lanes[0].centre_xy_m == ((100.0, 1.75), (50.0, 1.75), (0.0, 1.75))
     assert scenario.road.lanes[1].centre_xy_m == ((100.0, -1.75), (50.0, -1.75), (0.0, -1.75))
     assert scenario.duration_s == pytest.approx(90.0 / 10.0)
@@ -248,23 +353,31 @@ def test_an_ego_heading_against_its_lanelet_reads_that_lanelet_backwards(tmp_pat
 
 def test_a_rectangle_with_its_own_centre_and_orientation_is_placed_in_the_obstacles_frame(tmp_path: Path):
     rectangle = "<length>4</length><width>2</width><orientation>0.1</orientation><center><x>1.0</x><y>0.5</y></center>"
-    text = document(*OPPOSITE_ON_THE_RIGHT, static_obstacle(x=50.0, y=1.75, psi=math.pi / 2, rectangle=rectangle), problem())
-    (obstacle,) = read_commonroad(write(tmp_path, text)).obstacles
+    (obstacle,) = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, static_obstacle(x=50.0, y=1.75, psi=math.pi / 2, rectangle=rectangle), problem()).obstacles
     # (1, 0.5) in a frame turned by 90 degrees is (-0.5, 1) in the global one
     assert (obstacle.x_m, obstacle.y_m, obstacle.psi_rad) == pytest.approx((49.5, 2.75, math.pi / 2 + 0.1))
-    assert (obstacle.length_m, obstacle.width_m, obstacle.name) == (4.0, 2.0, "obstacle 5")
+    assert (obstacle.length_m, obstacle.width_m, obstacle.name, obstacle.outline_xy_m) == (4.0, 2.0, "obstacle 5", None)
 
 
 def test_a_2018b_file_with_static_and_dynamic_obstacles(tmp_path: Path):
+    # 2018b: <obstacle> with a role; the dynamic one has no initialState, its trajectory starts at step 0
     obstacles = (
         '<obstacle id="1"><role>static</role><type>unknown</type><shape><rectangle><length>5</length><width>2</width></rectangle></shape>'
         "<initialState><position><point><x>60</x><y>1.75</y></point></position><orientation><exact>0.05</exact></orientation></initialState></obstacle>"
-        '<obstacle id="2"><role>dynamic</role><type>car</type></obstacle>'
+        f'<obstacle id="2"><role>dynamic</role><type>car</type><shape>{rectangle_xml(4.2, 1.9)}</shape><trajectory>'
+        + state_xml("state", 20.0, 1.75, 0.0, 0)
+        + state_xml("state", 21.5, 1.8, 0.01, 1)
+        + state_xml("state", 23.0, 1.85, 0.02, 2)
+        + "</trajectory></obstacle>"
     )
-    scenario = read_commonroad(write(tmp_path, document(*OPPOSITE_ON_THE_RIGHT, obstacles, problem())))
+    text = document(*OPPOSITE_ON_THE_RIGHT, obstacles, problem(), time_step="0.5").replace('commonRoadVersion="2020a"', 'commonRoadVersion="2018b"')
+    scenario = read_commonroad(write(tmp_path, text))
     (obstacle,) = scenario.obstacles
     assert (obstacle.x_m, obstacle.y_m, obstacle.psi_rad, obstacle.length_m, obstacle.width_m) == (60.0, 1.75, 0.05, 5.0, 2.0)
-    assert scenario.skipped_dynamic_obstacles == ("2",)
+    (car,) = scenario.moving
+    assert (car.name, car.length_m, car.width_m, car.predicted) == ("obstacle 2", 4.2, 1.9, False)
+    assert car.trajectory.t_s == (0.0, 0.5, 1.0) and car.trajectory.x_m == (20.0, 21.5, 23.0) and car.trajectory.psi_rad == (0.0, 0.01, 0.02)
+    assert scenario.commonroad_version == "2018b" and scenario.time_step_s == 0.5
 
 
 # --- bad files -------------------------------------------------------------------------------
@@ -273,64 +386,64 @@ def test_a_2018b_file_with_static_and_dynamic_obstacles(tmp_path: Path):
 GOOD = (*OPPOSITE_ON_THE_RIGHT, static_obstacle(), problem())
 
 BAD = {
-    "no lanelets": (document(static_obstacle(), problem()), "lanelet", "has_lanelet"),
-    "no planning problem": (document(*OPPOSITE_ON_THE_RIGHT, static_obstacle()), "planningProblem", "has_planning_problem"),
+    "no lanelets": ((static_obstacle(), problem()), "lanelet", "has_lanelet"),
+    "no planning problem": ((*OPPOSITE_ON_THE_RIGHT, static_obstacle()), "planningProblem", "has_planning_problem"),
     "a rectangle without length": (
-        document(*OPPOSITE_ON_THE_RIGHT, static_obstacle(rectangle="<width>2</width>"), problem()),
+        (*OPPOSITE_ON_THE_RIGHT, static_obstacle(rectangle="<width>2</width>"), problem()),
         "staticObstacle[@id='5']/shape/rectangle/length",
         "required_element",
     ),
     "a zero-length rectangle": (
-        document(*OPPOSITE_ON_THE_RIGHT, static_obstacle(rectangle="<length>0</length><width>2</width>"), problem()),
+        (*OPPOSITE_ON_THE_RIGHT, static_obstacle(rectangle="<length>0</length><width>2</width>"), problem()),
         "staticObstacle[@id='5']/shape/rectangle/length",
         "positive",
     ),
-    "a circle": (
-        document(*OPPOSITE_ON_THE_RIGHT, static_obstacle().replace("<rectangle><length>4</length><width>2</width></rectangle>", "<circle><radius>1</radius></circle>"), problem()),
-        "staticObstacle[@id='5']/shape",
-        "rectangle_shape",
-    ),
     "a length as text": (
-        document(*OPPOSITE_ON_THE_RIGHT, static_obstacle(rectangle="<length>four</length><width>2</width>"), problem()),
+        (*OPPOSITE_ON_THE_RIGHT, static_obstacle(rectangle="<length>four</length><width>2</width>"), problem()),
         "staticObstacle[@id='5']/shape/rectangle/length",
         "number",
     ),
-    "another root": ('<?xml version="1.0"?><scenario/>', "scenario", "commonroad_root"),
     "an adjacent lanelet that is not there": (
-        document(lanelet("10", 3.5, 0.0, adjacent='<adjacentLeft ref="99" drivingDir="same"/>'), problem()),
+        (lanelet("10", 3.5, 0.0, adjacent='<adjacentLeft ref="99" drivingDir="same"/>'), problem()),
         "lanelet[@id='10']/adjacentLeft",
         "adjacent_ref",
     ),
+    "a successor that is not there": ((lanelet("10", 3.5, 0.0, adjacent=links(successors=["98"])), problem()), "lanelet[@id='10']/successor[@ref='98']", "lanelet_ref"),
     "a bound of one point": (
-        document(f'<lanelet id="10"><leftBound>{points([0], [3.5])}</leftBound><rightBound>{points([0, 100], [0, 0])}</rightBound></lanelet>', problem()),
+        (f'<lanelet id="10"><leftBound>{points([0], [3.5])}</leftBound><rightBound>{points([0, 100], [0, 0])}</rightBound></lanelet>', problem()),
         "lanelet[@id='10']/leftBound",
         "bound_points",
     ),
-    "the ego off every lanelet": (document(*GOOD[:3], problem(y=10.0)), "planningProblem[@id='7']/initialState/position", "ego_on_lanelet"),
-    "the ego inside the obstacle": (document(*GOOD[:2], static_obstacle(x=10.0), problem()), "planningProblem[@id='7']/initialState/position", "ego_clear"),
-    "no speed": (document(*GOOD[:3], problem().replace("<velocity><exact>10.0</exact></velocity>", "")), "planningProblem[@id='7']/initialState/velocity", "required_element"),
-    "a standing ego": (document(*GOOD[:3], problem(speed=0.0)), "planningProblem[@id='7']/initialState/velocity/exact", "positive"),
+    "the ego off every lanelet": ((*GOOD[:3], problem(y=10.0)), "planningProblem[@id='7']/initialState/position", "ego_on_lanelet"),
+    "the ego inside the obstacle": ((*GOOD[:2], static_obstacle(x=10.0), problem()), "planningProblem[@id='7']/initialState/position", "ego_clear"),
+    "the ego inside a moving obstacle": ((*GOOD[:3], dynamic_obstacle(initial=(11.0, 1.75, 0.0, 0, 5.0)), problem()), "planningProblem[@id='7']/initialState/position", "ego_clear"),
+    "no speed": ((*GOOD[:3], problem().replace("<velocity><exact>10.0</exact></velocity>", "")), "planningProblem[@id='7']/initialState/velocity", "required_element"),
+    "a negative speed": ((*GOOD[:3], problem(speed=-1.0)), "planningProblem[@id='7']/initialState/velocity/exact", "non_negative"),
     "an orientation interval": (
-        document(*GOOD[:3], problem().replace("<exact>0.0</exact></orientation>", "<intervalStart>0</intervalStart><intervalEnd>0.1</intervalEnd></orientation>")),
+        (*GOOD[:3], problem().replace("<exact>0.0</exact></orientation>", "<intervalStart>0</intervalStart><intervalEnd>0.1</intervalEnd></orientation>")),
         "planningProblem[@id='7']/initialState/orientation/exact",
         "exact_value",
     ),
+    "a time step of none": ((*GOOD,), "commonRoad/@timeStepSize", "time_step_size"),
 }
 
 
 @pytest.mark.parametrize("case", list(BAD))
 def test_a_bad_file_fails_naming_the_file_the_element_and_the_rule(tmp_path: Path, case: str):
-    text, key, rule = BAD[case]
-    path = write(tmp_path, text)
+    parts, key, rule = BAD[case]
+    error = refusal(tmp_path, *parts, time_step="none" if case == "a time step of none" else "0.1")
+    assert (error.key, error.rule) == (key, rule)
+
+
+def test_another_root_element_is_refused(tmp_path: Path):
+    path = write(tmp_path, '<?xml version="1.0"?><scenario/>')
     with pytest.raises(ScenarioError) as caught:
         read_commonroad(path)
-    error = caught.value
-    assert (error.key, error.rule) == (key, rule)
-    assert str(path) in str(error) and key in str(error) and rule in str(error)
+    assert (caught.value.key, caught.value.rule) == ("scenario", "commonroad_root")
 
 
 def test_the_good_file_the_bad_ones_are_made_from_reads(tmp_path: Path):
-    scenario = read_commonroad(write(tmp_path, document(*GOOD)))
+    scenario = read(tmp_path, *GOOD)
     assert scenario.name == "scenario" and len(scenario.obstacles) == 1 and scenario.ego.lane == 1
     assert_ego_starts_on_the_road_in_its_lane_clear_of_obstacles(scenario)
 
