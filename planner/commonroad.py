@@ -476,7 +476,7 @@ class _Reader:
                 if not polygon.is_valid or not polygon.area > 0:
                     reason = "encloses no area" if polygon.is_valid else shapely.is_valid_reason(polygon)
                     self.fail(f"{where}[{index}]", rule, f"the <polygon> is not a simple polygon with an area: {reason}")
-                parts.append(("polygon", shapely.orient_polygons(polygon), None))
+                parts.append(("polygon", polygon, None))
             else:
                 self.fail(where, rule, f"<{element.tag}> is not a shape drivefeel reads; a shape is <rectangle>, <circle> or <polygon>")
         if not parts:

@@ -237,6 +237,10 @@ def links(successors=(), predecessors=(), left=None, right=None) -> str:
     return text
 
 
+def polygon_xml(corners) -> str:
+    return "<polygon>" + "".join(f"<point><x>{x}</x><y>{y}</y></point>" for x, y in corners) + "</polygon>"
+
+
 def rectangle_xml(length, width, x=None, y=None, orientation=None) -> str:
     centre = "" if x is None else f"<center><x>{x}</x><y>{y}</y></center>"
     turn = "" if orientation is None else f"<orientation>{orientation}</orientation>"
