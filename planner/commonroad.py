@@ -11,8 +11,8 @@ Route -> :class:`~planner.scenario.Road`
     The route starts at the lanelet under the ego (the one heading most nearly its way). With a
     goal on the network it is the shortest chain, breadth-first, of successors and lane changes
     (to an ``adjacentLeft`` / ``adjacentRight`` running the same way) from there to a lanelet the
-    goal lies on; without one it follows the first successor to the network's end (or to a
-    lanelet it has passed already). The route is cut into sections where it steps to a
+    goal lies on (and on through successors the goal region still lies on); without one it
+    follows the first successor to the network's end (or to a lanelet it has passed already). The route is cut into sections where it steps to a
     successor; each section's row is its lanelet and those beside it, through the adjacencies,
     from the ego's right to its left. The rows are lined up by the route's steps, and a lane is a
     position that has a lanelet in every row, each the successor of the one before: the road is
@@ -244,7 +244,7 @@ def summary(scenario: Scenario) -> str:
         )
     lines.append(f"  moving obstacles: {len(scenario.moving)}")
     for moving in scenario.moving:
-        t, (x, y, _) = moving.trajectory.t_s, moving.trajectory.pose_at(list(moving.trajectory.t_s[:: len(moving.trajectory.t_s) - 1 or 1]))
+        t, x, y = moving.trajectory.t_s, moving.trajectory.x_m, moving.trajectory.y_m
         kind = "predicted at constant velocity from its initial state" if moving.predicted else f"{len(t)} states from the file"
         lines.append(
             f"    {moving.name}: {moving.length_m:g} x {moving.width_m:g} m, from ({x[0]:.2f}, {y[0]:.2f}) m at {t[0]:.2f} s "
@@ -612,13 +612,19 @@ class _Reader:
                     queue.append(step)
         else:
             self.fail(goal_key, "goal_reachable", f"no chain of successors and lane changes from the ego's lanelet {start[0]} reaches the goal's lanelets ({', '.join(sorted(goal_ids))})")
-        sections = [[node]]
+        sections, last = [[node]], node
         while parents[node] is not None:
             node, ahead = parents[node]
             if ahead:
                 sections.insert(0, [node])
             else:
                 sections[0].insert(0, node)
+        # on along successors the goal region still lies on, so that the road holds all of it
+        seen = {id_ for section in sections for id_, _ in section}
+        while ahead := [n for n in self.forward(lanelets, last) if n[0] in goal_ids and n[0] not in seen]:
+            last = ahead[0]
+            sections.append([last])
+            seen.add(last[0])
         return sections
 
     def lanes(self, lanelets: dict[str, _Lanelet], sections: list[list[_Node]]) -> tuple[list[list[_Node]], int, set[str]]:
@@ -683,8 +689,10 @@ class _Reader:
             if not widths.mean() > 0:
                 self.fail(lanelets[lane[0][0]].key, "positive_width", "its bounds coincide")
             if widths.max() - widths.min() > WIDTH_SPREAD_TOLERANCE_M:
+                # name the lanelet whose own width varies most (where the lane narrows or widens)
+                spreads = [np.ptp(np.hypot(*(lanelet_left - lanelet_right).T)) for lanelet_left, lanelet_right in bounds]
                 self.fail(
-                    lanelets[lane[int(np.argmax([np.ptp(np.hypot(*(b[0] - b[1]).T)) for b in bounds]))][0]].key,
+                    lanelets[lane[int(np.argmax(spreads))][0]].key,
                     "lane_width",
                     f"the lane of lanelets {ids} is {widths.min():.2f} to {widths.max():.2f} m wide along the route (tolerance {WIDTH_SPREAD_TOLERANCE_M} m): a lane has one width, so its neighbours would no longer line up",
                 )

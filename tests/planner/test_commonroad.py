@@ -1,7 +1,6 @@
 """CommonRoad files: the two shared reference files read back to their documented values, small
 hand-written files for the geometry rules (opposite lanelets, a rectangle's own centre), and bad
-files failing with the file, the element and the rule. The builders of hand-written documents
-here serve the other ``test_commonroad_*`` files too.
+files failing with the file, the element and the rule.
 
 The documented values are written out here, as the files' own text states them, rather than taken
 from the reader, so that a reader that misreads cannot agree with itself.
@@ -24,6 +23,21 @@ from planner.commonroad import (
     summary,
 )
 from planner.scenario import ScenarioError, Weights, load_bundled
+from tests.planner.commonroad_documents import (
+    OPPOSITE_ON_THE_RIGHT,
+    document,
+    dynamic_obstacle,
+    lanelet,
+    links,
+    points,
+    problem,
+    read,
+    rectangle_xml,
+    refusal,
+    state_xml,
+    static_obstacle,
+    write,
+)
 from tests.support import COMMONROAD
 from vehicle.footprint import clearance_m, footprints, road_margin_m
 from vehicle.params import vehicle
@@ -209,119 +223,6 @@ def test_the_summary_works_for_a_bundled_scenario_too():
     assert "scenario single_obstacle_60kmh" in text and "2 lane(s)" in text and "skipped" not in text and "goal" not in text
 
 
-# --- hand-written files: builders ------------------------------------------------------------
-
-
-def points(xs, ys) -> str:
-    return "".join(f"<point><x>{x}</x><y>{y}</y></point>" for x, y in zip(xs, ys))
-
-
-def lanelet_of(id_, left, right, links="") -> str:
-    """A lanelet with the given bounds (sequences of (x, y)) and links (successors, adjacents)."""
-    return f'<lanelet id="{id_}"><leftBound>{points(*zip(*left))}</leftBound><rightBound>{points(*zip(*right))}</rightBound>{links}</lanelet>'
-
-
-def lanelet(id_, left_y, right_y, forward=True, adjacent="", x0=0.0, x1=100.0) -> str:
-    """A straight lanelet from x0 to x1 (or back), its bounds at ``left_y`` and ``right_y``."""
-    xs = list(np.linspace(x0, x1, 3)) if forward else list(np.linspace(x1, x0, 3))
-    return lanelet_of(id_, [(x, left_y) for x in xs], [(x, right_y) for x in xs], adjacent)
-
-
-def links(successors=(), predecessors=(), left=None, right=None) -> str:
-    """``left`` / ``right``: (ref, drivingDir)."""
-    text = "".join(f'<predecessor ref="{r}"/>' for r in predecessors) + "".join(f'<successor ref="{r}"/>' for r in successors)
-    if left:
-        text += f'<adjacentLeft ref="{left[0]}" drivingDir="{left[1]}"/>'
-    if right:
-        text += f'<adjacentRight ref="{right[0]}" drivingDir="{right[1]}"/>'
-    return text
-
-
-def polygon_xml(corners) -> str:
-    return "<polygon>" + "".join(f"<point><x>{x}</x><y>{y}</y></point>" for x, y in corners) + "</polygon>"
-
-
-def rectangle_xml(length, width, x=None, y=None, orientation=None) -> str:
-    centre = "" if x is None else f"<center><x>{x}</x><y>{y}</y></center>"
-    turn = "" if orientation is None else f"<orientation>{orientation}</orientation>"
-    return f"<rectangle><length>{length}</length><width>{width}</width>{turn}{centre}</rectangle>"
-
-
-def goal_state(position="", time=(0, 50), velocity=None, orientation=None) -> str:
-    parts = [f"<position>{position}</position>"] if position else []
-    if time is not None:
-        parts.append(f"<time><intervalStart>{time[0]}</intervalStart><intervalEnd>{time[1]}</intervalEnd></time>")
-    if velocity is not None:
-        parts.append(f"<velocity><intervalStart>{velocity[0]}</intervalStart><intervalEnd>{velocity[1]}</intervalEnd></velocity>")
-    if orientation is not None:
-        parts.append(f"<orientation><intervalStart>{orientation[0]}</intervalStart><intervalEnd>{orientation[1]}</intervalEnd></orientation>")
-    return f"<goalState>{''.join(parts)}</goalState>"
-
-
-def problem(x=10.0, y=1.75, psi=0.0, speed=10.0, goals="") -> str:
-    return (
-        f'<planningProblem id="7"><initialState><position><point><x>{x}</x><y>{y}</y></point></position>'
-        f"<orientation><exact>{psi}</exact></orientation><velocity><exact>{speed}</exact></velocity>"
-        f"<time><exact>0</exact></time></initialState>{goals}</planningProblem>"
-    )
-
-
-def static_obstacle(id_="5", x=50.0, y=1.75, psi=0.0, rectangle="<length>4</length><width>2</width>", shape=None) -> str:
-    shape = f"<rectangle>{rectangle}</rectangle>" if shape is None else shape
-    return (
-        f'<staticObstacle id="{id_}"><type>parkedVehicle</type><shape>{shape}</shape>'
-        f"<initialState><position><point><x>{x}</x><y>{y}</y></point></position>"
-        f"<orientation><exact>{psi}</exact></orientation><time><exact>0</exact></time></initialState></staticObstacle>"
-    )
-
-
-def state_xml(tag, x, y, psi, time, speed=None) -> str:
-    velocity = "" if speed is None else f"<velocity><exact>{speed}</exact></velocity>"
-    return (
-        f"<{tag}><position><point><x>{x}</x><y>{y}</y></point></position><orientation><exact>{psi}</exact></orientation>"
-        f"<time><exact>{time}</exact></time>{velocity}</{tag}>"
-    )
-
-
-def dynamic_obstacle(id_="8", initial=(30.0, -1.75, 0.0, 0, 5.0), states=(), shape=None) -> str:
-    """A 2020a dynamic obstacle: its initial state (x, y, psi, step, speed) and trajectory states (x, y, psi, step)."""
-    shape = rectangle_xml(4, 2) if shape is None else shape
-    trajectory = f"<trajectory>{''.join(state_xml('state', *s) for s in states)}</trajectory>" if states else ""
-    return f'<dynamicObstacle id="{id_}"><type>car</type><shape>{shape}</shape>{state_xml("initialState", *initial)}{trajectory}</dynamicObstacle>'
-
-
-def document(*parts: str, time_step="0.1") -> str:
-    step = "" if time_step is None else f' timeStepSize="{time_step}"'
-    return f'<?xml version="1.0" encoding="utf-8"?><commonRoad commonRoadVersion="2020a" benchmarkID="ZAM_Test-1_1_T-1"{step}>{"".join(parts)}</commonRoad>'
-
-
-# two lanes: "10" along +x (y 0 to 3.5) and "20" along -x (y -3.5 to 0) to its right
-OPPOSITE_ON_THE_RIGHT = (
-    lanelet("10", 3.5, 0.0, adjacent='<adjacentRight ref="20" drivingDir="opposite"/>'),
-    lanelet("20", -3.5, 0.0, forward=False, adjacent='<adjacentRight ref="10" drivingDir="opposite"/>'),
-)
-
-
-def write(tmp_path: Path, text: str, name: str = "scenario.xml") -> Path:
-    path = tmp_path / name
-    path.write_text(text, encoding="utf-8")
-    return path
-
-
-def read(tmp_path: Path, *parts: str, **options) -> CommonRoadScenario:
-    return read_commonroad(write(tmp_path, document(*parts, **options)))
-
-
-def refusal(tmp_path: Path, *parts: str, **options) -> ScenarioError:
-    """The error reading the document fails with; it names the file, its key and its rule."""
-    path = write(tmp_path, document(*parts, **options))
-    with pytest.raises(ScenarioError) as caught:
-        read_commonroad(path)
-    error = caught.value
-    assert str(path) in str(error) and error.key in str(error) and f"(rule {error.rule})" in str(error)
-    return error
-
-
 # --- hand-written files: the geometry rules --------------------------------------------------
 
 
@@ -429,6 +330,14 @@ BAD = {
         "exact_value",
     ),
     "a time step of none": ((*GOOD,), "commonRoad/@timeStepSize", "time_step_size"),
+    "two lanelets of one id": ((*OPPOSITE_ON_THE_RIGHT, lanelet("10", 3.5, 0.0), problem()), "lanelet[@id='10']", "unique_id"),
+    "a driving direction of both": ((lanelet("10", 3.5, 0.0, adjacent='<adjacentLeft ref="10" drivingDir="both"/>'), problem()), "lanelet[@id='10']/adjacentLeft", "driving_dir"),
+    "an ego position as a shape": (
+        (*GOOD[:3], problem().replace("<point><x>10.0</x><y>1.75</y></point>", rectangle_xml(1, 1, 10.0, 1.75))),
+        "planningProblem[@id='7']/initialState/position/point",
+        "position_point",
+    ),
+    "a 2018b obstacle of another role": ((*GOOD[:3], '<obstacle id="3"><role>parked</role></obstacle>', problem()), "obstacle[@id='3']/role", "obstacle_role"),
 }
 
 

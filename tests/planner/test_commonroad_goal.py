@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import shapely
 
-from tests.planner.test_commonroad import (
+from tests.planner.commonroad_documents import (
     OPPOSITE_ON_THE_RIGHT,
     goal_state,
     polygon_xml,

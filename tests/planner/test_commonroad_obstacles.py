@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 import shapely
 
-from tests.planner.test_commonroad import (
+from planner.commonroad import summary
+from tests.planner.commonroad_documents import (
     OPPOSITE_ON_THE_RIGHT,
     dynamic_obstacle,
     goal_state,
@@ -43,6 +44,8 @@ def test_a_circle_gets_its_square_and_keeps_its_round_outline(tmp_path: Path):
     assert len(obstacle.outline_xy_m) == 64 and outline.area == pytest.approx(math.pi * 1.2**2, rel=2e-3)
     np.testing.assert_allclose(np.hypot(*(np.asarray(obstacle.outline_xy_m) - (50.0, 3.75)).T), 1.2)
     assert obstacle.polygon.equals(outline) and rectangle_of(obstacle).buffer(1e-9).covers(outline)
+    scenario = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, static_obstacle(shape="<circle><radius>1.2</radius></circle>"), problem())
+    assert "obstacle 5: 2.4 x 2.4 m at (50.000, 1.750) m, heading 0.00000 rad, true outline of 64 points inside it" in summary(scenario)
 
 
 def test_a_polygon_gets_its_minimum_rotated_rectangle_turned_nearest_its_heading(tmp_path: Path):
@@ -112,6 +115,7 @@ def test_an_initial_state_alone_is_predicted_at_constant_velocity_to_the_end_of_
     assert np.diff(t.t_s) == pytest.approx(0.2)
     # heading -x at 5 m/s for 9 s: from x = 30 to x = -15
     assert (t.x_m[-1], t.y_m[-1]) == pytest.approx((-15.0, -1.75))
+    assert "obstacle 8: 2 x 2 m, from (30.00, -1.75) m at 0.00 s to (-15.00, -1.75) m at 9.00 s, predicted at constant velocity" in summary(scenario)
 
 
 def test_a_state_given_by_intervals_takes_their_midpoints(tmp_path: Path):

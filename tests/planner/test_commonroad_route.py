@@ -12,7 +12,7 @@ import pytest
 import shapely
 
 from planner.commonroad import JOINT_TOLERANCE_M
-from tests.planner.test_commonroad import (
+from tests.planner.commonroad_documents import (
     goal_state,
     lanelet,
     lanelet_of,
@@ -103,6 +103,13 @@ def test_the_route_changes_lanes_where_the_goal_lies_in_the_next_lane(tmp_path: 
     assert scenario.route_lanelet_ids == ("1", "2", "3", "13")
     assert scenario.lane_lanelet_ids == (("1", "2", "3"), ("11", "12", "13")) and scenario.ego.lane == 0
     assert scenario.goal.region.equals(shapely.box(100.0, 3.5, 150.0, 7.0))
+
+
+def test_the_route_runs_on_while_the_goal_region_lies_on_the_next_lanelet(tmp_path: Path):
+    # the goal from x = 45 to 55 lies on lanelets 1 and 2: the road must hold all of it, and no more
+    scenario = read(tmp_path, *two_lane_chain(), problem(goals=goal_state(rectangle_xml(10, 2, 50.0, 1.75))))
+    assert scenario.route_lanelet_ids == ("1", "2") and scenario.lane_lanelet_ids == (("1", "2"), ("11", "12"))
+    assert scenario.road.polygon.covers(scenario.goal.region) and "lanelet 3" in scenario.skipped_other
 
 
 def test_a_curved_route_is_joined_into_a_curved_lane(tmp_path: Path):
