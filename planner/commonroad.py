@@ -8,11 +8,14 @@ fit one environment with mlflow (which pins ``protobuf`` 7 here, and needs ``pro
 closed-loop run needs is read:
 
 Route -> :class:`~planner.scenario.Road`
-    The route starts at the lanelet under the ego (the one heading most nearly its way). With a
-    goal on the network it is the shortest chain, breadth-first, of successors and lane changes
-    (to an ``adjacentLeft`` / ``adjacentRight`` running the same way) from there to a lanelet the
-    goal lies on (and on through successors the goal region still lies on); without one it
-    follows the first successor to the network's end (or to a lanelet it has passed already). The route is cut into sections where it steps to a
+    The route starts at a lanelet under the ego. With a goal on the network it is the shortest
+    chain, breadth-first, of successors and lane changes (to an ``adjacentLeft`` /
+    ``adjacentRight`` running the same way) from there to a lanelet the goal lies on (and on
+    through successors the goal region still lies on), starting from the lanelet heading most
+    nearly the ego's way from which the goal can be reached (at a junction, where lanelets
+    overlap, the one turning towards the goal). Without a goal it starts on the lanelet heading
+    most nearly the ego's way and follows the first successor to the network's end (or to a
+    lanelet it has passed already). The route is cut into sections where it steps to a
     successor; each section's row is its lanelet and those beside it, through the adjacencies,
     from the ego's right to its left. The rows are lined up by the route's steps, and a lane is a
     position that has a lanelet in every row, each the successor of the one before: the road is
@@ -20,6 +23,8 @@ Route -> :class:`~planner.scenario.Road`
     row outside the band (a lane that starts or ends part-way) are left out and listed in
     :attr:`CommonRoadScenario.skipped_other`; a route that itself needs such a lane (the ego's
     lane ends and the route changes lanes before it does) is refused (rule ``lane_continuity``).
+    A neighbour whose width varies by more than :data:`WIDTH_SPREAD_TOLERANCE_M` ends the band
+    there too (and is listed); a lane of the route's that does is refused (rule ``lane_width``).
 
     Directions are the ego's: a lanelet running against the ego (``drivingDir="opposite"``) is read
     backwards: its points reversed, its left and right bounds swapped, its predecessors taken as
@@ -38,7 +43,8 @@ Obstacles
     the trajectory's first state is it) and the ``<trajectory>`` states as a
     :class:`~planner.scenario.Trajectory`; times are steps of the file's ``timeStepSize``,
     converted once to seconds. A state's value may be exact or an interval (its midpoint is
-    taken). Without a trajectory, the initial state's ``velocity`` is held:
+    taken; a position given as a region, an uncertain position, at the region's centroid). Without
+    a trajectory, the initial state's ``velocity`` is held:
     :meth:`Trajectory.constant_velocity` to the end of the run, marked ``predicted``. An
     ``occupancySet`` (a set-based prediction) is refused (rule ``obstacle_prediction``) rather
     than dropped, so that no run is planned as if the road were empty.
@@ -117,9 +123,13 @@ DEFAULT_WEIGHTS = Weights()
 JOINT_TOLERANCE_M = 0.1
 
 #: How much a lane's width may vary along the route (largest minus smallest). A lane is one width
-#: (:class:`~planner.scenario.Lane`), so its edges then lie within half of this, 0.1 m (the joint
-#: tolerance), of the file's bounds; beyond it the lane and its neighbours no longer line up.
-WIDTH_SPREAD_TOLERANCE_M = 0.2
+#: (:class:`~planner.scenario.Lane`, the mean), so its polygon's edges then lie within half of
+#: this, 0.5 m, of the file's bounds: less than the 0.85 m a 1.8 m wide car has on either side of
+#: a 3.5 m lane. The road's edges and the lanes' centre lines are the file's own either way. Real
+#: maps need it: lanes of commonroad-io's test scenarios vary by 0.22 m (ARG_Carcarana-4_5),
+#: 0.49 m (USA_US101-4_1) and 0.64 m (DEU_A9-3_1); 4.2 m (a lanelet of USA_US101-3_3 that widens
+#: into a ramp) is refused.
+WIDTH_SPREAD_TOLERANCE_M = 1.0
 
 #: Segments a circle's outline gets per quarter turn (shapely's ``quad_segs``): a 64-gon, whose
 #: edges fall short of the circle by r (1 - cos(pi / 64)) = 0.12 % of the radius.
@@ -443,6 +453,15 @@ class _Reader:
             self.fail(f"{key}/position/point", "position_point", "the position must be a <point>, not a shape")
         return self.number(position, "point/x", f"{key}/position"), self.number(position, "point/y", f"{key}/position")
 
+    def obstacle_position(self, state: ET.Element, key: str) -> tuple[float, float]:
+        """An obstacle state's position: its ``<point>``, or the centroid of the region an uncertain
+        position is given as (as an interval's midpoint is taken for a value)."""
+        position = self.child(state, "position", key)
+        if position.find("point") is not None:
+            return self.point(state, key)
+        centre = shapely.union_all([polygon for _, polygon, _ in self.parts(position, f"{key}/position", "obstacle_shape")]).centroid
+        return float(centre.x), float(centre.y)
+
     def bound(self, lanelet: ET.Element, tag: str, key: str) -> np.ndarray:
         bound = self.child(lanelet, tag, key)
         points = bound.findall("point")
@@ -548,15 +567,16 @@ class _Reader:
             self.fail("planningProblem", "has_planning_problem", "the file has no <planningProblem>, so no ego start")
         return problems[0], f"planningProblem[@id='{problems[0].get('id', '')}']", [f"planningProblem {p.get('id', '?')}" for p in problems[1:]]
 
-    def ego_lanelet(self, lanelets: dict[str, _Lanelet], x_m: float, y_m: float, psi_rad: float, key: str) -> _Node:
-        """The lanelet under the ego (the one heading most nearly its way) and whether it runs backwards."""
+    def ego_lanelets(self, lanelets: dict[str, _Lanelet], x_m: float, y_m: float, psi_rad: float, key: str) -> list[_Node]:
+        """The lanelets under the ego, the one heading most nearly its way first, each with
+        whether it runs backwards (against the ego)."""
         point = shapely.Point(x_m, y_m)
         under = [lanelet for lanelet in lanelets.values() if lanelet.polygon().buffer(1e-9).covers(point)]
         if not under:
             self.fail(f"{key}/position", "ego_on_lanelet", f"the ego at ({x_m:g}, {y_m:g}) m is on no lanelet")
         turns = [_angle_between(_heading_of(lanelet.centre(), x_m, y_m), psi_rad) for lanelet in under]
-        best = int(np.argmin([min(turn, math.pi - turn) for turn in turns]))
-        return under[best].id, turns[best] > math.pi / 2
+        order = sorted(range(len(under)), key=lambda i: min(turns[i], math.pi - turns[i]))
+        return [(under[i].id, turns[i] > math.pi / 2) for i in order]
 
     # -- the route --
 
@@ -589,15 +609,29 @@ class _Reader:
                 row.insert(0, node) if towards == "right" else row.append(node)
         return row
 
-    def route(self, lanelets: dict[str, _Lanelet], start: _Node, goal_ids: set[str] | None, goal_key: str) -> list[list[_Node]]:
+    def route(self, lanelets: dict[str, _Lanelet], starts: list[_Node], goal_ids: set[str] | None, goal_key: str) -> list[list[_Node]]:
         """The route's sections (a new one at each step to a successor), each the lanelets it
-        passes in order (more than one where it changes lanes)."""
+        passes in order (more than one where it changes lanes). Without a goal it starts on the
+        first of ``starts``; with one, on the first from which the goal can be reached (where
+        lanelets overlap, at a junction, the one that turns towards the goal)."""
         if goal_ids is None:
-            path, seen = [start], {start[0]}
+            path, seen = [starts[0]], {starts[0][0]}
             while (ahead := self.forward(lanelets, path[-1])) and ahead[0][0] not in seen:
                 path.append(ahead[0])
                 seen.add(ahead[0][0])
             return [[node] for node in path]
+        for start in starts:
+            sections = self.route_to_goal(lanelets, start, goal_ids)
+            if sections is not None:
+                return sections
+        self.fail(
+            goal_key,
+            "goal_reachable",
+            f"no chain of successors and lane changes from the ego's lanelet{'s' if len(starts) > 1 else ''} {', '.join(id_ for id_, _ in starts)} reaches the goal's lanelets ({', '.join(sorted(goal_ids))})",
+        )
+
+    def route_to_goal(self, lanelets: dict[str, _Lanelet], start: _Node, goal_ids: set[str]) -> list[list[_Node]] | None:
+        """The shortest route (breadth-first) from ``start`` to a goal lanelet, or None."""
         parents: dict[_Node, tuple[_Node, bool] | None] = {start: None}
         queue = deque([start])
         while queue:
@@ -611,7 +645,7 @@ class _Reader:
                     parents[step] = (node, ahead)
                     queue.append(step)
         else:
-            self.fail(goal_key, "goal_reachable", f"no chain of successors and lane changes from the ego's lanelet {start[0]} reaches the goal's lanelets ({', '.join(sorted(goal_ids))})")
+            return None
         sections, last = [[node]], node
         while parents[node] is not None:
             node, ahead = parents[node]
@@ -627,9 +661,9 @@ class _Reader:
             seen.add(last[0])
         return sections
 
-    def lanes(self, lanelets: dict[str, _Lanelet], sections: list[list[_Node]]) -> tuple[list[list[_Node]], int, set[str]]:
+    def lanes(self, lanelets: dict[str, _Lanelet], sections: list[list[_Node]]) -> tuple[list[list[_Node]], int, dict[str, str]]:
         """The lanes that run the whole route, right to left, each its lanelets along the route;
-        the ego's lane among them; the ids of the rows' lanelets left out."""
+        the ego's lane among them; the rows' lanelets left out, each with the reason."""
         rows = [self.row(lanelets, section[0]) for section in sections]
         offsets = [0]
         for i in range(1, len(rows)):
@@ -660,14 +694,33 @@ class _Reader:
                     "lane_continuity",
                     f"the route needs the lane of lanelet {node[0]}, and that lane {reason}: a lane that starts or ends part-way (a merge, a lane drop) is not read",
                 )
+        def widens(position: int) -> bool:
+            """Whether the lane at ``position`` varies in width by more than the tolerance (a
+            neighbour that does is left out; the route's own lanes are refused by :meth:`road`)."""
+            left, right = self.joined_bounds(lanelets, [at(i, position) for i in range(len(rows))])
+            return bool(np.ptp(np.hypot(*(left - right).T)) > WIDTH_SPREAD_TOLERANCE_M)
+
         low, high = min(route_positions), max(route_positions)
-        while breaks(low - 1) is None:
-            low -= 1
-        while breaks(high + 1) is None:
-            high += 1
+        left_out = {}
+        for step in (-1, 1):
+            edge = low if step < 0 else high
+            while breaks(edge + step) is None:
+                if widens(edge + step):
+                    left_out |= {at(i, edge + step)[0]: f"its lane varies in width by more than {WIDTH_SPREAD_TOLERANCE_M} m" for i in range(len(rows))}
+                    break
+                edge += step
+            low, high = (edge, high) if step < 0 else (low, edge)
         kept = [[at(i, position) for i in range(len(rows))] for position in range(low, high + 1)]
         in_lanes = {node for lane in kept for node in lane}
-        return kept, ego - low, {node[0] for row in rows for node in row if node not in in_lanes}
+        for node in (node for row in rows for node in row if node not in in_lanes):
+            left_out.setdefault(node[0], "its lane does not run the route's length")
+        return kept, ego - low, left_out
+
+    @staticmethod
+    def joined_bounds(lanelets: dict[str, _Lanelet], lane: list[_Node]) -> tuple[np.ndarray, np.ndarray]:
+        """A lane's left and right bounds in the ego's direction, its lanelets' joined end to start."""
+        bounds = [lanelets[id_].bounds(flipped) for id_, flipped in lane]
+        return _joined([b[0] for b in bounds]), _joined([b[1] for b in bounds])
 
     def road(self, lanelets: dict[str, _Lanelet], lanes: list[list[_Node]]) -> Road:
         edges = []
@@ -683,7 +736,7 @@ class _Reader:
                         "lanelet_joint",
                         f"its end and the start of its successor lanelet {after[0]} lie {gap:.3f} m apart (tolerance {JOINT_TOLERANCE_M} m): the lanelets do not meet",
                     )
-            left, right = _joined([b[0] for b in bounds]), _joined([b[1] for b in bounds])
+            left, right = self.joined_bounds(lanelets, lane)
             widths = np.hypot(*(left - right).T)
             ids = ", ".join(id_ for id_, _ in lane)
             if not widths.mean() > 0:
@@ -767,7 +820,7 @@ class _Reader:
         shape = self.obstacle_shape(element, key)
         state_key = f"{key}/initialState"
         state = self.child(element, "initialState", key)
-        x_m, y_m = self.point(state, state_key)
+        x_m, y_m = self.obstacle_position(state, state_key)
         psi_rad = self.value(state, "orientation", state_key)
         x, y, psi = shape.placed(x_m, y_m, psi_rad)
         return StaticObstacle(
@@ -789,7 +842,7 @@ class _Reader:
             self.fail(f"{key}/initialState", "required_element", "missing <initialState> (and no <trajectory> to start from)")
         poses = []
         for state, state_key in states:
-            x_m, y_m = self.point(state, state_key)
+            x_m, y_m = self.obstacle_position(state, state_key)
             t_s = self.seconds(self.value(state, "time", state_key), f"{state_key}/time")
             poses.append((t_s, *shape.placed(x_m, y_m, self.value(state, "orientation", state_key))))
         for (t0, *_), (t1, *_), (_, state_key) in zip(poses, poses[1:], states[1:]):
@@ -828,8 +881,8 @@ class _Reader:
 
         goal_state, goal_key, other_goals = self.goal(problem, problem_key)
         outlines, goal_ids = (None, None) if goal_state is None else self.goal_region(lanelets, goal_state, goal_key)
-        start = self.ego_lanelet(lanelets, x_m, y_m, psi_rad, key)
-        sections = self.route(lanelets, start, goal_ids, f"{goal_key}/position")
+        starts = self.ego_lanelets(lanelets, x_m, y_m, psi_rad, key)
+        sections = self.route(lanelets, starts, goal_ids, f"{goal_key}/position")
         lanes, ego_lane, left_out = self.lanes(lanelets, sections)
         road = self.road(lanelets, lanes)
         if not road.lanes[ego_lane].polygon.covers(shapely.Point(x_m, y_m)):
@@ -874,7 +927,7 @@ class _Reader:
 
         on_road = {id_ for lane in lanes for id_, _ in lane}
         route_ids = [id_ for section in sections for id_, _ in section]
-        other = [f"lanelet {id_}" + (" (its lane does not run the route's length)" if id_ in left_out else "") for id_ in lanelets if id_ not in on_road] + other + other_problems + other_goals + skipped_goal
+        other = [f"lanelet {id_}" + (f" ({left_out[id_]})" if id_ in left_out else "") for id_ in lanelets if id_ not in on_road] + other + other_problems + other_goals + skipped_goal
         version, benchmark = root.get("commonRoadVersion", "?"), root.get("benchmarkID", "")
         name = _NAME_CHARACTER.sub("_", self.path.stem).lstrip("_-") or "commonroad"
         origin = f"CommonRoad {version} file {self.path.name}" + (f" (benchmarkID {benchmark})" if benchmark else "")

@@ -188,16 +188,26 @@ def test_lanelets_whose_ends_do_not_meet_are_refused(tmp_path: Path, gap_m, join
         assert (error.key, error.rule) == ("lanelet[@id='1']", "lanelet_joint") and "0.500 m apart" in str(error)
 
 
-@pytest.mark.parametrize(("narrowed_to_m", "refused"), [(3.0, True), (3.4, False)])
-def test_a_lane_whose_width_changes_along_the_route_is_refused(tmp_path: Path, narrowed_to_m, refused):
-    # lanelet 2 narrows from 3.5 m to narrowed_to_m, its left bound closing in
+@pytest.mark.parametrize(("narrowed_to_m", "refused"), [(2.4, True), (2.6, False)])
+def test_a_lane_of_the_route_whose_width_changes_too_much_is_refused(tmp_path: Path, narrowed_to_m, refused):
+    # lanelet 2 narrows from 3.5 m to narrowed_to_m, its left bound closing in: by 1.1 m (refused) or 0.9 m
     parts = (
         lanelet("1", 3.5, 0.0, x0=0.0, x1=50.0, adjacent=links(successors=["2"])),
         lanelet_of("2", [(50.0, 3.5), (75.0, (3.5 + narrowed_to_m) / 2), (100.0, narrowed_to_m)], [(50.0, 0.0), (75.0, 0.0), (100.0, 0.0)]),
     )
     if refused:
         error = refusal(tmp_path, *parts, problem())
-        assert (error.key, error.rule) == ("lanelet[@id='2']", "lane_width") and "3.00 to 3.50 m wide" in str(error)
+        assert (error.key, error.rule) == ("lanelet[@id='2']", "lane_width") and "2.40 to 3.50 m wide" in str(error)
     else:
         (lane,) = read(tmp_path, *parts, problem()).road.lanes
-        assert lane.width_m == pytest.approx(np.mean([3.5, 3.5, 3.5, 3.45, 3.4]))
+        assert lane.width_m == pytest.approx(np.mean([3.5, 3.5, 3.5, (3.5 + 2.6) / 2, 2.6]))
+
+
+def test_a_neighbour_whose_width_changes_too_much_is_left_out(tmp_path: Path):
+    # the left lane widens from 3.5 m to 5 m (a ramp); the ego's lane keeps 3.5 m
+    parts = (
+        lanelet("1", 3.5, 0.0, adjacent=links(left=("11", "same"))),
+        lanelet_of("11", [(0.0, 7.0), (50.0, 7.75), (100.0, 8.5)], [(0.0, 3.5), (50.0, 3.5), (100.0, 3.5)], links(right=("1", "same"))),
+    )
+    scenario = read(tmp_path, *parts, problem())
+    assert scenario.lane_lanelet_ids == (("1",),) and scenario.skipped_other == ("lanelet 11 (its lane varies in width by more than 1.0 m)",)
