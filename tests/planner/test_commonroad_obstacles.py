@@ -127,6 +127,14 @@ def test_a_state_given_by_intervals_takes_their_midpoints(tmp_path: Path):
     assert moving.trajectory.t_s == pytest.approx((0.0, 0.2)) and moving.trajectory.psi_rad == pytest.approx((0.0, 0.2))
 
 
+def test_an_uncertain_position_is_taken_at_its_regions_centroid(tmp_path: Path):
+    region = "<position>" + rectangle_xml(0.6, 0.4, 34.0, -1.5, -1.96) + "</position>"
+    state = state_xml("state", 0.0, 0.0, 0.0, 2).replace("<position><point><x>0.0</x><y>0.0</y></point></position>", region)
+    car = dynamic_obstacle(initial=(30.0, -1.75, 0.0, 0, 5.0)).replace("</initialState>", f"</initialState><trajectory>{state}</trajectory>")
+    (moving,) = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, car, problem()).moving
+    assert (moving.trajectory.x_m[1], moving.trajectory.y_m[1]) == pytest.approx((34.0, -1.5))
+
+
 @pytest.mark.parametrize(
     ("car", "key", "rule"),
     [

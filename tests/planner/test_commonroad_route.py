@@ -93,6 +93,21 @@ def test_at_a_fork_the_route_takes_the_branch_that_leads_to_the_goal(tmp_path: P
     assert scenario.skipped_other == tuple(f"lanelet {id_}" for id_ in other)
 
 
+def test_where_lanelets_overlap_at_the_ego_the_route_starts_on_the_one_leading_to_the_goal(tmp_path: Path):
+    # at a junction: lanelet 1 runs straight on and ends; lanelet 2, over it, bends left into 3
+    parts = (
+        lanelet("1", 3.5, 0.0, x0=0.0, x1=100.0),
+        lanelet_of("2", [(0.0, 3.5), (50.0, 3.5), (100.0, 13.5)], [(0.0, 0.0), (50.0, 0.0), (100.0, 10.0)], links(successors=["3"])),
+        lanelet_of("3", [(100.0, 13.5), (150.0, 23.5)], [(100.0, 10.0), (150.0, 20.0)]),
+    )
+    scenario = read(tmp_path, *parts, problem(goals=goal_state('<lanelet ref="3"/>')))
+    assert scenario.route_lanelet_ids == ("2", "3") and "lanelet 1" in scenario.skipped_other
+    # without a goal: the lanelet heading most nearly the ego's way; both head along +x there, so the file's first
+    assert read(tmp_path, *parts, problem()).route_lanelet_ids == ("1",)
+    error = refusal(tmp_path, *parts, lanelet("9", 33.5, 30.0), problem(goals=goal_state('<lanelet ref="9"/>')))
+    assert error.rule == "goal_reachable" and "from the ego's lanelets 1, 2 reaches" in str(error)
+
+
 def test_without_a_goal_a_fork_is_passed_by_its_first_successor(tmp_path: Path):
     assert read(tmp_path, *fork(), problem()).route_lanelet_ids == ("1", "2")
 
