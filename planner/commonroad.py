@@ -840,23 +840,22 @@ class _Reader:
             states += [(state, f"{key}/trajectory/state[{i}]") for i, state in enumerate(trajectory.findall("state"), 1)]
         if not states:
             self.fail(f"{key}/initialState", "required_element", "missing <initialState> (and no <trajectory> to start from)")
-        poses = []
+        poses = []  # of the obstacle's reference point: (t, x, y, psi)
         for state, state_key in states:
             x_m, y_m = self.obstacle_position(state, state_key)
-            t_s = self.seconds(self.value(state, "time", state_key), f"{state_key}/time")
-            poses.append((t_s, *shape.placed(x_m, y_m, self.value(state, "orientation", state_key))))
+            poses.append((self.seconds(self.value(state, "time", state_key), f"{state_key}/time"), x_m, y_m, self.value(state, "orientation", state_key)))
         for (t0, *_), (t1, *_), (_, state_key) in zip(poses, poses[1:], states[1:]):
             if not t1 > t0:
                 self.fail(f"{state_key}/time", "trajectory_times", f"the states' times must increase, and this one, {t1:g} s, follows {t0:g} s")
         if poses[0][0] > duration_s:
             self.fail(f"{states[0][1]}/time", "trajectory_in_time", f"the obstacle first appears at {poses[0][0]:g} s, after the run ends at {duration_s:g} s")
-        if len(poses) > 1:
-            t, x, y, psi = (tuple(column) for column in zip(*poses))
-            return MovingObstacle(Trajectory(t, x, y, psi), shape.length_m, shape.width_m, name=name)
-        state, state_key = states[0]
-        speed_mps = self.value(state, "velocity", state_key)
-        t0, x, y, psi = poses[0]
-        return MovingObstacle(Trajectory.constant_velocity(x, y, psi, speed_mps, t0, duration_s, self.time_step_s), shape.length_m, shape.width_m, name=name, predicted=True)
+        predicted = len(poses) == 1
+        if predicted:  # straight on along its heading, as the shape turned with it
+            state, state_key = states[0]
+            held = Trajectory.constant_velocity(*poses[0][1:], self.value(state, "velocity", state_key), poses[0][0], duration_s, self.time_step_s)
+            poses = list(zip(held.t_s, held.x_m, held.y_m, held.psi_rad))
+        t, x, y, psi = (tuple(column) for column in zip(*((t, *shape.placed(x, y, psi)) for t, x, y, psi in poses)))
+        return MovingObstacle(Trajectory(t, x, y, psi), shape.length_m, shape.width_m, name=name, predicted=predicted)
 
     # -- the whole --
 

@@ -118,6 +118,14 @@ def test_an_initial_state_alone_is_predicted_at_constant_velocity_to_the_end_of_
     assert "obstacle 8: 2 x 2 m, from (30.00, -1.75) m at 0.00 s to (-15.00, -1.75) m at 9.00 s, predicted at constant velocity" in summary(scenario)
 
 
+def test_a_predicted_obstacle_moves_along_its_own_heading_not_its_shapes(tmp_path: Path):
+    # the rectangle is turned by 0.5 rad in the obstacle's frame; the obstacle heads along +x at 4 m/s
+    car = dynamic_obstacle(initial=(30.0, -1.75, 0.0, 0, 4.0), shape=rectangle_xml(4, 2, orientation=0.5))
+    (moving,) = read(tmp_path, *OPPOSITE_ON_THE_RIGHT, car, problem()).moving
+    t = moving.trajectory
+    assert set(t.psi_rad) == {0.5} and set(t.y_m) == {-1.75} and t.x_m[-1] == pytest.approx(30.0 + 4.0 * 9.0)
+
+
 def test_a_state_given_by_intervals_takes_their_midpoints(tmp_path: Path):
     interval = "<time><intervalStart>1</intervalStart><intervalEnd>3</intervalEnd></time>"
     state = state_xml("state", 34.0, -1.75, 0.0, 2).replace("<time><exact>2</exact></time>", interval)
