@@ -86,6 +86,7 @@ element (XPath-like: ``obstacle[@id='1402']/shape/rectangle/length``) and the ru
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import xml.etree.ElementTree as ET
@@ -559,7 +560,18 @@ class _Reader:
                 for ref in refs:
                     if ref not in lanelets:
                         self.fail(f"{lanelet.key}/{tag}[@ref='{ref}']", "lanelet_ref", f"refers to lanelet {ref}, which the file does not have")
-        return lanelets
+        # a link may be written at one end only: each lanelet's successors include those that name it their predecessor, and back
+        successors = {id_: list(lanelet.successors) for id_, lanelet in lanelets.items()}
+        predecessors = {id_: list(lanelet.predecessors) for id_, lanelet in lanelets.items()}
+        for id_, lanelet in lanelets.items():
+            for ref in lanelet.successors:
+                predecessors[ref].append(id_)
+            for ref in lanelet.predecessors:
+                successors[ref].append(id_)
+        return {
+            id_: dataclasses.replace(lanelet, successors=tuple(dict.fromkeys(successors[id_])), predecessors=tuple(dict.fromkeys(predecessors[id_])))
+            for id_, lanelet in lanelets.items()
+        }
 
     def planning_problem(self, root: ET.Element) -> tuple[ET.Element, str, list[str]]:
         problems = root.findall("planningProblem")
@@ -582,12 +594,9 @@ class _Reader:
 
     @staticmethod
     def forward(lanelets: dict[str, _Lanelet], node: _Node) -> list[_Node]:
-        """The lanelets that follow ``node`` in the ego's direction (its predecessors when read
-        backwards), from its own list and from the others' lists pointing at it."""
+        """The lanelets that follow ``node`` in the ego's direction (its predecessors when read backwards)."""
         id_, flipped = node
-        ahead = lanelets[id_].predecessors if flipped else lanelets[id_].successors
-        behind_of_others = [other.id for other in lanelets.values() if id_ in (other.successors if flipped else other.predecessors)]
-        return [(ref, flipped) for ref in dict.fromkeys([*ahead, *behind_of_others])]
+        return [(ref, flipped) for ref in (lanelets[id_].predecessors if flipped else lanelets[id_].successors)]
 
     @staticmethod
     def beside(lanelets: dict[str, _Lanelet], node: _Node, towards: str) -> _Node | None:
