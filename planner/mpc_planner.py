@@ -78,7 +78,7 @@ import shapely
 from planner import codegen, fields, prediction
 from planner.mpc_tracker import steady_state_per_curvature
 from planner.reference import ReferencePath
-from planner.scenario import Scenario
+from planner.scenario import Scenario, StaticObstacle
 from planner.settings import PlannerSettings
 from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
 from vehicle.params import VehicleParams
@@ -150,6 +150,8 @@ class PathPlanner:
         self.frame = ReferencePath.road_line(scenario.road.lanes[scenario.ego.lane].centre_xy_m)
         self._edges_d_m = tuple(self._along_frame(edge) for edge in (scenario.road.right_edge_xy_m, scenario.road.left_edge_xy_m))
         self.obstacles = tuple(self.in_frame(o) for o in scenario.obstacles)
+        self.moving = scenario.moving
+        self.moving_sides = np.array([self._passing_side(self._moving_box(o, *self._first_pose(o))) for o in self.moving])
         steady = steady_state_per_curvature(vehicle, self.speed_mps)
         self._heading_per_curvature, self._steer_per_curvature = float(steady[1]), float(steady[4])
         self.obstacle_sides = np.array([self._passing_side(o) for o in self.obstacles])
@@ -180,6 +182,24 @@ class PathPlanner:
         s, d = self.frame.to_frenet(obstacle.x_m, obstacle.y_m)
         relative = math.remainder(obstacle.psi_rad - float(self.frame.heading_at(s)), 2 * math.pi)
         return dataclasses.replace(obstacle, x_m=float(s), y_m=float(d), psi_rad=relative)
+
+    def _first_pose(self, obstacle) -> tuple[float, float]:
+        """A moving obstacle's ``(s, d)`` in the frame when it first appears."""
+        x, y, _ = obstacle.trajectory.pose_at([obstacle.trajectory.t_s[0]])
+        s, d = self.frame.to_frenet(x, y)
+        return float(s[0]), float(d[0])
+
+    @staticmethod
+    def _moving_box(obstacle, s_m, d_m) -> StaticObstacle:
+        """A moving obstacle's rectangle at ``(s, d)`` of the frame, taken along the road (moving
+        traffic follows its lane), as the fields and keep-outs read it; ``s_m``, ``d_m`` may be symbols."""
+        return StaticObstacle(s_m, d_m, obstacle.length_m, obstacle.width_m, 0.0, obstacle.name)
+
+    def moving_in_frame(self, obstacle, t_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """A moving obstacle's ``(s, d)`` in the frame at the times ``t_s``, and whether it is there."""
+        x, y, _ = obstacle.trajectory.pose_at(t_s)
+        s, d = self.frame.to_frenet(x, y)
+        return s, d, obstacle.trajectory.present(t_s).astype(float)
 
     def to_frame(self, state: np.ndarray) -> np.ndarray:
         """A state of the prediction model (:data:`planner.prediction.STATES`) in the frame's coordinates (:data:`planner.prediction.ROAD_STATES`)."""
@@ -252,11 +272,16 @@ class PathPlanner:
         weight_k = casadi.SX.sym("weight")
         # the road where the stage is: its edges as offsets, and its curvature's steady heading and steering
         right_k, left_k, kappa_k = casadi.SX.sym("right_edge_d"), casadi.SX.sym("left_edge_d"), casadi.SX.sym("curvature")
+        # each moving obstacle where it will be at the stage's time: s, d, its field's weight (there and seen), its keep-out's mask
+        n_moving = len(self.moving)
+        moving_k = casadi.SX.sym("moving", 4 * n_moving)
+        moving_boxes = [self._moving_box(o, moving_k[4 * i], moving_k[4 * i + 1]) for i, o in enumerate(self.moving)]
         indices, sideslip = out(xk[:6], uk, self.speed_mps)
         px, py, psi = xk[0], xk[1], xk[2]  # s, d and the heading error (planner.prediction.ROAD_STATES)
         psi_steady, steer_steady = self._heading_per_curvature * kappa_k, self._steer_per_curvature * kappa_k
         j_track = py**2 + s.heading_weight * (psi - psi_steady) ** 2 + s.steer_rate_weight * uk**2
         obstacle_field = sum((seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(self.obstacles)), casadi.SX(0))
+        obstacle_field += sum((moving_k[4 * i + 2] * fields.obstacle_potential(px, py, box, v.length_m, v.width_m, s.fields) for i, box in enumerate(moving_boxes)), casadi.SX(0))
         j_scene = w.S * obstacle_field + w.L * fields.road_potential(py, right_k, left_k, v.width_m, s.fields)
         penalty = s.slack_weight * (casadi.sum1(sk[:3]) + casadi.sumsqr(sk[:3])) + comfort.slack_weight * (sk[3] + sk[3] ** 2)
         g, lbg, ubg = [], [], []
@@ -279,17 +304,19 @@ class PathPlanner:
             ubg += [0.0, casadi.inf]
         for i, o in enumerate(self.obstacles):
             g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
+        for i, box in enumerate(moving_boxes):
+            g.append(moving_k[4 * i + 3] * (self.moving_sides[i] * (py - box.y_m) - self._half_extents(box)[1]) + sk[2])
         g.append(onset_k * (self.side * (xk[5] - steer_steady) - s.onset_steer_rad) + sk[2])
         g.append(approach_k * (self.side * (psi - psi_steady) + s.approach_heading_tolerance_rad) + sk[2])
-        lbg += [0.0] * (n_obstacles + 2)
-        ubg += [casadi.inf] * (n_obstacles + 2)
+        lbg += [0.0] * (n_obstacles + n_moving + 2)
+        ubg += [casadi.inf] * (n_obstacles + n_moving + 2)
         if n_peaks:  # the epigraph of the manoeuvre's peaks
             lateral = casadi.vertcat(*[indices[INDEX_COLUMNS.index(name)] for name in PEAK_INDICES])
             g += [xk[6:] - lateral, xk[6:] + lateral]
             lbg += [0.0] * (2 * n_peaks)
             ubg += [casadi.inf] * (2 * n_peaks)
         cost = weight_k * (w.Q * j_track + j_scene) + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k], [cost, casadi.vertcat(*g)])
+        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, moving_k], [cost, casadi.vertcat(*g)])
         if n_peaks:
             # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
             # R weighs it on the scale of the other terms, which are sums over the points
@@ -305,14 +332,15 @@ class PathPlanner:
         width = n_x + 1 + n_slack
         n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles)
+        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + 4 * n_moving * (n + 1))
         x0, past = p[:6], p[6 : 6 + n_peaks]
         rest = p[6 + n_peaks :]
         onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
         right_edge, left_edge, curvature = rest[2 * n + 2 : 3 * n + 3], rest[3 * n + 3 : 4 * n + 4], rest[4 * n + 4 : 5 * n + 5]
         step_curvature = rest[5 * n + 5 : 6 * n + 5]  # each step's mean curvature: the road's turn over it by its length
         beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
-        visible = rest[6 * n + 5 + n_obstacles * (n + 1) :]
+        visible = rest[6 * n + 5 + n_obstacles * (n + 1) : 6 * n + 5 + n_obstacles * (n + 2)]
+        moving = casadi.reshape(rest[6 * n + 5 + n_obstacles * (n + 2) :], 4 * n_moving, n + 1)
         self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
         self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
         self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
@@ -339,7 +367,7 @@ class PathPlanner:
             # which fatrop's stage structure cannot hold: with a confidence model it hit its
             # iteration limit on the first solve.
             weight = float(stage_weights[min(k, n - 1)])
-            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight, right_edge[k], left_edge[k], curvature[k])
+            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight, right_edge[k], left_edge[k], curvature[k], moving[:, k])
             objective += cost_k
             constraints.append(g_k)
             lower += lbg
@@ -424,6 +452,20 @@ class PathPlanner:
         rows = [np.abs(predicted_x_m - o.x_m) <= self._half_extents(o)[0] for o in self.obstacles]
         return np.array(rows, float).reshape(len(rows), predicted_x_m.size)
 
+    def _moving_rows(self, state: np.ndarray, predicted_x_m: np.ndarray, time_s: float) -> np.ndarray:
+        """Per moving obstacle and predicted point (4 rows each, points as columns): its ``s`` and
+        ``d`` at the point's time, its field's weight (1 where it exists and its near face is
+        within the perception range of the car's front now) and its keep-out's mask (1 where the
+        predicted point lies beside it then)."""
+        rows = []
+        front = state[0] + self.vehicle.length_m / 2
+        for o in self.moving:
+            s, d, present = self.moving_in_frame(o, time_s + self.times_s)
+            box = self._moving_box(o, 0.0, 0.0)
+            weight = present * (s - o.length_m / 2 - front <= self.settings.perception_range_m)
+            rows += [s, d, weight, weight * (np.abs(predicted_x_m - s) <= self._half_extents(box)[0])]
+        return np.array(rows, float).reshape(4 * len(self.moving), predicted_x_m.size)
+
     def _approach(self, predicted_x_m: np.ndarray, visible: np.ndarray) -> np.ndarray:
         """1 at the predicted points (after the first) still short of an obstacle in the ego's lane.
 
@@ -457,13 +499,14 @@ class PathPlanner:
         U_next = np.array([np.interp(t_inputs + shift, t_inputs, row) for row in U])
         return X_next, U_next
 
-    def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None) -> Plan:
+    def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None, time_s: float = 0.0) -> Plan:
         """Solve from ``state`` (the prediction model's six states, :data:`planner.prediction.STATES`);
         never raises on a solver failure. The plan's states are in the same coordinates; the solve's
         are the frame's (:meth:`to_frame`).
 
         ``past_peaks``: the executed manoeuvre's peaks of :data:`PEAK_INDICES` so far (zeros if
-        not given), from which the confidence term's epigraph starts. A failed solve (the
+        not given), from which the confidence term's epigraph starts. ``time_s``: the scenario's
+        time of ``state``, where the moving obstacles' trajectories are read from. A failed solve (the
         solver's report, an exception from it, or a non-finite solution) returns
         ``success=False`` and keeps the previous warm start. A non-finite ``state`` is refused
         before the solver sees it: fatrop does not fail on NaN data, it loops.
@@ -493,7 +536,7 @@ class PathPlanner:
         heading = self.frame.heading_at(predicted_x)
         step_curvature = np.diff(heading) / np.maximum(np.diff(predicted_x), 1e-9)
         road = [right, left, self.frame.curvature_at(predicted_x), step_curvature]
-        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible])
+        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F")])
         arguments = {"x0": z0, "p": p, "lbx": self._lbx, "ubx": self._ubx, "lbg": self._lbg, "ubg": self._ubg}
         if self._multipliers is not None:
             arguments["lam_g0"] = self._multipliers

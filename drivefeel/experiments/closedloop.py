@@ -279,7 +279,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             if mode == PLAN and accepted is not None:
                 state = stitched_state(accepted, planner.times_s, m["t_s"] - accepted_at, state, settings)
             past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates) if planner.uses_confidence else None
-            planned = planner.plan(state, past)
+            planned = planner.plan(state, past, m["t_s"])
             reason = "" if planned.success else f"solver: {planned.status}"
             reason = reason or safety.unsafe(planned.states)
             horizons.append(_horizon_rows(n_plans, m["t_s"], planner.times_s, planned, accepted=not reason, stitched=state is not measured))
