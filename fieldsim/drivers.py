@@ -17,7 +17,7 @@ import pandas as pd
 import shapely
 
 from fieldsim.settings import Population, TestDesign
-from vehicle import footprint
+from vehicle import curves, footprint
 from vehicle.params import VehicleParams
 from vehicle.plant import Plant, PlantSettings, run
 from vehicle.steering_point import psychological_last_point_to_steer_m
@@ -98,12 +98,9 @@ class Path:
 
     @classmethod
     def from_curvature(cls, curvature_1pm: np.ndarray, step_m: float, x0_m: float = 0.0) -> "Path":
-        """Integrate heading and position along a curvature profile sampled every ``step_m``, from (x0, 0) heading +x."""
-        curvature = np.asarray(curvature_1pm, float)
-        heading = np.concatenate([[0.0], np.cumsum(0.5 * (curvature[1:] + curvature[:-1]) * step_m)])
-        x = x0_m + np.concatenate([[0.0], np.cumsum(0.5 * (np.cos(heading[1:]) + np.cos(heading[:-1])) * step_m)])
-        y = np.concatenate([[0.0], np.cumsum(0.5 * (np.sin(heading[1:]) + np.sin(heading[:-1])) * step_m)])
-        return cls(x, y, curvature)
+        """Integrate heading and position along a curvature profile sampled every ``step_m``, from (x0, 0) heading +x (:func:`vehicle.curves.integrate`)."""
+        x, y, _ = curves.integrate(curvature_1pm, step_m, x0_m=x0_m)
+        return cls(x, y, curvature_1pm)
 
     @classmethod
     def lateral_profile(cls, x_m: np.ndarray, y_m: np.ndarray) -> "Path":
@@ -194,9 +191,15 @@ def turning_run(driver: DriverProfile, vehicle: VehicleParams, plant_settings: P
         raise ValueError(f"a {design.curve_angle_deg} deg curve of radius {radius_m} m is too short for {design.curve_transition_s} s clothoids at {speed:.1f} m/s")
     run_out = speed * design.run_out_s
     spare = 30.0  # path beyond the end of the run, for the look-ahead
-    knots = np.cumsum([0.0, 5.0 + lead, transition, arc, transition, run_out + spare])
-    s = np.arange(0.0, knots[-1], PATH_STEP_M)
-    curvature = np.interp(s, knots, [0.0, 0.0, 1 / radius_m, 1 / radius_m, 0.0, 0.0])
+    pieces = (
+        curves.straight(5.0 + lead),
+        curves.clothoid(transition, 0.0, 1 / radius_m),
+        curves.arc(arc, radius_m),
+        curves.clothoid(transition, 1 / radius_m, 0.0),
+        curves.straight(run_out + spare),
+    )
+    knots, _ = curves.knots(pieces)
+    _, curvature = curves.sampled_curvature(pieces, PATH_STEP_M)
     centre = Path.from_curvature(curvature, PATH_STEP_M, x0_m=-5.0)
     plant = Plant(vehicle, plant_settings, speed_mps=speed)
     steer_lag = plant_settings.steer_lag_s
