@@ -1,39 +1,71 @@
-"""Closed-loop scenarios: a road, static obstacles, the ego's start and the planner's cost weights.
+"""Closed-loop scenarios: a road, obstacles (static and moving), the ego's start and the planner's cost weights.
 
-A scenario is a TOML file (the bundled ones are in ``planner/scenarios/``)::
+A scenario is a TOML file (the bundled ones are in ``planner/scenarios/``; ``docs/scenarios.md``
+explains the format with the rules each key is checked by)::
 
     name = "single_obstacle_60kmh"     # [A-Za-z0-9][A-Za-z0-9_-]*; names the evaluation's folder
     description = "..."                # optional free text
     origin = "..."                     # optional: what the scenario reproduces, and from where
     duration_s = 11.0                  # how long the closed loop runs
 
-    [road]                             # straight, along +x
+    [road]                             # straight, along +x ...
     lanes = 2
     lane_width_m = 3.5
     start_x_m = -20.0                  # optional, default 0
     length_m = 250.0
 
+    [road]                             # ... or a road of sections (instead of length_m)
+    lanes = 2
+    lane_width_m = 3.5
+    start_x_m = -20.0                  # optional start pose of the reference line, default (0, 0, 0)
+    start_y_m = 0.0
+    start_psi_rad = 0.0
+    [[road.sections]]                  # one or more, in the direction of travel
+    length_m = 42.8                    # a straight (no radius_m)
+    [[road.sections]]
+    transition_m = 17.1                # a clothoid this long from the previous section's curvature to this one's
+    radius_m = 30.0                    # an arc; signed, ISO 8855: positive turns left, negative right
+    length_m = 77.2                    # the arc itself, after its clothoid
+
     [ego]
     lane = 0                           # 0 = rightmost
-    x_m = 0.0                          # optional, default 0
-    y_m = 0.2                          # optional, default the lane's centre; must lie in the lane
-    psi_rad = 0.0                      # optional, default 0
+    x_m = 0.0                          # by x and y (x default 0 on a straight road; y default the lane's centre there) ...
+    y_m = 0.2
+    s_m = 20.0                         # ... or by arc length along the reference line and
+    d_m = 0.2                          #     offset from it (left positive; default the lane's offset)
+    psi_rad = 0.0                      # optional, default the road's heading there
     speed_kmh = 60.0                   # converted once, to m/s
 
     [[obstacles]]                      # none or more
     name = "obstacle"                  # optional, default "obstacle <entry>"
-    x_m = 80.0                         # centre
-    lane = 0                           # centred in a lane, or y_m = ... (one of the two)
-    psi_rad = 0.0                      # optional, default 0
+    x_m = 80.0                         # centre by x_m and lane or y_m (lane on a straight road only) ...
+    lane = 0
+    s_m = 80.0                         # ... or by s_m and lane or d_m
+    psi_rad = 0.0                      # optional, default the road's heading there
+    length_m = 4.0
+    width_m = 1.8
+
+    [[moving]]                         # none or more: a car driving along a lane at a constant speed
+    name = "oncoming car"              # optional, default "moving obstacle <entry>"
+    s_m = 90.0                         # where it is at t = 0 (its centre), and its lane or d_m
+    lane = 1
+    oncoming = true                    # optional, default false: against the lane's direction
+    speed_kmh = 50.0                   # along the lane's centre line, which it follows round curves
     length_m = 4.0
     width_m = 1.8
 
     [weights]                          # optional; each key defaults to Weights'
     S = 50.0
 
-The frame is the road's, ISO 8855 seen from above: x along the road, y to the left, headings
-counter-clockwise from +x. Lanes are numbered from the right, from 0, and ``y = 0`` is the centre
-line of the rightmost lane, so an ego starting in lane 0 starts at ``y = 0``.
+The frame is ISO 8855 seen from above: x forward, y to the left, headings counter-clockwise from
++x. A straight road runs along +x: lanes are numbered from the right, from 0, and ``y = 0`` is the
+centre line of the rightmost lane, so an ego starting in lane 0 starts at ``y = 0``. A road of
+sections has a reference line (lane 0's centre) integrated from its curvature
+(:mod:`vehicle.curves`); lane ``i``'s centre is ``d = i * lane_width_m`` to its left and the edges
+half a lane beyond the outer lanes, all as polylines within :data:`CHORD_ERROR_M` of the exact
+offsets. Where two sections' curvatures differ, the later one's ``transition_m`` is a clothoid
+between them, so that the curvature is continuous. A moving car exists from t = 0 until the run
+ends or it reaches its lane's end.
 
 Anything that does not fit is a :class:`ScenarioError` naming the file, the key (``obstacles[2]``
 is the second ``[[obstacles]]`` entry) and the rule it breaks.
@@ -54,12 +86,22 @@ import numpy as np
 import shapely
 
 from schemas.units import KMH
+from vehicle import curves
 from vehicle.footprint import footprints
 
 #: Where the bundled scenarios live.
 SCENARIO_DIR = Path(__file__).with_name("scenarios")
 
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
+
+#: How far a curved road's lane and edge polylines stray at most from the exact offsets of its
+#: reference line: a quarter of the millimetre they are promised to, leaving room for the
+#: reference's own integration error (:data:`vehicle.curves.CURVE_STEP_M`).
+CHORD_ERROR_M = 0.25e-3
+
+#: Time step of a moving obstacle's trajectory along its lane: at 15 m/s on a 26.5 m radius its
+#: chords stray 0.27 mm from the lane's centre line.
+TRAJECTORY_STEP_S = 0.05
 
 Points = tuple[tuple[float, float], ...]
 
@@ -129,11 +171,15 @@ class Road:
         The lanes in order from the right (index 0) to the left.
     right_edge_xy_m, left_edge_xy_m : tuple of (x, y)
         The road's edges as polylines in the direction of travel.
+    reference : vehicle.curves.Curve or None
+        The reference line (lane 0's centre) as its curvature profile, where the road was built
+        from one (:meth:`along`); None for :meth:`straight` roads and CommonRoad's lanelets.
     """
 
     lanes: tuple[Lane, ...]
     right_edge_xy_m: Points
     left_edge_xy_m: Points
+    reference: curves.Curve | None = None
 
     @classmethod
     def straight(cls, lanes: int, lane_width_m: float, length_m: float, start_x_m: float = 0.0) -> Road:
@@ -147,6 +193,22 @@ class Road:
             lanes=tuple(Lane(line(i * lane_width_m), lane_width_m) for i in range(lanes)),
             right_edge_xy_m=line(-lane_width_m / 2),
             left_edge_xy_m=line((lanes - 0.5) * lane_width_m),
+        )
+
+    @classmethod
+    def along(cls, reference: curves.Curve, lanes: int, lane_width_m: float) -> Road:
+        """``lanes`` equal lanes offset from ``reference`` to the left, lane 0 centred on it, the
+        edges half a lane beyond the outer lanes; every line a polyline within
+        :data:`CHORD_ERROR_M` of its exact offset."""
+
+        def line(d_m: float) -> Points:
+            return tuple(map(tuple, reference.offset_polyline(d_m, CHORD_ERROR_M).tolist()))
+
+        return cls(
+            lanes=tuple(Lane(line(i * lane_width_m), lane_width_m) for i in range(lanes)),
+            right_edge_xy_m=line(-lane_width_m / 2),
+            left_edge_xy_m=line((lanes - 0.5) * lane_width_m),
+            reference=reference,
         )
 
     @functools.cached_property
@@ -394,6 +456,28 @@ class Scenario:
         return self.road.lanes[self.ego.lane]
 
 
+def trajectory_along(reference: curves.Curve, s_m: float, d_m: float, speed_mps: float, t1_s: float, oncoming: bool = False, dt_s: float = TRAJECTORY_STEP_S) -> Trajectory:
+    """A car's poses driving at ``speed_mps`` along the line ``d_m`` left of ``reference`` (a lane's
+    centre line) from where ``s_m`` crosses it, from t = 0 to ``t1_s`` or until it reaches the
+    line's end (then it is gone); ``oncoming`` drives against the line's direction.
+
+    The speed is along the line itself, whose length differs from the reference's on a curve (by
+    ``1 - d kappa``), and the heading is the line's tangent, so the car follows the lane's curve.
+    """
+    p = reference.samples
+    x, y = reference.offset_at(p["s_m"], d_m)
+    along = reference.offset_lengths_m(d_m)
+    start = float(np.interp(s_m, p["s_m"], along))
+    room_m = start if oncoming else along[-1] - start
+    t_end = t1_s if speed_mps == 0 else min(t1_s, room_m / speed_mps)
+    t = np.arange(0.0, t_end, dt_s) if t_end > 0 else np.zeros(1)
+    if t_end - t[-1] > 1e-9:
+        t = np.append(t, t_end)
+    position = start + (-speed_mps if oncoming else speed_mps) * t
+    psi = np.interp(position, along, p["psi_rad"]) + (math.pi if oncoming else 0.0)
+    return Trajectory(tuple(t.tolist()), tuple(np.interp(position, along, x).tolist()), tuple(np.interp(position, along, y).tolist()), tuple(psi.tolist()))
+
+
 def read_toml(path: Path, error: type[RuleError]) -> dict:
     """A TOML file's document; a missing, unreadable or malformed file is ``error`` naming the rule."""
     try:
@@ -525,20 +609,19 @@ class _Reader(FileChecks):
         return value
 
     def scenario(self, document: dict) -> Scenario:
-        top = self.table("", document, {"name", "duration_s", "road", "ego"}, {"description", "origin", "obstacles", "weights"})
+        top = self.table("", document, {"name", "duration_s", "road", "ego"}, {"description", "origin", "obstacles", "moving", "weights"})
         name = self.text("name", top["name"])
         if not _NAME.fullmatch(name):
             self.fail("name", "id_pattern", f"must match {_NAME.pattern}, got {name!r}")
-        road = self.road(top["road"])
-        ego = self.ego(top["ego"], road)
+        road, reference = self.road(top["road"])
+        ego = self.ego(top["ego"], road, reference)
         duration_s = self.number("duration_s", top["duration_s"], "positive")
-        end_x_m = road.right_edge_xy_m[-1][0]
-        if ego.x_m + ego.speed_mps * duration_s > end_x_m:
-            self.fail("duration_s", "road_length", f"at {ego.speed_mps / KMH:g} km/h for {duration_s:g} s the ego passes the road's end at x = {end_x_m:g} m")
-        entries = top.get("obstacles", [])
-        if not isinstance(entries, list):
-            self.fail("obstacles", "table_array", "must be [[obstacles]] tables")
-        obstacles = tuple(self.obstacle(f"obstacles[{i}]", entry, i, road, ego) for i, entry in enumerate(entries, start=1))
+        lane = road.lanes[ego.lane].centre_line
+        ahead_m = lane.length - shapely.line_locate_point(lane, shapely.Point(ego.x_m, ego.y_m))
+        if ego.speed_mps * duration_s > ahead_m:
+            self.fail("duration_s", "road_length", f"at {ego.speed_mps / KMH:g} km/h for {duration_s:g} s the ego drives {ego.speed_mps * duration_s:.1f} m, past the end of lane {ego.lane} {ahead_m:.1f} m ahead")
+        obstacles = tuple(self.obstacle(f"obstacles[{i}]", entry, i, road, reference, ego) for i, entry in self.entries(top, "obstacles"))
+        moving = tuple(self.moving(f"moving[{i}]", entry, i, road, reference, ego, duration_s) for i, entry in self.entries(top, "moving"))
         return Scenario(
             name=name,
             road=road,
@@ -548,52 +631,167 @@ class _Reader(FileChecks):
             weights=self.weights(top.get("weights", {})),
             description=self.text("description", top.get("description", "")),
             origin=self.text("origin", top.get("origin", "")),
+            moving=moving,
         )
 
-    def road(self, value: Any) -> Road:
-        table = self.table("road", value, {"lanes", "lane_width_m", "length_m"}, {"start_x_m"})
+    def entries(self, top: dict, key: str) -> list[tuple[int, Any]]:
+        value = top.get(key, [])
+        if not isinstance(value, list):
+            self.fail(key, "table_array", f"must be [[{key}]] tables")
+        return list(enumerate(value, start=1))
+
+    def road(self, value: Any) -> tuple[Road, curves.Curve]:
+        """The road, and its reference line (lane 0's centre) to place things along; a straight
+        road's is the line along +x from ``(start_x_m, 0)``."""
+        table = self.table("road", value, {"lanes", "lane_width_m"}, {"length_m", "start_x_m", "sections", "start_y_m", "start_psi_rad"})
         lanes = table["lanes"]
         if isinstance(lanes, bool) or not isinstance(lanes, int) or lanes < 1:
             self.fail("road.lanes", "lane_count", f"must be an integer >= 1, got {lanes!r}")
-        return Road.straight(
-            lanes,
-            self.number("road.lane_width_m", table["lane_width_m"], "positive"),
-            self.number("road.length_m", table["length_m"], "positive"),
-            self.number("road.start_x_m", table.get("start_x_m", 0.0)),
+        lane_width_m = self.number("road.lane_width_m", table["lane_width_m"], "positive")
+        if ("length_m" in table) == ("sections" in table):
+            self.fail("road", "length_or_sections", "give length_m (a straight road along +x) or [[road.sections]] (straights and arcs joined by clothoids), one of the two")
+        start_x_m = self.number("road.start_x_m", table.get("start_x_m", 0.0))
+        if "length_m" in table:
+            for key in ("start_y_m", "start_psi_rad"):
+                if key in table:
+                    self.fail(f"road.{key}", "sections_only", "places a road of [[road.sections]]; a straight road (length_m) runs along +x from (start_x_m, 0)")
+            length_m = self.number("road.length_m", table["length_m"], "positive")
+            return Road.straight(lanes, lane_width_m, length_m, start_x_m), curves.Curve((curves.straight(length_m),), x0_m=start_x_m)
+        offsets_m = {"right": lane_width_m / 2, "left": (lanes - 0.5) * lane_width_m}
+        reference = curves.Curve(
+            self.sections(table["sections"], offsets_m),
+            x0_m=start_x_m,
+            y0_m=self.number("road.start_y_m", table.get("start_y_m", 0.0)),
+            psi0_rad=self.number("road.start_psi_rad", table.get("start_psi_rad", 0.0)),
         )
+        road = Road.along(reference, lanes, lane_width_m)
+        lines = [shapely.LineString(line) for line in (road.right_edge_xy_m, road.left_edge_xy_m)]
+        if not road.polygon.is_valid or not all(line.is_simple for line in lines):
+            where = shapely.is_valid_reason(road.polygon)
+            self.fail("road.sections", "self_crossing", f"the road crosses or overlaps itself ({where}); shorten or straighten its sections")
+        return road, reference
 
-    def ego(self, value: Any, road: Road) -> EgoStart:
-        table = self.table("ego", value, {"lane", "speed_kmh"}, {"x_m", "y_m", "psi_rad"})
+    def sections(self, value: Any, offsets_m: dict[str, float]) -> tuple[curves.Piece, ...]:
+        """The ``[[road.sections]]`` as pieces, a clothoid before each section that has a ``transition_m``."""
+        if not isinstance(value, list) or not value:
+            self.fail("road.sections", "table_array", "must be one or more [[road.sections]] tables")
+        pieces: list[curves.Piece] = []
+        previous: float | None = None
+        for i, entry in enumerate(value, start=1):
+            key = f"road.sections[{i}]"
+            table = self.table(key, entry, {"length_m"}, {"radius_m", "transition_m"})
+            length_m = self.number(f"{key}.length_m", table["length_m"], "positive")
+            curvature = 0.0
+            if "radius_m" in table:
+                radius_m = self.number(f"{key}.radius_m", table["radius_m"])
+                side = "left" if radius_m > 0 else "right"
+                if radius_m == 0:
+                    self.fail(f"{key}.radius_m", "radius_nonzero", "must not be 0: positive turns left, negative right; leave radius_m out for a straight")
+                if abs(radius_m) <= offsets_m[side]:
+                    self.fail(
+                        f"{key}.radius_m",
+                        "radius_too_tight",
+                        f"a {side} curve of radius {abs(radius_m):g} m folds the road's {side} edge, {offsets_m[side]:g} m to the {side} of the reference line (lane 0's centre), back on itself; give a radius above {offsets_m[side]:g} m",
+                    )
+                curvature = 1.0 / radius_m
+            transition_m = self.number(f"{key}.transition_m", table.get("transition_m", 0.0), "non_negative")
+            if previous is None and transition_m > 0:
+                self.fail(f"{key}.transition_m", "first_transition", "the first section has no section before it to lead in from: leave transition_m out")
+            if previous is not None and curvature != previous and transition_m == 0:
+                self.fail(
+                    key,
+                    "clothoid_transition",
+                    f"its curvature {curvature:.4g} 1/m differs from the previous section's {previous:.4g} 1/m: give transition_m > 0, the length of the clothoid between them, so that the curvature is continuous",
+                )
+            if transition_m > 0:
+                pieces.append(curves.clothoid(transition_m, previous, curvature))
+            pieces.append(curves.Piece(length_m, curvature, curvature))
+            previous = curvature
+        return tuple(pieces)
+
+    def place(self, key: str, table: dict, road: Road, reference: curves.Curve, lane: int | None) -> tuple[float, float, float]:
+        """``(x, y, the road's heading there)`` of an entry placed by ``s_m`` with ``lane`` or
+        ``d_m``, or by ``x_m`` with ``lane`` or ``y_m``; ``lane`` is the ego's (always given) or
+        None for an obstacle (which then needs ``lane`` in the table, or ``d_m``/``y_m``)."""
+        straight = road.reference is None
+        by_s, by_x = "s_m" in table or "d_m" in table, "x_m" in table or "y_m" in table
+        if by_s and by_x:
+            self.fail(key, "s_or_x", "place it by s_m (along the road's reference line, with lane or d_m) or by x_m and y_m, not both")
+        if not by_s and not by_x and not straight:
+            self.fail(key, "s_or_x", "on a road of sections, place it by s_m (along the road's reference line, with lane or d_m) or by x_m and y_m")
+        lateral = "d_m" if by_s else "y_m"
+        if lane is None:
+            if ("lane" in table) == (lateral in table):
+                what = "moving obstacle" if key.startswith("moving") else "obstacle"
+                self.fail(key, "lane_or_d" if by_s else "lane_or_y", f"give the {what}'s lane or its {lateral}, one of the two")
+            if "lane" in table:
+                lane = self.lane(f"{key}.lane", table["lane"], road)
+        if by_s:
+            s_m = self.number(f"{key}.s_m", table.get("s_m", 0.0))
+            if not 0 <= s_m <= reference.length_m:
+                self.fail(f"{key}.s_m", "along_road", f"must lie on the road, from 0 to its length {reference.length_m:g} m, got {s_m:g}")
+            d_m = self.number(f"{key}.d_m", table["d_m"]) if "d_m" in table else lane * road.lanes[0].width_m
+            x, y = reference.offset_at(s_m, d_m)
+            return float(x), float(y), float(reference.pose_at(s_m)[2])
+        if "y_m" not in table and not straight:
+            self.fail(key, "y_required", "on a road of sections a lane has no single y: give y_m with x_m, or place it by s_m and lane")
+        x_m = self.number(f"{key}.x_m", table.get("x_m", 0.0))
+        y_m = self.number(f"{key}.y_m", table["y_m"]) if "y_m" in table else road.lanes[lane].centre_xy_m[0][1]
+        s_m, _ = reference.stations(x_m, y_m)
+        return x_m, y_m, float(reference.pose_at(s_m)[2])
+
+    def ego(self, value: Any, road: Road, reference: curves.Curve) -> EgoStart:
+        table = self.table("ego", value, {"lane", "speed_kmh"}, {"x_m", "y_m", "s_m", "d_m", "psi_rad"})
         lane = self.lane("ego.lane", table["lane"], road)
-        centre = road.lanes[lane]
-        x_m = self.number("ego.x_m", table.get("x_m", 0.0))
-        y_m = self.number("ego.y_m", table.get("y_m", centre.centre_xy_m[0][1]))
-        if not centre.polygon.covers(shapely.Point(x_m, y_m)):
-            self.fail("ego.y_m" if "y_m" in table else "ego.x_m", "in_lane", f"({x_m:g}, {y_m:g}) m is not in lane {lane}")
+        x_m, y_m, heading_rad = self.place("ego", table, road, reference, lane)
+        if not road.lanes[lane].polygon.covers(shapely.Point(x_m, y_m)):
+            given = next((f"ego.{k}" for k in ("d_m", "y_m", "s_m") if k in table), "ego.x_m")
+            self.fail(given, "in_lane", f"({x_m:g}, {y_m:g}) m is not in lane {lane}")
         speed_mps = self.number("ego.speed_kmh", table["speed_kmh"], "positive") * KMH
-        return EgoStart(lane=lane, x_m=x_m, y_m=y_m, speed_mps=speed_mps, psi_rad=self.number("ego.psi_rad", table.get("psi_rad", 0.0)))
+        psi_rad = self.number("ego.psi_rad", table.get("psi_rad", heading_rad))
+        return EgoStart(lane=lane, x_m=x_m, y_m=y_m, speed_mps=speed_mps, psi_rad=psi_rad)
 
-    def obstacle(self, key: str, value: Any, entry: int, road: Road, ego: EgoStart) -> StaticObstacle:
-        table = self.table(key, value, {"x_m", "length_m", "width_m"}, {"name", "lane", "y_m", "psi_rad"})
-        if ("lane" in table) == ("y_m" in table):
-            self.fail(key, "lane_or_y", "give the obstacle's lane or its y_m, one of the two")
-        if "lane" in table:
-            y_m = road.lanes[self.lane(f"{key}.lane", table["lane"], road)].centre_xy_m[0][1]
-        else:
-            y_m = self.number(f"{key}.y_m", table["y_m"])
+    def obstacle(self, key: str, value: Any, entry: int, road: Road, reference: curves.Curve, ego: EgoStart) -> StaticObstacle:
+        table = self.table(key, value, {"length_m", "width_m"}, {"name", "lane", "x_m", "y_m", "s_m", "d_m", "psi_rad"})
+        x_m, y_m, heading_rad = self.place(key, table, road, reference, None)
         obstacle = StaticObstacle(
-            x_m=self.number(f"{key}.x_m", table["x_m"]),
+            x_m=x_m,
             y_m=y_m,
             length_m=self.number(f"{key}.length_m", table["length_m"], "positive"),
             width_m=self.number(f"{key}.width_m", table["width_m"], "positive"),
-            psi_rad=self.number(f"{key}.psi_rad", table.get("psi_rad", 0.0)),
+            psi_rad=self.number(f"{key}.psi_rad", table.get("psi_rad", heading_rad)),
             name=self.text(f"{key}.name", table.get("name", f"obstacle {entry}")),
         )
-        if not road.polygon.covers(obstacle.polygon):
-            self.fail(key, "on_road", f"the obstacle at ({obstacle.x_m:g}, {obstacle.y_m:g}) m is not wholly on the road")
-        if obstacle.polygon.covers(shapely.Point(ego.x_m, ego.y_m)):
-            self.fail(key, "ego_clear", f"the ego starts inside the obstacle at ({obstacle.x_m:g}, {obstacle.y_m:g}) m")
+        self.clear(key, obstacle.polygon, road, ego)
         return obstacle
+
+    def moving(self, key: str, value: Any, entry: int, road: Road, reference: curves.Curve, ego: EgoStart, duration_s: float) -> MovingObstacle:
+        """A car that drives along its lane's centre line (or a line ``d_m`` off the reference) at
+        a constant speed, with the lane or against it, until the run ends or it reaches the road's end."""
+        table = self.table(key, value, {"s_m", "speed_kmh", "length_m", "width_m"}, {"name", "lane", "d_m", "oncoming"})
+        x_m, y_m, _ = self.place(key, table, road, reference, None)
+        s_m = float(table["s_m"])
+        d_m = float(table["d_m"]) if "d_m" in table else table["lane"] * road.lanes[0].width_m
+        oncoming = table.get("oncoming", False)
+        if not isinstance(oncoming, bool):
+            self.fail(f"{key}.oncoming", "boolean", f"must be true (it drives against the lane's direction) or false, got {oncoming!r}")
+        speed_mps = self.number(f"{key}.speed_kmh", table["speed_kmh"], "non_negative") * KMH
+        obstacle = MovingObstacle(
+            trajectory=trajectory_along(reference, s_m, d_m, speed_mps, duration_s, oncoming),
+            length_m=self.number(f"{key}.length_m", table["length_m"], "positive"),
+            width_m=self.number(f"{key}.width_m", table["width_m"], "positive"),
+            name=self.text(f"{key}.name", table.get("name", f"moving obstacle {entry}")),
+        )
+        self.clear(key, obstacle.polygons_at(0.0)[0], road, ego)
+        return obstacle
+
+    def clear(self, key: str, polygon, road: Road, ego: EgoStart) -> None:
+        """An obstacle's shape (at the start) must lie on the road and not on the ego's start."""
+        x_m, y_m = shapely.centroid(polygon).x, shapely.centroid(polygon).y
+        if not road.polygon.covers(polygon):
+            self.fail(key, "on_road", f"the obstacle at ({x_m:g}, {y_m:g}) m is not wholly on the road")
+        if polygon.covers(shapely.Point(ego.x_m, ego.y_m)):
+            self.fail(key, "ego_clear", f"the ego starts inside the obstacle at ({x_m:g}, {y_m:g}) m")
 
     def weights(self, value: Any) -> Weights:
         names = {f.name for f in dataclasses.fields(Weights)}

@@ -125,6 +125,31 @@ class Curve:
         x, y, psi = self.pose_at(s_m)
         return x - np.asarray(d_m) * np.sin(psi), y + np.asarray(d_m) * np.cos(psi)
 
+    @functools.cached_property
+    def _nearest(self):
+        from scipy.spatial import cKDTree
+
+        return cKDTree(np.column_stack([self.samples["x_m"], self.samples["y_m"]]))
+
+    def stations(self, x_m, y_m) -> tuple[np.ndarray, np.ndarray]:
+        """Arc length along the curve and signed offset from it (left positive) of points: from
+        the nearest sample, along and across its tangent (exact to ``h^2 kappa / 8``, 0.02 mm on a
+        15 m radius). Points nearer another stretch of the curve than their own (a road that
+        comes back beside itself closer than the offset) are placed on the nearer stretch."""
+        x, y = np.broadcast_arrays(np.asarray(x_m, float), np.asarray(y_m, float))
+        p = self.samples
+        _, i = self._nearest.query(np.column_stack([x.ravel(), y.ravel()]))
+        dx, dy = x.ravel() - p["x_m"][i], y.ravel() - p["y_m"][i]
+        c, s = np.cos(p["psi_rad"][i]), np.sin(p["psi_rad"][i])
+        along = np.clip(p["s_m"][i] + c * dx + s * dy, 0.0, p["s_m"][-1])
+        return along.reshape(x.shape), (c * dy - s * dx).reshape(x.shape)
+
+    def offset_lengths_m(self, d_m: float) -> np.ndarray:
+        """Arc length along the line ``d_m`` to the left, at each of :attr:`samples` (shorter than
+        the curve's on the inside of a bend, by ``1 - d kappa``)."""
+        x, y = self.offset_at(self.samples["s_m"], d_m)
+        return np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+
     def max_curvature_1pm(self, d_m: float) -> float:
         """The largest curvature of the line ``d_m`` to the left (``kappa / (1 - d kappa)``);
         infinite where that line folds back (``d kappa >= 1``: the offset exceeds the radius)."""

@@ -60,7 +60,11 @@ FAST = LoopSettings(plant=PlantSettings(model="st"))
 needs_commonroad = pytest.mark.skipif(not COMMONROAD.is_dir(), reason=f"the shared CommonRoad scenarios are not at {COMMONROAD}")
 
 
-@pytest.fixture(scope="module", params=[p.stem for p in bundled()])
+# the straight bundled scenarios; the curved ones (a road of sections) wait for the planner to plan on curves
+STRAIGHT = [p.stem for p in bundled() if load_bundled(p.stem).road.reference is None]
+
+
+@pytest.fixture(scope="module", params=STRAIGHT)
 def loop(request):
     scenario = load_bundled(request.param)
     return scenario, run_closed_loop(scenario, CAR, settings=FAST)
