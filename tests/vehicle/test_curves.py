@@ -110,3 +110,20 @@ def test_the_turning_runs_path_is_what_fieldsim_integrated_before_the_move(radiu
     np.testing.assert_allclose(path.y, y, rtol=0, atol=1e-12)
     # and the path turns the design's angle
     assert path.heading[-1] == pytest.approx(math.radians(angle_deg), abs=1e-3)
+
+
+def test_stations_give_back_the_arc_length_and_offset_points_were_placed_at():
+    curve = curves.Curve((curves.straight(20.0), curves.clothoid(17.0, 0.0, 1 / 30), curves.arc(60.0, 30.0)), x0_m=3.0, psi0_rad=0.3)
+    s = np.array([0.0, 10.0, 25.0, 50.0, 96.9])
+    d = np.array([0.5, -1.75, 3.5, 5.25, -0.2])
+    along, offset = curve.stations(*curve.offset_at(s, d))
+    np.testing.assert_allclose(along, s, atol=1e-4)
+    np.testing.assert_allclose(offset, d, atol=1e-4)
+
+
+def test_an_offset_line_is_shorter_inside_a_bend_by_its_offset_times_the_angle():
+    radius_m, length_m = 30.0, 60.0
+    curve = curves.Curve((curves.arc(length_m, radius_m),))
+    for d_m in (-1.75, 3.5):
+        assert curve.offset_lengths_m(d_m)[-1] == pytest.approx((radius_m - d_m) * length_m / radius_m, abs=1e-4)
+    assert curve.offset_lengths_m(0.0)[-1] == pytest.approx(length_m, abs=1e-4)  # chords of the integrated samples
