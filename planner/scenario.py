@@ -713,7 +713,7 @@ class _Reader(FileChecks):
         """``(x, y, the road's heading there)`` of an entry placed by ``s_m`` with ``lane`` or
         ``d_m``, or by ``x_m`` with ``lane`` or ``y_m``; ``lane`` is the ego's (always given) or
         None for an obstacle (which then needs ``lane`` in the table, or ``d_m``/``y_m``)."""
-        straight = road.reference is None
+        straight, is_ego = road.reference is None, lane is not None
         by_s, by_x = "s_m" in table or "d_m" in table, "x_m" in table or "y_m" in table
         if by_s and by_x:
             self.fail(key, "s_or_x", "place it by s_m (along the road's reference line, with lane or d_m) or by x_m and y_m, not both")
@@ -727,7 +727,9 @@ class _Reader(FileChecks):
             if "lane" in table:
                 lane = self.lane(f"{key}.lane", table["lane"], road)
         if by_s:
-            s_m = self.number(f"{key}.s_m", table.get("s_m", 0.0))
+            if "s_m" not in table:
+                self.fail(f"{key}.s_m", "required_key", "missing: d_m says how far across the road, s_m where along it")
+            s_m = self.number(f"{key}.s_m", table["s_m"])
             if not 0 <= s_m <= reference.length_m:
                 self.fail(f"{key}.s_m", "along_road", f"must lie on the road, from 0 to its length {reference.length_m:g} m, got {s_m:g}")
             d_m = self.number(f"{key}.d_m", table["d_m"]) if "d_m" in table else lane * road.lanes[0].width_m
@@ -735,6 +737,8 @@ class _Reader(FileChecks):
             return float(x), float(y), float(reference.pose_at(s_m)[2])
         if "y_m" not in table and not straight:
             self.fail(key, "y_required", "on a road of sections a lane has no single y: give y_m with x_m, or place it by s_m and lane")
+        if "x_m" not in table and not (is_ego and straight):
+            self.fail(f"{key}.x_m", "required_key", "missing: y_m says how far across, x_m where along")
         x_m = self.number(f"{key}.x_m", table.get("x_m", 0.0))
         y_m = self.number(f"{key}.y_m", table["y_m"]) if "y_m" in table else road.lanes[lane].centre_xy_m[0][1]
         s_m, _ = reference.stations(x_m, y_m)

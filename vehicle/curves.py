@@ -134,8 +134,10 @@ class Curve:
     def stations(self, x_m, y_m) -> tuple[np.ndarray, np.ndarray]:
         """Arc length along the curve and signed offset from it (left positive) of points: from
         the nearest sample, along and across its tangent (exact to ``h^2 kappa / 8``, 0.02 mm on a
-        15 m radius). Points nearer another stretch of the curve than their own (a road that
-        comes back beside itself closer than the offset) are placed on the nearer stretch."""
+        15 m radius). Points before the start or past the end get s clamped to the curve and the
+        offset square to its first or last tangent; points nearer another stretch of the curve than
+        their own (a road that comes back beside itself closer than the offset) are placed on the
+        nearer stretch."""
         x, y = np.broadcast_arrays(np.asarray(x_m, float), np.asarray(y_m, float))
         p = self.samples
         _, i = self._nearest.query(np.column_stack([x.ravel(), y.ravel()]))

@@ -208,6 +208,8 @@ BAD = {
     "road as a value": (set_key("", "road", 2), "road", "table"),
     "obstacles as a table": (set_key("", "obstacles", {"x_m": 1.0}), "obstacles", "table_array"),
     "no lanes": (set_key("road", "lanes", 0), "road.lanes", "lane_count"),
+    "obstacle by y without x": (lambda d: (d["obstacles"][0].pop("lane"), d["obstacles"][0].pop("x_m"), d["obstacles"][0].update(y_m=0.0)), "obstacles[1].x_m", "required_key"),
+    "start pose on a straight road": (set_key("road", "start_y_m", 1.0), "road.start_y_m", "sections_only"),
 }
 
 
@@ -498,6 +500,8 @@ BAD_CURVED = {
     "ego off its lane": (lambda d: d["ego"].update(d_m=2.0), "ego.d_m", "in_lane"),
     "ego by s and x": (lambda d: d["ego"].update(x_m=0.0), "ego", "s_or_x"),
     "ego before the road": (lambda d: d["ego"].update(s_m=-1.0), "ego.s_m", "along_road"),
+    "ego by d without s": (lambda d: (d["ego"].pop("s_m"), d["ego"].update(d_m=0.0)), "ego.s_m", "required_key"),
+    "ego by y without x": (lambda d: (d["ego"].pop("s_m"), d["ego"].update(y_m=0.0)), "ego.x_m", "required_key"),
     "moving without s": (lambda d: d["moving"][0].pop("s_m"), "moving[1].s_m", "required_key"),
     "moving unknown key": (lambda d: d["moving"][0].update(x_m=1.0), "moving[1].x_m", "known_key"),
     "moving oncoming as text": (lambda d: d["moving"][0].update(oncoming="yes"), "moving[1].oncoming", "boolean"),
@@ -505,7 +509,7 @@ BAD_CURVED = {
     "moving off the road": (lambda d: (d["moving"][0].pop("lane"), d["moving"][0].update(d_m=9.0)), "moving[1]", "on_road"),
     "moving on the ego": (lambda d: (d["moving"][0].update(s_m=20.0, lane=0)), "moving[1]", "ego_clear"),
     "moving as a table": (lambda d: d.update(moving={"s_m": 1.0}), "moving", "table_array"),
-    "start pose on a straight road": (lambda d: (d["road"].update(start_psi_rad=0.5, length_m=300.0), d["road"].pop("sections")), "road.start_psi_rad", "sections_only"),
+    "start heading on a straight road": (lambda d: (d["road"].update(start_psi_rad=0.5, length_m=300.0), d["road"].pop("sections")), "road.start_psi_rad", "sections_only"),
 }
 
 
