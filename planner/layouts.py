@@ -209,9 +209,13 @@ def gap_exists(scenario: Scenario, ego_vehicle: VehicleParams | None = None) -> 
     return all(passing_gap(scenario, obstacle, ego_vehicle).exists for obstacle in scenario.obstacles)
 
 
-def _between(rng: np.random.Generator, bounds: tuple[float, float], high: float | None = None) -> float:
+def _between(rng: np.random.Generator, bounds: tuple[float, float], cap: float | None = None) -> float:
+    """A uniform draw from ``bounds``, its top lowered to ``cap`` where that is lower."""
     low, top = bounds
-    return float(rng.uniform(low, top if high is None else min(top, high)))
+    top = top if cap is None else min(top, cap)
+    if top < low:
+        raise ValueError(f"the range {bounds} lies wholly above its cap {cap:.1f} (a lateral acceleration limit on the curve): lower its bottom or widen radius_m")
+    return float(rng.uniform(low, top))
 
 
 def layout(seed: int, ranges: LayoutRanges = LayoutRanges(), ego_vehicle: VehicleParams | None = None) -> Layout:

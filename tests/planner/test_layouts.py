@@ -170,3 +170,8 @@ def test_the_gap_needs_a_road_with_a_reference_line():
     bare = Scenario("bare", Road.straight(2, 3.5, 400.0, -20.0), scenario.ego, 20.0, scenario.obstacles)
     with pytest.raises(ValueError, match="reference line"):
         passing_gap(bare, bare.obstacles[0])
+
+
+def test_ranges_that_cannot_be_met_say_which():
+    with pytest.raises(ValueError, match="cap"):
+        layout(0, LayoutRanges(radius_m=(30.0, 31.0), speed_kmh=(60.0, 70.0)))
