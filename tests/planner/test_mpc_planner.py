@@ -31,11 +31,7 @@ def receding_horizon(scenario):
     return planner, np.array(states), plans
 
 
-# the straight bundled scenarios; the curved ones (a road of sections) wait for the planner to plan on curves
-STRAIGHT = [p.stem for p in bundled() if load_scenario(p).road.reference is None]
-
-
-@pytest.fixture(scope="module", params=STRAIGHT)
+@pytest.fixture(scope="module", params=[p.stem for p in bundled()])
 def run(request):
     scenario = load_scenario(next(p for p in bundled() if p.stem == request.param))
     return scenario, *receding_horizon(scenario)

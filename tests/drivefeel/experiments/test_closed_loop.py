@@ -63,11 +63,11 @@ FAST = LoopSettings(plant=PlantSettings(model="st"))
 needs_commonroad = pytest.mark.skipif(not COMMONROAD.is_dir(), reason=f"the shared CommonRoad scenarios are not at {COMMONROAD}")
 
 
-# the straight bundled scenarios; the curved ones (a road of sections) wait for the planner to plan on curves
-STRAIGHT = [p.stem for p in bundled() if load_bundled(p.stem).road.reference is None]
+# every bundled scenario with an obstacle to avoid, straight and curved
+AVOIDING = [p.stem for p in bundled() if load_bundled(p.stem).obstacles]
 
 
-@pytest.fixture(scope="module", params=STRAIGHT)
+@pytest.fixture(scope="module", params=AVOIDING)
 def loop(request):
     scenario = load_bundled(request.param)
     return scenario, run_closed_loop(scenario, CAR, settings=FAST)
@@ -248,32 +248,17 @@ def test_a_road_turned_in_the_plane_is_driven_the_same_way_turned():
     assert straight["y_m"].max() > 2.0  # it did avoid
 
 
-def bend(radius_m: float, speed_kmh: float, obstacle_s_m: float | None) -> Scenario:
-    """Two 3.5 m lanes: 60 m straight, a 90 degree left bend of ``radius_m``, 80 m straight; an
-    obstacle in the ego's lane ``obstacle_s_m`` along its centre line."""
-    angles = np.linspace(0.0, np.pi / 2, 200)
-    arc = np.column_stack([radius_m * np.sin(angles), radius_m * (1 - np.cos(angles))])
-    line = ReferencePath.road_line(np.vstack([[[-60.0, 0.0]], arc, arc[-1] + [[0.0, 80.0]]]), tolerance_m=1e-4)
-
-    def offset(d_m: float):
-        return tuple(zip(*(c.tolist() for c in line.to_cartesian(line.s_m, d_m))))
-
-    road = Road((Lane(offset(0.0), 3.5), Lane(offset(3.5), 3.5)), offset(-1.75), offset(5.25))
-    obstacles = ()
-    if obstacle_s_m is not None:
-        x, y = line.to_cartesian(obstacle_s_m, 0.0)
-        obstacles = (StaticObstacle(float(x), float(y), 4.0, 1.8, float(line.heading_at(obstacle_s_m)), "obstacle in the bend"),)
-    speed = speed_kmh / 3.6
-    return Scenario(f"bend_{radius_m:g}m", road, EgoStart(0, -50.0, 0.0, speed), (line.length_m - 40.0) / speed, obstacles)
-
-
-@pytest.mark.parametrize("radius_m, speed_kmh", [(30.0, 30.0), (50.0, 40.0)])
-def test_an_obstacle_in_a_bend_is_passed_on_the_road_and_the_car_returns_to_its_lane(radius_m, speed_kmh):
-    scenario = bend(radius_m, speed_kmh, obstacle_s_m=60.0 + radius_m * np.pi / 4)  # in the bend's middle
-    s = run_closed_loop(scenario, CAR, settings=FAST).summary
-    assert s["status"] == "completed" and not s["collision"] and not s["left_road"] and s["fallbacks"] == 0, s
-    assert s["min_clearance_m"] > 0.5 and abs(s["final_lateral_offset_m"]) < 0.1
-    assert s["steering_onset_m"] is not None  # it steered out before the obstacle, measured along the bend
+@pytest.mark.parametrize("name", [p.stem for p in bundled() if not load_bundled(p.stem).obstacles])
+def test_an_empty_curve_is_driven_in_its_lane_at_the_steady_state_the_curve_calls_for(name):
+    scenario = load_bundled(name)
+    result = run_closed_loop(scenario, CAR, settings=FAST)
+    s = result.summary
+    assert s["status"] == "completed" and s["fallbacks"] == 0 and not s["left_road"] and s["back_in_lane_s"] == 0.0, s
+    offset = scenario.ego_lane.lateral_offset_m(result.log["x_m"].to_numpy(), result.log["y_m"].to_numpy())
+    assert np.abs(offset).max() < 0.3 and abs(s["final_lateral_offset_m"]) < 0.05
+    # on the arc the car holds the lateral acceleration the radius and speed call for
+    speed = scenario.ego.speed_mps
+    assert s["max_abs_ay_mps2"] == pytest.approx(speed**2 * scenario.road.reference.max_curvature_1pm(0.0), rel=0.1)
 
 
 def test_simulate_command_writes_the_log_and_summary(tmp_path):
