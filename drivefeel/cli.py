@@ -379,7 +379,8 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
 
     SCENARIO is a bundled scenario's name (e.g. single_obstacle_30kmh), a scenario TOML file or a
     CommonRoad XML file (straight roads only). Writes log.parquet, horizons.parquet,
-    fallbacks.parquet and summary.json to <out>/<scenario>/. The [planner] settings (style,
+    fallbacks.parquet, summary.json and solution.xml (the driven trajectory as a CommonRoad
+    solution) to <out>/<scenario>/. The [planner] settings (style,
     weights) override the scenario's weights; [loop] sets the loop, plant, planner and tracker.
     """
     settings = _settings(ctx)
@@ -389,6 +390,7 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
         run_closed_loop,
         write_run,
     )
+    from drivefeel.experiments.solution import header_for
     from drivefeel.experiments.suite import styled
     from foundation.catalog import LoopRunFolder
     from foundation.config import as_dict
@@ -400,6 +402,11 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
     except ScenarioError as error:
         click.echo(f"error: {error}", err=True)
         sys.exit(2)
+    try:
+        header = header_for(loaded)
+    except ScenarioError as error:
+        header = None
+        click.echo(f"note: {error}", err=True)
     store = Store(store_dir)
     folder = LoopRunFolder(out_dir / loaded.name) if out_dir is not None else store.simulation(loaded.name)
     confidence, model_provenance = _confidence_model(model_ref, folder.champion, tracking_uri)
@@ -407,7 +414,7 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
     car = vehicle()
     provenance = {"scenario": scenario, "plant": loop.plant.model, "model": model_provenance, "vehicle": car.name, "settings": as_dict(settings) | {"loop": as_dict(loop)}}
     result = run_closed_loop(loaded, car, confidence, loop)
-    paths = write_run(result, folder.root, provenance)
+    paths = write_run(result, folder.root, provenance, solution=(car, header) if header is not None else None)
     click.echo(format_summary(result.summary))
     click.echo(f"wrote {', '.join(str(p) for p in paths.values())}")
 

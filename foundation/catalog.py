@@ -134,6 +134,11 @@ class LoopRunFolder:
         return self.root / "summary.json"
 
     @property
+    def solution(self) -> Path:
+        """The driven trajectory as a CommonRoad solution file (:mod:`drivefeel.experiments.solution`)."""
+        return self.root / "solution.xml"
+
+    @property
     def champion(self) -> Path:
         """The export a registered model was resolved to, kept beside what used it."""
         return self.root / "champion.json"

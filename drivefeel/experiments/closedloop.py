@@ -40,6 +40,7 @@ import shapely
 
 from drivefeel.experiments import judges
 from drivefeel.experiments.settings import LoopSettings
+from drivefeel.experiments.solution import SolutionHeader, write_solution
 from foundation.catalog import LoopRunFolder
 from foundation.files import write_json, write_parquet
 from planner.commonroad import read_commonroad
@@ -76,10 +77,30 @@ HORIZON_STATES = ("x_m", "y_m", "psi_rad", "vy_mps", "yaw_rate_radps", "steer_ra
 PLAN, SHIFTED_PLAN, LANE_KEEPING_BRAKE = "plan", "shifted_plan", "lane_keeping_brake"
 #: A plan whose comfort slack exceeds this (m/s² of lateral acceleration) used more than comfort.
 COMFORT_TOLERANCE_MPS2 = 1e-3
-#: How a run ended, the summary's ``status``.
+#: How the loop's control ended, the summary's ``status``: braked to a stop, or not.
 COMPLETED, STOPPED = "completed", "stopped"
+#: How a run ended, the summary's ``outcome`` (besides :data:`STOPPED`, the braking fallback's end).
+GOAL_REACHED, COLLISION, LEFT_ROAD, TIME_LIMIT = "goal_reached", "collision", "left_road", "time_limit"
+#: The kinds of obstacle in the summary's per-obstacle table.
+STATIC, MOVING = "static", "moving"
+#: nuPlan's ``time_to_collision_within_bound``: the projection's step and horizon (its metric's
+#: ``time_step_size`` and ``time_horizon``), the bearing within which an obstacle is ahead
+#: (``is_agent_ahead``) and beyond which it is behind (``is_agent_behind``), and the speed at or
+#: below which the ego counts as stopped (``stopped_speed_threshold``).
+TTC_STEP_S, TTC_HORIZON_S = 0.1, 3.0
+TTC_AHEAD_RAD, TTC_NOT_BEHIND_RAD = math.radians(20.0), math.radians(150.0)
+TTC_STOPPED_MPS = 5e-3
 
 
+@dataclass(frozen=True)
+class Outcome:
+    """How a run ended (:data:`GOAL_REACHED`, :data:`COLLISION`, :data:`LEFT_ROAD`,
+    :data:`TIME_LIMIT` or :data:`STOPPED`), at which logged time, and, for a collision, with which
+    obstacles."""
+
+    kind: str
+    t_s: float
+    collided_with: tuple[str, ...] = ()
 
 
 @dataclass
@@ -187,16 +208,44 @@ def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False, 
 
 
 class _Safety:
-    """Footprint checks against the scenario's obstacles and road (shapely, real geometry)."""
+    """Footprint checks against the scenario's obstacles, static and moving, and its road
+    (shapely, real geometry).
+
+    The obstacles are in one order throughout, the static ones first, then the moving ones
+    (:attr:`names`, :attr:`kinds`); a moving obstacle's shape at a time is its rectangle there, or
+    None where it does not exist then (:meth:`planner.scenario.MovingObstacle.polygons_at`), which
+    shapely measures as no contact and a NaN distance.
+    """
 
     def __init__(self, scenario: Scenario, vehicle: VehicleParams):
         self.scenario, self.vehicle = scenario, vehicle
         self.obstacles = [o.polygon for o in scenario.obstacles]
+        self.names = [o.name for o in scenario.obstacles] + [o.name for o in scenario.moving]
+        self.kinds = [STATIC] * len(scenario.obstacles) + [MOVING] * len(scenario.moving)
         self.road = scenario.road.polygon
         shapely.prepare(self.road)
 
     def shapes(self, x_m, y_m, psi_rad) -> np.ndarray:
         return footprint.footprints(x_m, y_m, psi_rad, self.vehicle.length_m, self.vehicle.width_m)
+
+    def obstacle_shapes(self, t_s) -> list[np.ndarray]:
+        """Each obstacle's shape at each of ``t_s`` (None where a moving one is not there)."""
+        t = np.atleast_1d(np.asarray(t_s, float))
+        static = [np.full(t.size, polygon, dtype=object) for polygon in self.obstacles]
+        return static + [o.polygons_at(t) for o in self.scenario.moving]
+
+    def obstacle_centres(self, t_s: float) -> list[tuple[float, float] | None]:
+        """Each obstacle's centre at ``t_s`` (None where a moving one is not there)."""
+        centres = [(o.x_m, o.y_m) for o in self.scenario.obstacles]
+        for o in self.scenario.moving:
+            x, y, _ = o.trajectory.pose_at(t_s)
+            centres.append((float(x), float(y)) if o.trajectory.present(t_s) else None)
+        return centres
+
+    def clearances_m(self, shapes: np.ndarray, t_s) -> np.ndarray:
+        """Distance from each footprint (at its time of ``t_s``) to each obstacle, one row per
+        obstacle; 0 where they touch or overlap, NaN where a moving obstacle is not there."""
+        return np.array([footprint.clearance_m(shapes, polygons) for polygons in self.obstacle_shapes(t_s)], dtype=float).reshape(len(self.names), len(shapes))
 
     def before_the_end(self, x_m, y_m) -> np.ndarray:
         """Where the whole footprint is short of the road's end: past it is not off the road (a
@@ -207,26 +256,138 @@ class _Safety:
         along = shapely.line_locate_point(line, shapely.points(np.asarray(x_m, float), np.asarray(y_m, float)))
         return along < line.length - math.hypot(self.vehicle.length_m, self.vehicle.width_m) / 2
 
-    def unsafe(self, states: np.ndarray) -> str:
-        """Why a predicted path is unsafe, or ``""``."""
+    def road_margin_m(self, shapes: np.ndarray, x_m, y_m) -> np.ndarray:
+        """How far each footprint stays inside the road (:func:`vehicle.footprint.road_margin_m`,
+        negative outside), NaN past the road's end (:meth:`before_the_end`)."""
+        margin = np.full(len(shapes), np.nan)
+        stretch = self.before_the_end(x_m, y_m)
+        if stretch.any():
+            margin[stretch] = footprint.road_margin_m(shapes[stretch], self.road)
+        return margin
+
+    def unsafe(self, states: np.ndarray, t_s: np.ndarray) -> str:
+        """Why a predicted path is unsafe, or ``""``; ``t_s`` are its points' times, at which the
+        moving obstacles are placed."""
         shapes = self.shapes(states[:, 0], states[:, 1], states[:, 2])
-        for obstacle, polygon in zip(self.scenario.obstacles, self.obstacles):
-            if shapely.intersects(shapes, polygon).any():
-                return f"the plan runs into {obstacle.name}"
+        for name, polygons in zip(self.names, self.obstacle_shapes(t_s)):
+            if shapely.intersects(shapes, polygons).any():
+                return f"the plan runs into {name}"
         if not shapely.within(shapes[self.before_the_end(states[:, 0], states[:, 1])], self.road).all():
             return "the plan leaves the road"
         return ""
 
-    def gap_ahead_m(self, x_m: float, y_m: float, psi_rad: float, lane) -> float:
-        """Distance from the car to the nearest obstacle ahead that overlaps ``lane`` (inf if none)."""
+    def gap_ahead_m(self, x_m: float, y_m: float, psi_rad: float, lane, t_s: float) -> float:
+        """Distance from the car to the nearest obstacle ahead that overlaps ``lane`` (inf if
+        none), a moving one where it is at ``t_s``."""
         car = self.shapes([x_m], [y_m], [psi_rad])[0]
         heading = np.array([math.cos(psi_rad), math.sin(psi_rad)])
         gaps = [
-            shapely.distance(car, polygon)
-            for o, polygon in zip(self.scenario.obstacles, self.obstacles)
-            if shapely.intersects(polygon, lane.polygon) and np.dot([o.x_m - x_m, o.y_m - y_m], heading) > 0
+            shapely.distance(car, polygons[0])
+            for polygons, centre in zip(self.obstacle_shapes([t_s]), self.obstacle_centres(t_s))
+            if centre is not None and shapely.intersects(polygons[0], lane.polygon) and np.dot([centre[0] - x_m, centre[1] - y_m], heading) > 0
         ]
         return min(gaps, default=math.inf)
+
+    def ending(self, m: dict) -> Outcome | None:
+        """Whether the run ends at the measured state ``m``: on a collision (with which obstacles),
+        off the road, or in the goal region (:meth:`planner.scenario.Goal.reached` on the ego's
+        centre, the time and its speed), in that order; None if it goes on."""
+        x, y, t = m["x_m"], m["y_m"], m["t_s"]
+        shape = self.shapes([x], [y], [m["psi_rad"]])
+        touched = tuple(name for name, clearance in zip(self.names, self.clearances_m(shape, [t])[:, 0]) if clearance <= 0.0)
+        if touched:
+            return Outcome(COLLISION, t, touched)
+        if self.road_margin_m(shape, [x], [y])[0] <= 0.0:
+            return Outcome(LEFT_ROAD, t)
+        goal = self.scenario.goal
+        if goal is not None and goal.reached(x, y, t, math.hypot(m["vx_mps"], m["vy_mps"])):
+            return Outcome(GOAL_REACHED, t)
+        return None
+
+    def time_to_collision_s(self, log: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+        """nuPlan's time to collision at each logged time, and with which obstacle (index into
+        :attr:`names`, -1 where none); NaN where no projection collides.
+
+        The definition is nuPlan's metric ``time_to_collision_within_bound``
+        (``nuplan/planning/metrics/evaluation_metrics/common/time_to_collision_within_bound.py``,
+        parameters from ``config/common/simulation_metric/high_level/
+        time_to_collision_within_bound_statistics.yaml``): the ego and every relevant obstacle are
+        projected at constant velocity, each straight on along its heading at its speed (the
+        ego's centre and heading, its speed ``hypot(vx, vy)``; a moving obstacle's heading and
+        the speed of its trajectory there; a static one stays), every :data:`TTC_STEP_S` from one
+        step up to :data:`TTC_HORIZON_S` exclusive (``np.arange(0.1, 3.0, 0.1)``, the last at
+        2.9 s), and the first projected time at which the footprints overlap is the time to
+        collision. Relevant are the obstacles ahead: the direction from the ego's rear axle to
+        the obstacle's centre within :data:`TTC_AHEAD_RAD` (20°) of the ego's heading
+        (``is_agent_ahead``); where the ego's footprint is not inside one lane (nuPlan: not in
+        its route's lanes, as in a lane change), also those not behind (``is_agent_behind``,
+        beyond :data:`TTC_NOT_BEHIND_RAD`, 150°). While the ego is in a collision the time is 0,
+        and an obstacle collided with counts no more after that. None is computed while the
+        ego's speed is at most :data:`TTC_STOPPED_MPS` (nuPlan's ``stopped_speed_threshold``).
+        nuPlan's prefilter by boxes stretched over the horizon only saves work and is left out.
+        """
+        n = len(log)
+        t = log["t_s"].to_numpy(float)
+        x, y, psi = (log[c].to_numpy(float) for c in ("x_m", "y_m", "psi_rad"))
+        speed = np.hypot(log["vx_mps"].to_numpy(float), log["vy_mps"].to_numpy(float))
+        ego = self.shapes(x, y, psi)
+        touching = self.clearances_m(ego, t) <= 0.0  # (obstacles, rows); NaN compares False
+        earlier = np.cumsum(touching, axis=1) - touching > 0  # collided with before this row
+        in_one_lane = np.zeros(n, bool)
+        for lane in self.scenario.road.lanes:
+            in_one_lane |= shapely.within(ego, lane.polygon)
+        heading = np.column_stack([np.cos(psi), np.sin(psi)])
+        rear = np.column_stack([x, y]) - self.vehicle.cog_to_rear_axle_m * heading
+        lead = np.arange(1, round(TTC_HORIZON_S / TTC_STEP_S)) * TTC_STEP_S  # 0.1 ... 2.9 s
+        ex = (x[:, None] + speed[:, None] * lead * np.cos(psi)[:, None]).ravel()
+        ey = (y[:, None] + speed[:, None] * lead * np.sin(psi)[:, None]).ravel()
+        projected_ego = self.shapes(ex, ey, np.repeat(psi, lead.size))
+        first = np.full((len(self.names), n), np.inf)  # per obstacle and row
+        for i, (cx, cy, opsi, ospeed, shape_of) in enumerate(self._projectable(t)):
+            present = ~np.isnan(cx)
+            to = np.column_stack([cx - rear[:, 0], cy - rear[:, 1]])
+            distance = np.hypot(to[:, 0], to[:, 1])
+            cosine = np.einsum("ij,ij->i", heading, to) / np.where(distance > 0, distance, 1.0)
+            angle = np.arccos(np.clip(cosine, -1.0, 1.0))
+            relevant = present & ~earlier[i] & (speed > TTC_STOPPED_MPS) & ((angle < TTC_AHEAD_RAD) | (~in_one_lane & ~(angle > TTC_NOT_BEHIND_RAD)))
+            rows = np.flatnonzero(relevant)
+            if rows.size:
+                px = (cx[rows, None] + ospeed[rows, None] * lead * np.cos(opsi)[rows, None]).ravel()
+                py = (cy[rows, None] + ospeed[rows, None] * lead * np.sin(opsi)[rows, None]).ravel()
+                others = shape_of(px, py, np.repeat(opsi[rows], lead.size))
+                ego_rows = projected_ego.reshape(n, lead.size)[rows].ravel()
+                hits = shapely.intersects(ego_rows, others).reshape(rows.size, lead.size)
+                hit = hits.any(axis=1)
+                first[i, rows[hit]] = lead[np.argmax(hits[hit], axis=1)]
+            first[i, touching[i] & ~earlier[i]] = 0.0
+        if not self.names:
+            return np.full(n, np.nan), np.full(n, -1)
+        which = np.argmin(first, axis=0)
+        ttc = first[which, np.arange(n)]
+        found = np.isfinite(ttc)
+        return np.where(found, ttc, np.nan), np.where(found, which, -1)
+
+    def _projectable(self, t_s: np.ndarray):
+        """Per obstacle, what the time to collision projects: its centre, heading and speed at
+        each of ``t_s`` (NaN centre where it is not there) and how to place its shape at projected
+        poses (a static one's shape stays where it is)."""
+        n = t_s.size
+        for o, polygon in zip(self.scenario.obstacles, self.obstacles):
+            yield np.full(n, o.x_m), np.full(n, o.y_m), np.full(n, o.psi_rad), np.zeros(n), lambda px, py, psi, p=polygon: np.full(px.size, p, dtype=object)
+        for o in self.scenario.moving:
+            x, y, psi = o.trajectory.pose_at(t_s)
+            x = np.where(o.trajectory.present(t_s), x, np.nan)
+            yield x, y, psi, _speed_mps(o.trajectory, t_s), lambda px, py, psi, o=o: footprint.footprints(px, py, psi, o.length_m, o.width_m)
+
+
+def _speed_mps(trajectory, t_s: np.ndarray) -> np.ndarray:
+    """A trajectory's speed at each of ``t_s``: its segment's length over its duration (the
+    poses are interpolated linearly; at a pose, the segment that starts there; 0 for one pose)."""
+    times = np.asarray(trajectory.t_s, float)
+    if times.size < 2:
+        return np.zeros(len(t_s))
+    segment = np.clip(np.searchsorted(times, t_s, side="right") - 1, 0, times.size - 2)
+    return (np.hypot(np.diff(trajectory.x_m), np.diff(trajectory.y_m)) / np.diff(times))[segment]
 
 
 def _nearest_lane(scenario: Scenario, x_m: float, y_m: float):
@@ -245,7 +406,12 @@ def _lane_ahead(lane, x_m: float, y_m: float, length_m: float) -> ReferencePath:
 
 
 def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None, settings: LoopSettings = LoopSettings()) -> LoopResult:
-    """Drive ``scenario`` for its duration; never raises on a solver failure (see the module).
+    """Drive ``scenario`` until it ends; never raises on a solver failure (see the module).
+
+    A run ends at the first logged time at which the ego collides with an obstacle, static or
+    moving, leaves the road, or is in the goal region (:meth:`_Safety.ending`), at the braking
+    fallback's stop, or else at ``scenario.duration_s`` (:class:`Outcome`; the summary's
+    ``outcome``).
 
     Parameters
     ----------
@@ -270,7 +436,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     reference: ReferencePath | None = None
     accepted: np.ndarray | None = None  # the states of the plan in force, made at accepted_at
     accepted_at = 0.0
-    mode, status, brake_lane, n_plans = PLAN, COMPLETED, None, 0
+    mode, outcome, brake_lane, n_plans = PLAN, None, None, 0
     for k in range(steps + 1):
         m = plant.measure() | {"t_s": k * dt}  # the step's time without the plant's summed rounding
         planned: Plan | None = None
@@ -282,7 +448,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates) if planner.uses_confidence else None
             planned = planner.plan(state, past)
             reason = "" if planned.success else f"solver: {planned.status}"
-            reason = reason or safety.unsafe(planned.states)
+            reason = reason or safety.unsafe(planned.states, m["t_s"] + planner.times_s)
             horizons.append(_horizon_rows(n_plans, m["t_s"], planner.times_s, planned, accepted=not reason, stitched=state is not measured))
             n_plans += 1
             if not reason:
@@ -290,7 +456,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
                 accepted, accepted_at = planned.states, m["t_s"]
             else:
                 lane = _nearest_lane(scenario, m["x_m"], m["y_m"])
-                gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], lane) - settings.planner.limits.clearance_m
+                gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], lane, m["t_s"]) - settings.planner.limits.clearance_m
                 stopping = m["vx_mps"] * settings.planner_period_s + m["vx_mps"] ** 2 / (2 * settings.comfortable_brake_mps2)
                 usable = reference is not None and reference.x_m[-1] - m["x_m"] > vehicle.length_m and gap > stopping
                 mode = SHIFTED_PLAN if usable else LANE_KEEPING_BRAKE
@@ -298,7 +464,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
         if mode == LANE_KEEPING_BRAKE:
             brake_lane = brake_lane or _nearest_lane(scenario, m["x_m"], m["y_m"])
             reference = _lane_ahead(brake_lane, m["x_m"], m["y_m"], max(10.0, 2 * m["vx_mps"]))
-            gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], brake_lane)
+            gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], brake_lane, m["t_s"])
             needed = m["vx_mps"] ** 2 / (2 * max(gap - settings.planner.limits.clearance_m, 0.1))
             deceleration = min(max(needed, settings.comfortable_brake_mps2), settings.max_brake_mps2)
         out = tracker.step(m, reference)
@@ -317,8 +483,10 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
                 "tracker_solve_s": out.solve_time_s,
             }
         )
-        if mode == LANE_KEEPING_BRAKE and m["vx_mps"] <= settings.stop_speed_mps:
-            status = STOPPED
+        outcome = safety.ending(m)
+        if outcome is None and mode == LANE_KEEPING_BRAKE and m["vx_mps"] <= settings.stop_speed_mps:
+            outcome = Outcome(STOPPED, m["t_s"])
+        if outcome is not None:
             break
         if k < steps:
             plant.advance(out.steer_cmd_rad, dt, acceleration_mps2=-deceleration if mode == LANE_KEEPING_BRAKE else None)
@@ -326,7 +494,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     log["lateral_jerk_mps3"] = _derivative(log["t_s"].to_numpy(), log["ay_mps2"].to_numpy())
     horizon_frame = _horizon_frame(horizons)
     fallback_frame = pd.DataFrame(fallbacks, columns=["t_s", "fallback", "status", "reason"])
-    summary = summarise(scenario, vehicle, log, fallback_frame, planner, settings, status)
+    summary = summarise(scenario, vehicle, log, fallback_frame, planner, settings, outcome or Outcome(TIME_LIMIT, rows[-1]["t_s"]))
     return LoopResult(log, horizon_frame, fallback_frame, summary)
 
 
@@ -341,9 +509,15 @@ def _horizon_frame(rows: list[np.ndarray]) -> pd.DataFrame:
     return frame.astype({"plan": int, "k": int, "accepted": bool, "stitched": bool})
 
 
-def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fallbacks: pd.DataFrame, planner: PathPlanner, settings: LoopSettings, status: str) -> dict:
-    """The one-screen summary of a run: safety, comfort, timing of steering, solver times.
+def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fallbacks: pd.DataFrame, planner: PathPlanner, settings: LoopSettings, outcome: Outcome) -> dict:
+    """The one-screen summary of a run: how it ended, safety, comfort, timing of steering, solver times.
 
+    ``outcome`` is how and when the run ended (:class:`Outcome`); ``status`` stays what it was,
+    ``stopped`` where the braking fallback ended the run and ``completed`` otherwise.
+    ``min_clearance_m`` is over every obstacle, static and moving (a moving one where it exists),
+    and ``obstacles`` gives each one's (name, kind, its least clearance and when, its least time to
+    collision and when); ``min_time_to_collision_s`` is nuPlan's (:meth:`_Safety.time_to_collision_s`)
+    at every logged time, ``None`` where no projection collides.
     Steering onset is where the car's front was when the road-wheel angle first reached
     ``onset_steer_rad`` towards the passing side, measured back from the near face of the first
     obstacle in the ego's lane; beside it the two last points to steer for that obstacle.
@@ -354,14 +528,19 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     of the avoidance manoeuvre (``manoeuvre_onset_m``, which a steering wiggle cannot set).
     """
     safety = _Safety(scenario, vehicle)
+    times_s = log["t_s"].to_numpy()
     shapes = safety.shapes(log["x_m"], log["y_m"], log["psi_rad"])
-    clearances = [footprint.clearance_m(shapes, polygon) for polygon in safety.obstacles]
-    minimum = float(min(c.min() for c in clearances)) if clearances else None
+    clearances = safety.clearances_m(shapes, times_s)
+    ttc, ttc_with = safety.time_to_collision_s(log)
+    worst = None if np.isnan(ttc).all() else int(np.nanargmin(ttc))
+    table = [_obstacle_row(name, kind, clearances[i], ttc, ttc_with == i, times_s) for i, (name, kind) in enumerate(zip(safety.names, safety.kinds))]
+    measured = [row["min_clearance_m"] for row in table if row["min_clearance_m"] is not None]
+    minimum = min(measured) if measured else None
     lane = scenario.ego_lane
     stretch = safety.before_the_end(log["x_m"], log["y_m"])
-    road_margin = footprint.road_margin_m(shapes[stretch], safety.road)
+    road_margin = safety.road_margin_m(shapes, log["x_m"], log["y_m"])[stretch]
     outside = np.flatnonzero(footprint.road_margin_m(shapes[stretch], lane.polygon) <= 0)
-    times = log["t_s"].to_numpy()[stretch]
+    times = times_s[stretch]
     if not len(outside):
         back_s = 0.0
     elif outside[-1] + 1 < len(times):
@@ -390,12 +569,19 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     solves = log["plan_solve_s"].dropna().to_numpy() * 1e3
     return {
         "scenario": scenario.name,
-        "status": status,
+        "status": STOPPED if outcome.kind == STOPPED else COMPLETED,
+        "outcome": outcome.kind,
+        "outcome_s": outcome.t_s,
+        "collided_with": list(outcome.collided_with),
         "duration_s": float(log["t_s"].iloc[-1]),
         "collision": minimum is not None and minimum <= 0.0,
         "min_clearance_m": minimum,
+        "obstacles": table,
+        "min_time_to_collision_s": None if worst is None else float(ttc[worst]),
+        "min_time_to_collision_at_s": None if worst is None else float(times_s[worst]),
+        "min_time_to_collision_with": None if worst is None else safety.names[ttc_with[worst]],
         "left_road": bool((road_margin <= 0).any()),
-        "min_road_margin_m": float(road_margin.min()),
+        "min_road_margin_m": float(road_margin.min()) if len(road_margin) else None,
         "max_abs_ay_mps2": float(log["ay_mps2"].abs().max()),
         "max_abs_lateral_jerk_mps3": float(log["lateral_jerk_mps3"].abs().max()),
         **onset,
@@ -422,6 +608,27 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     }
 
 
+def time_to_collision_s(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame) -> tuple[np.ndarray, list[str | None]]:
+    """nuPlan's time to collision at each of the log's rows (NaN where no projection collides) and
+    the obstacle it is with (None there); see :meth:`_Safety.time_to_collision_s`."""
+    safety = _Safety(scenario, vehicle)
+    ttc, which = safety.time_to_collision_s(log)
+    return ttc, [safety.names[i] if i >= 0 else None for i in which]
+
+
+def _obstacle_row(name: str, kind: str, clearance_m: np.ndarray, ttc_s: np.ndarray, with_it: np.ndarray, t_s: np.ndarray) -> dict:
+    """One obstacle's row of the summary's table: its least clearance (None if it never existed
+    during the run) and least time to collision (None if no projection collided with it), and when."""
+    row = {"name": name, "kind": kind, "min_clearance_m": None, "min_clearance_at_s": None, "min_time_to_collision_s": None, "min_time_to_collision_at_s": None}
+    if not np.isnan(clearance_m).all():
+        i = int(np.nanargmin(clearance_m))
+        row |= {"min_clearance_m": float(clearance_m[i]), "min_clearance_at_s": float(t_s[i])}
+    if with_it.any():
+        i = int(np.flatnonzero(with_it)[np.argmin(ttc_s[with_it])])
+        row |= {"min_time_to_collision_s": float(ttc_s[i]), "min_time_to_collision_at_s": float(t_s[i])}
+    return row
+
+
 def resolve_scenario(name_or_path: str) -> Scenario:
     """A scenario from a bundled name, a TOML file or a CommonRoad XML file, along a straight road.
 
@@ -442,15 +649,19 @@ def resolve_scenario(name_or_path: str) -> Scenario:
         raise ScenarioError(name_or_path, "", "scenario_exists", f"neither a file nor {error.message.removeprefix('no ')}") from None
 
 
-def write_run(result: LoopResult, out_dir, provenance: dict) -> dict:
+def write_run(result: LoopResult, out_dir, provenance: dict, solution: tuple[VehicleParams, SolutionHeader] | None = None) -> dict:
     """Write a run's ``log.parquet``, ``horizons.parquet``, ``fallbacks.parquet`` and ``summary.json``
-    into ``out_dir`` (each written to a temporary file and renamed); returns the paths."""
+    into ``out_dir``, and with ``solution`` (the vehicle and the benchmark) the CommonRoad
+    ``solution.xml`` of the driven trajectory (:mod:`drivefeel.experiments.solution`); each file is
+    written to a temporary file and renamed. Returns the paths."""
     folder = LoopRunFolder(Path(out_dir))
     paths = {"log": folder.log, "horizons": folder.horizons, "fallbacks": folder.fallbacks}
     for name, frame in (("log", result.log), ("horizons", result.horizons), ("fallbacks", result.fallbacks)):
         write_parquet(paths[name], frame)
     paths["summary"] = folder.summary
     write_json(paths["summary"], {**result.summary, "provenance": provenance})
+    if solution is not None:
+        paths["solution"] = write_solution(folder.solution, result.log, *solution, computation_time_s=float(result.log["plan_solve_s"].sum()))
     return paths
 
 
@@ -460,9 +671,13 @@ def format_summary(summary: dict) -> str:
     def number(value, unit: str = "", digits: int = 2) -> str:
         return "n/a" if value is None else f"{value:.{digits}f}{unit}"
 
+    collided = f" with {', '.join(summary['collided_with'])}" if summary["collided_with"] else ""
+    closest = "; ".join(f"{row['name']} {number(row['min_clearance_m'], ' m')}" + ("" if row["min_clearance_at_s"] is None else f" at {row['min_clearance_at_s']:.2f} s") for row in summary["obstacles"])
+    ttc = summary["min_time_to_collision_s"]
     lines = [
-        f"scenario {summary['scenario']}: {summary['status']} after {summary['duration_s']:.2f} s",
-        f"  collision          {'YES' if summary['collision'] else 'no'} (min clearance {number(summary['min_clearance_m'], ' m')})",
+        f"scenario {summary['scenario']}: {summary['outcome']}{collided} after {summary['duration_s']:.2f} s ({summary['status']})",
+        f"  collision          {'YES' if summary['collision'] else 'no'} (min clearance {number(summary['min_clearance_m'], ' m')}{'; ' + closest if closest else ''})",
+        "  time to collision  " + ("none projected (nuPlan's, 3 s ahead)" if ttc is None else f"min {ttc:.2f} s at {summary['min_time_to_collision_at_s']:.2f} s, with {summary['min_time_to_collision_with']}"),
         f"  road edge          {'crossed' if summary['left_road'] else 'never crossed'} (min margin {number(summary['min_road_margin_m'], ' m')})",
         f"  max |ay|           {number(summary['max_abs_ay_mps2'], ' m/s^2')}",
         f"  max |lateral jerk| {number(summary['max_abs_lateral_jerk_mps3'], ' m/s^3')}",
