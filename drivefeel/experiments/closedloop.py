@@ -25,6 +25,13 @@ Otherwise the loop falls back, and records each fallback with the solver's statu
     lane needs it, commanding the plant's deceleration directly. The planner plans at constant
     speed, so braking is final: the run ends when the car is down to ``stop_speed_mps`` (status
     ``stopped``).
+
+Moving obstacles (``Scenario.moving``) are judged where they are when it matters: at the plan's
+predicted times in the plan check, at the current time for the brake's gap ahead and the collision
+check. A run ends at the first logged time at which the ego collides, leaves the road or is in the
+goal region, at the braking fallback's stop, or at ``duration_s`` (the summary's ``outcome``, see
+:class:`Outcome`); the summary gives each obstacle's least clearance and nuPlan's time to
+collision (:meth:`_Safety.time_to_collision_s`).
 """
 
 from __future__ import annotations
@@ -90,6 +97,8 @@ STATIC, MOVING = "static", "moving"
 TTC_STEP_S, TTC_HORIZON_S = 0.1, 3.0
 TTC_AHEAD_RAD, TTC_NOT_BEHIND_RAD = math.radians(20.0), math.radians(150.0)
 TTC_STOPPED_MPS = 5e-3
+#: How many of the nearest obstacles the printed summary names (summary.json has them all).
+SUMMARY_OBSTACLES = 3
 
 
 @dataclass(frozen=True)
@@ -672,7 +681,9 @@ def format_summary(summary: dict) -> str:
         return "n/a" if value is None else f"{value:.{digits}f}{unit}"
 
     collided = f" with {', '.join(summary['collided_with'])}" if summary["collided_with"] else ""
-    closest = "; ".join(f"{row['name']} {number(row['min_clearance_m'], ' m')}" + ("" if row["min_clearance_at_s"] is None else f" at {row['min_clearance_at_s']:.2f} s") for row in summary["obstacles"])
+    measured = sorted((row for row in summary["obstacles"] if row["min_clearance_m"] is not None), key=lambda row: row["min_clearance_m"])
+    closest = "; ".join(f"{row['name']} {row['min_clearance_m']:.2f} m at {row['min_clearance_at_s']:.2f} s" for row in measured[:SUMMARY_OBSTACLES])
+    closest += f"; {len(measured) - SUMMARY_OBSTACLES} more" if len(measured) > SUMMARY_OBSTACLES else ""
     ttc = summary["min_time_to_collision_s"]
     lines = [
         f"scenario {summary['scenario']}: {summary['outcome']}{collided} after {summary['duration_s']:.2f} s ({summary['status']})",

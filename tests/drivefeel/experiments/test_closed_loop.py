@@ -245,6 +245,7 @@ def test_simulate_command_writes_the_log_and_summary(tmp_path):
     log = pd.read_parquet(folder / "log.parquet")
     assert len(log) == round(summary["duration_s"] / FAST.tracker.dt_s) + 1
     assert pd.read_parquet(folder / "horizons.parquet")["plan"].nunique() == summary["planner_solves"]
+    assert (folder / "solution.xml").is_file()  # the driven trajectory as a CommonRoad solution
     assert not list(folder.glob(".*"))  # no temporary files left
 
 
