@@ -172,3 +172,39 @@ def test_a_goal_time_the_ego_cannot_meet_runs_to_the_time_limit():
     assert s["outcome"] == TIME_LIMIT and s["outcome_s"] == s["duration_s"] == pytest.approx(8.0)
     assert (log["x_m"] > 60.0).any()  # it drove through the region, too early
     assert s["obstacles"] == [] and s["min_clearance_m"] is None and s["min_time_to_collision_s"] is None
+
+
+def test_leaving_the_road_stops_the_run_where_the_footprint_crosses_the_edge():
+    """The road narrows from 4 m ahead to 1 m wide by 8 m, narrower than the car: no plan and no
+    brake keeps it on (it cannot stop in 1.7 m from 10 m/s), so the run stops where the
+    front-right corner first crosses the right edge."""
+    lanes = ROAD.lanes
+    right = ((-20.0, -LANE_WIDTH_M / 2), (4.0, -LANE_WIDTH_M / 2), (8.0, -0.5), (280.0, -0.5))
+    left = ((-20.0, 1.5 * LANE_WIDTH_M), (4.0, 1.5 * LANE_WIDTH_M), (8.0, 0.5), (280.0, 0.5))
+    result = run_closed_loop(Scenario("narrowing", Road(lanes, right, left), EGO, 5.0), CAR, settings=FAST)
+    s, log = result.summary, result.log
+    print(format_summary(s))
+    assert s["outcome"] == "left_road" and s["left_road"] and s["outcome_s"] == log["t_s"].iloc[-1] < 1.0
+    # the front-right corner against the right edge, by hand (the heading stays within 1e-3 rad)
+    assert log["psi_rad"].abs().max() < 1e-3
+    corner_x = log["x_m"] + CAR.length_m / 2
+    corner_y = log["y_m"] - CAR.width_m / 2
+    edge_y = np.interp(corner_x, [p[0] for p in right], [p[1] for p in right])
+    outside = (corner_y < edge_y - 2e-3).to_numpy()
+    inside = (corner_y > edge_y + 2e-3).to_numpy()
+    assert outside[-1] and inside[:-2].all()  # stopped at the first sample past the edge (one to spare for rounding)
+
+
+def test_a_static_obstacles_clearance_is_to_its_outline_not_to_the_rectangle_that_covers_it():
+    """An outline (a CommonRoad polygon) 2 m to 5 m left of the ego's lane's centre, inside a
+    rectangle reaching down to 1.2 m: the ego, driving straight at y = 0, keeps 2.0 - 0.805 m from
+    the outline, 0.4 m from the rectangle."""
+    outline = _box(28.0, 32.0, 2.0, 5.0)
+    shape = StaticObstacle(x_m=30.0, y_m=3.5, length_m=4.0, width_m=4.6, name="kiosk", outline_xy_m=outline)
+    result = run_closed_loop(Scenario("outline", ROAD, EGO, 4.0, obstacles=(shape,)), CAR, settings=FAST)
+    s, log = result.summary, result.log
+    assert s["outcome"] == TIME_LIMIT and not s["collision"]
+    beside = (log["x_m"] - CAR.length_m / 2 < 32.0) & (log["x_m"] + CAR.length_m / 2 > 28.0)
+    by_hand = 2.0 - CAR.width_m / 2 - log["y_m"][beside]
+    assert s["min_clearance_m"] == pytest.approx(by_hand.min(), abs=2e-3)
+    assert s["min_clearance_m"] > 1.1  # the rectangle's edge is at 1.2 m, 0.4 m away
