@@ -306,7 +306,8 @@ class _Safety:
         touched = tuple(name for name, clearance in zip(self.names, self.clearances_m(shape, [t])[:, 0]) if clearance <= 0.0)
         if touched:
             return Outcome(COLLISION, t, touched)
-        if self.road_margin_m(shape, [x], [y])[0] <= 0.0:
+        # inside the road, the margin is the distance to its edge, > 0 but where it just touches
+        if not shapely.within(shape[0], self.road) and self.road_margin_m(shape, [x], [y])[0] <= 0.0:
             return Outcome(LEFT_ROAD, t)
         goal = self.scenario.goal
         if goal is not None and goal.reached(x, y, t, math.hypot(m["vx_mps"], m["vy_mps"])):
