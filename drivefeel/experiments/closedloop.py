@@ -97,6 +97,8 @@ STATIC, MOVING = "static", "moving"
 TTC_STEP_S, TTC_HORIZON_S = 0.1, 3.0
 TTC_AHEAD_RAD, TTC_NOT_BEHIND_RAD = math.radians(20.0), math.radians(150.0)
 TTC_STOPPED_MPS = 5e-3
+#: nuPlan's ``least_min_ttc``: the run is within bound while every time to collision exceeds it.
+TTC_LEAST_MIN_S = 0.95
 #: How many of the nearest obstacles the printed summary names (summary.json has them all).
 SUMMARY_OBSTACLES = 3
 
@@ -527,7 +529,8 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     ``min_clearance_m`` is over every obstacle, static and moving (a moving one where it exists),
     and ``obstacles`` gives each one's (name, kind, its least clearance and when, its least time to
     collision and when); ``min_time_to_collision_s`` is nuPlan's (:meth:`_Safety.time_to_collision_s`)
-    at every logged time, ``None`` where no projection collides.
+    at every logged time, ``None`` where no projection collides, and
+    ``time_to_collision_within_bound`` nuPlan's verdict on it (every one above :data:`TTC_LEAST_MIN_S`).
     Steering onset is where the car's front was when the road-wheel angle first reached
     ``onset_steer_rad`` towards the passing side, measured back from the near face of the first
     obstacle in the ego's lane; beside it the two last points to steer for that obstacle.
@@ -590,6 +593,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         "min_time_to_collision_s": None if worst is None else float(ttc[worst]),
         "min_time_to_collision_at_s": None if worst is None else float(times_s[worst]),
         "min_time_to_collision_with": None if worst is None else safety.names[ttc_with[worst]],
+        "time_to_collision_within_bound": worst is None or bool(ttc[worst] > TTC_LEAST_MIN_S),
         "left_road": bool((road_margin <= 0).any()),
         "min_road_margin_m": float(road_margin.min()) if len(road_margin) else None,
         "max_abs_ay_mps2": float(log["ay_mps2"].abs().max()),
@@ -689,7 +693,7 @@ def format_summary(summary: dict) -> str:
     lines = [
         f"scenario {summary['scenario']}: {summary['outcome']}{collided} after {summary['duration_s']:.2f} s ({summary['status']})",
         f"  collision          {'YES' if summary['collision'] else 'no'} (min clearance {number(summary['min_clearance_m'], ' m')}{'; ' + closest if closest else ''})",
-        "  time to collision  " + ("none projected (nuPlan's, 3 s ahead)" if ttc is None else f"min {ttc:.2f} s at {summary['min_time_to_collision_at_s']:.2f} s, with {summary['min_time_to_collision_with']}"),
+        "  time to collision  " + ("none projected (nuPlan's, 3 s ahead)" if ttc is None else f"min {ttc:.2f} s at {summary['min_time_to_collision_at_s']:.2f} s, with {summary['min_time_to_collision_with']} ({'within' if summary['time_to_collision_within_bound'] else 'under'} nuPlan's {TTC_LEAST_MIN_S} s bound)"),
         f"  road edge          {'crossed' if summary['left_road'] else 'never crossed'} (min margin {number(summary['min_road_margin_m'], ' m')})",
         f"  max |ay|           {number(summary['max_abs_ay_mps2'], ' m/s^2')}",
         f"  max |lateral jerk| {number(summary['max_abs_lateral_jerk_mps3'], ' m/s^3')}",

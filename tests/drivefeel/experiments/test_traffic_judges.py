@@ -82,6 +82,7 @@ def test_a_car_driving_into_the_ego_is_a_collision_named_and_timed_and_the_run_s
     assert rows["crossing car"]["kind"] == MOVING and rows["crossing car"]["min_clearance_m"] == 0.0
     assert rows["crossing car"]["min_clearance_at_s"] == s["outcome_s"]
     assert rows["crossing car"]["min_time_to_collision_s"] == 0.0  # nuPlan: 0 while in a collision
+    assert s["min_time_to_collision_s"] == 0.0 and not s["time_to_collision_within_bound"]
     assert rows["parked car"]["kind"] == STATIC and rows["parked car"]["min_clearance_m"] > 100.0
     assert "crossing car" in format_summary(s).splitlines()[0]
 
@@ -150,6 +151,7 @@ def test_a_car_passed_in_the_next_lane_has_its_clearance_and_the_time_to_collisi
     assert s["min_time_to_collision_s"] == pytest.approx(np.nanmin(by_hand[straight])) == pytest.approx(1.7)
     assert s["min_time_to_collision_with"] == "slow car" and s["min_time_to_collision_at_s"] == pytest.approx(1.4)
     assert row["min_time_to_collision_s"] == s["min_time_to_collision_s"]
+    assert s["time_to_collision_within_bound"]  # 1.7 s > nuPlan's 0.95 s
     assert np.isnan(ttc[t >= 3.0]).all()  # beside or behind it in the other lane: no projection meets
 
 
