@@ -82,9 +82,9 @@ def header_for(scenario: Scenario) -> SolutionHeader:
     :class:`SolutionHeader`'s defaults.
 
     :class:`~planner.commonroad.CommonRoadScenario` keeps neither the time step nor the planning
-    problem's id, so they are read from its file. A scenario turned onto x
-    (:func:`planner.scenario.along_straight_road`) was driven in another frame than the file's,
-    and its states would not be the file's: refused with rule ``solution_frame``.
+    problem's id, so they are read from its file. A run whose ego started elsewhere than the
+    file's planning problem (a variation of the scenario) answers another problem: refused with
+    rule ``solution_start``.
     """
     if not isinstance(scenario, CommonRoadScenario):
         return SolutionHeader(scenario_id=scenario.name)
@@ -98,7 +98,7 @@ def header_for(scenario: Scenario) -> SolutionHeader:
     except (TypeError, ValueError, AttributeError):
         raise ScenarioError(scenario.source, f"commonRoad/@timeStepSize, {key}/@id, {key}/initialState/position/point", "solution_header", "a solution needs the file's time step, its planning problem's integer id and the ego's initial position") from None
     if math.hypot(x_m - scenario.ego.x_m, y_m - scenario.ego.y_m) > 1e-6:
-        raise ScenarioError(scenario.source, f"{key}/initialState/position", "solution_frame", f"the run was driven with the road turned onto x (the ego starts at ({scenario.ego.x_m:.2f}, {scenario.ego.y_m:.2f}) m, the file says ({x_m:.2f}, {y_m:.2f}) m), so its states are not in the file's frame; no solution is written")
+        raise ScenarioError(scenario.source, f"{key}/initialState/position", "solution_start", f"the run's ego started at ({scenario.ego.x_m:.2f}, {scenario.ego.y_m:.2f}) m, the file's planning problem at ({x_m:.2f}, {y_m:.2f}) m, so the run answers another problem; no solution is written")
     return SolutionHeader(scenario_id=scenario.benchmark_id or scenario.name, version=scenario.commonroad_version, planning_problem_id=problem_id, time_step_s=step_s)
 
 

@@ -34,12 +34,7 @@ from models import export
 from models.classifiers import CLASSIFIERS
 from planner import prediction
 from planner.mpc_planner import PEAK_INDICES, PathPlanner
-from planner.reference import ReferencePath
 from planner.scenario import (
-    EgoStart,
-    Lane,
-    Road,
-    Scenario,
     StaticObstacle,
     bundled,
     load_bundled,

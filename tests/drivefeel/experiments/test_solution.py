@@ -68,12 +68,12 @@ def test_a_commonroad_files_benchmark_names_the_solution():
 
 
 @needs_tutorial
-def test_a_run_in_another_frame_than_its_files_is_refused_a_solution_naming_the_rule():
+def test_a_run_that_started_elsewhere_than_its_files_problem_is_refused_a_solution_naming_the_rule():
     scenario = read_commonroad(TUTORIAL)
-    turned = dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, x_m=scenario.ego.x_m + 1.0))
+    moved = dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, x_m=scenario.ego.x_m + 1.0))
     with pytest.raises(ScenarioError) as raised:
-        header_for(turned)
-    assert raised.value.rule == "solution_frame" and raised.value.file == str(TUTORIAL)
+        header_for(moved)
+    assert raised.value.rule == "solution_start" and raised.value.file == str(TUTORIAL)
     assert "planningProblem[@id='100']/initialState/position" in str(raised.value)
 
 
