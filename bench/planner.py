@@ -1,6 +1,8 @@
 """Planner speed: the MPC planner's solve per backend, the tracker's step and the closed loop.
 
-At 30 and 60 km/h (the bundled ``single_obstacle_30kmh`` and ``single_obstacle_60kmh``), with the
+On the bundled ``single_obstacle_30kmh`` and ``single_obstacle_60kmh`` (straight), and on
+``curve_50m_53kmh_obstacle`` (an obstacle halfway round a 50 m curve) and
+``overtaking_curve_50m_53kmh`` (the same with an oncoming car: a moving obstacle), with the
 planner's default horizon (N steps, the first ``fine_steps`` of ``dt_s``, then coarser ones up to
 the perception range, at most ``max_horizon_s``; :meth:`planner.settings.PlannerSettings.step_times_s`),
 this script times two planners:
@@ -33,7 +35,9 @@ For each it times
   same problem). Both state what the planner poses: the vehicle and comfort tiers of soft limits,
   the road edges, keep-outs, last point to steer and approach masks, the obstacles' visibility
   (perception range), the stage weights dt_k / mean(dt), and for B the peaks' epigraph and the
-  planner cost ``R (N + 1) planner_cost(features)`` of the last stage's peaks.
+  planner cost ``R (N + 1) planner_cost(features)`` of the last stage's peaks. Opti restates the
+  road's per-stage edges and curvature too, so it runs on the curve; neither is posed with moving
+  obstacles, and do-mpc (whose restatement has constant edges) only on the straight roads.
 
   do-mpc has one ``t_step`` for the whole horizon, and its discrete model one right-hand side, so
   it cannot pose the non-uniform horizon's different step lengths (a time-varying blend of the
@@ -99,7 +103,7 @@ from planner.settings import PlannerSettings  # noqa: E402
 from schemas.signals import INDEX_COLUMNS  # noqa: E402
 from vehicle.params import vehicle  # noqa: E402
 
-SCENARIOS = ("single_obstacle_30kmh", "single_obstacle_60kmh")
+SCENARIOS = ("single_obstacle_30kmh", "single_obstacle_60kmh", "curve_50m_53kmh_obstacle", "overtaking_curve_50m_53kmh")
 BACKENDS = {
     "fatrop compiled": PlannerSettings(solver="fatrop", compile=True),
     "fatrop interpreted": PlannerSettings(solver="fatrop"),
@@ -156,8 +160,8 @@ def receding_horizon(planner: PathPlanner, scenario) -> tuple[np.ndarray, list]:
     step = prediction.discrete(CAR, dt, planner.speed_mps)
     x, past = start_state(scenario), PastPeaks(planner.speed_mps)
     states, plans = [x], []
-    for _ in range(int(round(scenario.duration_s / dt))):
-        plans.append(planner.plan(x, past.value if planner.uses_confidence else None))
+    for k in range(int(round(scenario.duration_s / dt))):
+        plans.append(planner.plan(x, past.value if planner.uses_confidence else None, k * dt))
         u = float(plans[-1].inputs[0])
         past.add(x, u)
         x = np.array(step(x, u)).ravel()
@@ -476,31 +480,11 @@ def bench_planner(name: str, scenario, confidence, labels, skip_closed_loop: boo
         shown = label if planner.backend in label else f"{label} [{planner.backend}]"  # a failed compile shows
         other = f"  (max |y - chosen y| {np.abs(states[:, 1] - chosen_states[:, 1]).max():.1e} m, median cost {np.median([p.cost for p in plans]) / chosen_cost:.3f}x)" if label != CHOSEN else ""
         print(row(shown, f, chosen["median_ms"], build_s, planner.compile_time_s) + other)
-    # Opti: the default (non-uniform) horizon, through the planner's own plan()
-    planner = PathPlanner(scenario, CAR, confidence, BACKENDS[CHOSEN])
-    planner._solver = OptiIpopt(planner, confidence)  # same masks and warm start, the plain formulation
-    states, plans = receding_horizon(planner, scenario)
-    text, _ = restated_row("Opti + IPOPT (MX)", np.array([p.solve_time_s for p in plans]), chosen, np.abs(states[:, 1] - chosen_states[:, 1]).max())
-    print(text + f"; median cost {np.median([p.cost for p in plans]) / chosen_cost:.3f}x; failures {sum(not p.success for p in plans)}")
-    # do-mpc: the uniform-step variant, against the planner on the same variant
-    uniform_settings = uniform_variant(BACKENDS[CHOSEN], scenario.ego.speed_mps)
-    uniform_planner, build_s, _ = timed(PathPlanner, scenario, CAR, confidence, uniform_settings)
-    uniform_states, uniform_plans = receding_horizon(uniform_planner, scenario)
-    uniform = solve_figures(uniform_plans)
-    print(row(f"uniform {uniform_planner.step_times_s[0]:g} s: {CHOSEN}", uniform, chosen["median_ms"], build_s, uniform_planner.compile_time_s) + f"  ({len(uniform_plans)} solves)")
-    result = do_mpc_run(uniform_planner, scenario, confidence)
     ratio = None
-    if result is None:
-        print(f"  {'uniform: do-mpc + IPOPT':<30} not installed (pip install -e '.[bench]')")
+    if scenario.moving:
+        print(f"  {'Opti, do-mpc restatements':<30} not posed with moving obstacles (their per-stage rows are the planner's alone)")
     else:
-        states, times = result
-        deviation = np.abs(states[:, 1] - uniform_states[:, 1]).max()
-        f = time_figures(times)
-        ratio = f["median_ms"] / uniform["median_ms"]
-        print(
-            f"  {'uniform: do-mpc + IPOPT':<30} {'':>7} {'':>8} {f['cold_ms']:>6.1f} ms {f['median_ms']:>6.2f} ms {f['p95_ms']:>6.2f} ms {f['max_ms']:>6.2f} ms {'':>9}  "
-            f"{f['median_ms'] / chosen['median_ms']:>7.2f}x  ({ratio:.2f}x the uniform planner's median; max |y - uniform y| {deviation:.1e} m)"
-        )
+        ratio = restatements(scenario, confidence, chosen, chosen_states, chosen_cost)
     print(
         f"  targets ({CHOSEN}, default horizon): median <= {TARGETS['median_ms']:g} ms {verdict(chosen['median_ms'] <= TARGETS['median_ms'])}, "
         f"p95 <= {TARGETS['p95_ms']:g} ms {verdict(chosen['p95_ms'] <= TARGETS['p95_ms'])}, "
@@ -525,6 +509,39 @@ def bench_planner(name: str, scenario, confidence, labels, skip_closed_loop: boo
             f"  closed loop, st plant, {CHOSEN}: {seconds:.2f} s wall, {rtf:.1f}x real time (planner solves: median {result.summary['planner_solve_median_ms']:.2f} ms, "
             f"p95 {result.summary['planner_solve_p95_ms']:.2f} ms); target >= {TARGETS['rtf']:g}x: {verdict(rtf >= TARGETS['rtf'])}"
         )
+
+
+def restatements(scenario, confidence, chosen: dict, chosen_states: np.ndarray, chosen_cost: float) -> float | None:
+    """Opti's and do-mpc's rows (do-mpc on straight roads only); do-mpc's median over the uniform planner's, if measured."""
+    # Opti: the default (non-uniform) horizon, through the planner's own plan()
+    planner = PathPlanner(scenario, CAR, confidence, BACKENDS[CHOSEN])
+    planner._solver = OptiIpopt(planner, confidence)  # same masks and warm start, the plain formulation
+    states, plans = receding_horizon(planner, scenario)
+    text, _ = restated_row("Opti + IPOPT (MX)", np.array([p.solve_time_s for p in plans]), chosen, np.abs(states[:, 1] - chosen_states[:, 1]).max())
+    print(text + f"; median cost {np.median([p.cost for p in plans]) / chosen_cost:.3f}x; failures {sum(not p.success for p in plans)}")
+    # do-mpc: the uniform-step variant, against the planner on the same variant
+    uniform_settings = uniform_variant(BACKENDS[CHOSEN], scenario.ego.speed_mps)
+    uniform_planner, build_s, _ = timed(PathPlanner, scenario, CAR, confidence, uniform_settings)
+    uniform_states, uniform_plans = receding_horizon(uniform_planner, scenario)
+    uniform = solve_figures(uniform_plans)
+    print(row(f"uniform {uniform_planner.step_times_s[0]:g} s: {CHOSEN}", uniform, chosen["median_ms"], build_s, uniform_planner.compile_time_s) + f"  ({len(uniform_plans)} solves)")
+    if np.abs(uniform_planner.frame.curvature_1pm).max() > 1e-9:
+        print(f"  {'uniform: do-mpc + IPOPT':<30} not posed on a curved road (its restatement's edges are constants)")
+        return None
+    result = do_mpc_run(uniform_planner, scenario, confidence)
+    ratio = None
+    if result is None:
+        print(f"  {'uniform: do-mpc + IPOPT':<30} not installed (pip install -e '.[bench]')")
+    else:
+        states, times = result
+        deviation = np.abs(states[:, 1] - uniform_states[:, 1]).max()
+        f = time_figures(times)
+        ratio = f["median_ms"] / uniform["median_ms"]
+        print(
+            f"  {'uniform: do-mpc + IPOPT':<30} {'':>7} {'':>8} {f['cold_ms']:>6.1f} ms {f['median_ms']:>6.2f} ms {f['p95_ms']:>6.2f} ms {f['max_ms']:>6.2f} ms {'':>9}  "
+            f"{f['median_ms'] / chosen['median_ms']:>7.2f}x  ({ratio:.2f}x the uniform planner's median; max |y - uniform y| {deviation:.1e} m)"
+        )
+    return ratio
 
 
 def main(argv: list[str] | None = None) -> None:

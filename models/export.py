@@ -2,7 +2,10 @@
 
 The document is plain data: the classifier's parameters (scaler, centres, covariances as
 precision matrices, templates, priors, loss matrix, temperature, class costs, training domain),
-the feature order with units and aggregates, how the planner's cost is made of the classifier's
+the feature order with units and aggregates, how the signals were conditioned and differentiated
+before the indices were taken (``signals``: the ingestion's ``[ingest.conditioning]`` and
+``[ingest.derivatives]`` the training rows were made with, so that the closed loop makes its
+planner's past and its judges' indices the same way), how the planner's cost is made of the classifier's
 (``planner_cost``, :mod:`models.envelope`), the monotonicity audits of both, and a SHA-256
 checksum of the parameters and the planner cost's description. :func:`load` rebuilds the CasADi
 confidence function and the planner's cost from the document alone: no MLflow, no pickle, no
@@ -16,7 +19,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -25,10 +28,11 @@ import numpy as np
 from foundation.files import atomic_write
 from models import audit, cost, domain, envelope
 from schemas.signals import INDEX_COLUMNS
-from vehicle.indices import AGGREGATES, Aggregates
+from vehicle.conditioning import Conditioning
+from vehicle.indices import AGGREGATES, Aggregates, DerivativeFilter
 
 FORMAT = "drivefeel-confidence-model"
-VERSION = 3
+VERSION = 4
 #: The features the planner feeds in, in this order, in these units.
 FEATURE_UNITS = {"vx_mps": "m/s", "ay_mps2": "m/s^2", "yaw_rate_radps": "rad/s", "lateral_jerk_mps3": "m/s^3", "yaw_acc_radps2": "rad/s^2"}
 
@@ -41,10 +45,18 @@ def _checksum(parameters: dict, planner_cost: dict) -> str:
     return hashlib.sha256(json.dumps({"parameters": parameters, "planner_cost": planner_cost}, sort_keys=True, allow_nan=False).encode()).hexdigest()
 
 
-def document(classifier, name: str, provenance: dict | None = None, aggregates: Aggregates = Aggregates(), planner_cost: dict | None = None) -> dict:
+def document(
+    classifier,
+    name: str,
+    provenance: dict | None = None,
+    aggregates: Aggregates = Aggregates(),
+    planner_cost: dict | None = None,
+    conditioning: Conditioning = Conditioning(),
+    derivatives: DerivativeFilter = DerivativeFilter(),
+) -> dict:
     """The export of a fitted classifier of :mod:`models.classifiers` (``name``: its CLASSIFIERS key),
-    with its features' definition (each index's aggregate over a manoeuvre, as its training rows
-    had them), its training domain (in the parameters), the planner cost's description
+    with its features' definition (each index's aggregate over a manoeuvre, and the signals'
+    conditioning and differentiator, as its training rows had them), its training domain (in the parameters), the planner cost's description
     (:func:`models.envelope.spec`) and the monotonicity audits (:mod:`models.audit`) of the
     classifier's cost and of the planner's."""
     parameters = classifier.parameters()
@@ -58,6 +70,7 @@ def document(classifier, name: str, provenance: dict | None = None, aggregates: 
         "version": VERSION,
         "classifier": name,
         "features": [{"name": n, "unit": FEATURE_UNITS[n], "aggregate": getattr(aggregates, n)} for n in INDEX_COLUMNS],
+        "signals": {"conditioning": asdict(conditioning), "derivatives": asdict(derivatives)},
         "parameters": parameters,
         "planner_cost": planner_cost,
         "checksum": _checksum(parameters, planner_cost),
@@ -87,6 +100,8 @@ class ConfidenceModel:
     provenance: dict
     planner_points: np.ndarray
     document: dict
+    conditioning: Conditioning
+    derivatives: DerivativeFilter
 
     @property
     def parameters(self) -> dict:
@@ -167,6 +182,7 @@ def validate(doc: Any) -> dict:
         Aggregates(**{f["name"]: f.get("aggregate") for f in features})
     except (TypeError, ValueError) as error:
         _fail("features", f"each needs its aggregate ({', '.join(AGGREGATES)}): {error}")
+    _signals(doc.get("signals"))
     p = doc.get("parameters")
     if not isinstance(p, dict):
         _fail("parameters", "must be an object")
@@ -241,7 +257,16 @@ def load(source: Path | dict) -> ConfidenceModel:
     aggregates = Aggregates(**{f["name"]: f["aggregate"] for f in doc["features"]})
     function = cost.build(parameters)
     planner_function, points = envelope.build(parameters, doc["planner_cost"], function)
-    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, points, doc)
+    conditioning, derivatives = _signals(doc["signals"])
+    return ConfidenceModel(function, planner_function, _domain_function(parameters), tuple(parameters["classes"]), tuple(INDEX_COLUMNS), aggregates, doc.get("classifier", ""), doc.get("provenance") or {}, points, doc, conditioning, derivatives)
+
+
+def _signals(value: Any) -> tuple[Conditioning, DerivativeFilter]:
+    """The document's ``signals``: the conditioning and the differentiator of the training rows."""
+    try:
+        return Conditioning(**value["conditioning"]), DerivativeFilter(**value["derivatives"])
+    except (TypeError, KeyError, ValueError) as error:
+        _fail("signals", f"must give the training rows' conditioning and derivatives settings ({', '.join(Conditioning.__dataclass_fields__)}; {', '.join(DerivativeFilter.__dataclass_fields__)}): {error!r}")
 
 
 def _domain_function(parameters: dict):

@@ -29,7 +29,8 @@ from models import baselines, ceiling, evaluation, export
 from models.settings import ModelSettings
 from schemas.session import TESTS
 from schemas.signals import INDEX_COLUMNS
-from vehicle.indices import Aggregates
+from vehicle.conditioning import Conditioning
+from vehicle.indices import Aggregates, DerivativeFilter
 
 EXPORT_FILE = "confidence-model.json"
 MODEL_CODE = Path(__file__).with_name("mlflow_model.py")
@@ -74,9 +75,12 @@ def read_dataset(path: Path) -> tuple[pd.DataFrame, str]:
     if table["label"].nunique() < 2:
         raise TrainingError(f"{path}: {len(table)} labelled runs with {table['label'].nunique()} label(s); training needs at least two")
     try:
-        table.attrs["aggregates"] = Aggregates(**read_parquet_metadata(path)["aggregates"])
+        metadata = read_parquet_metadata(path)
+        table.attrs["aggregates"] = Aggregates(**metadata["aggregates"])
+        table.attrs["conditioning"] = Conditioning(**metadata["signals"]["conditioning"])
+        table.attrs["derivatives"] = DerivativeFilter(**metadata["signals"]["derivatives"])
     except (KeyError, TypeError, ValueError):
-        raise TrainingError(f"{path}: no feature definition (how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
+        raise TrainingError(f"{path}: no feature definition (how the signals were conditioned and differentiated, and how each index is aggregated over a run) in its metadata; run `drivefeel ingest` again to rebuild it") from None
     return table, hashlib.sha256(data).hexdigest()
 
 
@@ -331,7 +335,7 @@ def _train(data_path: Path, settings: ModelSettings, tracking_uri: str | None, c
                 path = Path(scratch) / classifier / EXPORT_FILE
                 path.parent.mkdir()
                 run_id = mlflow.active_run().info.run_id
-                doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}, aggregates=table.attrs["aggregates"])
+                doc = export.document(fitted, classifier, {"mlflow_run_id": run_id, "data_sha256": data_hash}, aggregates=table.attrs["aggregates"], conditioning=table.attrs["conditioning"], derivatives=table.attrs["derivatives"])
                 export.write(path, doc)
                 monotonicity, planner = doc["audit"]["monotonicity"], doc["audit"]["planner_monotonicity"]
                 mlflow.log_metrics({"monotone_sweeps": monotonicity["monotone"], "rewarding_sweeps": monotonicity["rewarding"], "audit_sweeps": monotonicity["sweeps"]})

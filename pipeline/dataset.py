@@ -19,6 +19,7 @@ from foundation.files import sha256, write_json, write_parquet
 from pipeline import scores
 from schemas.questionnaire import ITEMS
 from schemas.signals import INDEX_COLUMNS
+from vehicle.conditioning import Conditioning
 from vehicle.indices import Aggregates, DerivativeFilter, run_indices
 
 RUN_KEYS = ("session_id", "run_id", "driver_id", "test", "simulated", "target_speed_mps")
@@ -59,7 +60,7 @@ def runs_table(sessions: pd.DataFrame, questionnaire: pd.DataFrame, indices: pd.
     return rows[list(COLUMNS)].sort_values(keys, ignore_index=True)
 
 
-def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.DataFrame, settings: DatasetSettings, derivatives: DerivativeFilter) -> pd.DataFrame | None:
+def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.DataFrame, settings: DatasetSettings, derivatives: DerivativeFilter, conditioning: Conditioning) -> pd.DataFrame | None:
     """Rebuild ``out/runs.parquet`` unless the store's sessions and the configuration are unchanged.
 
     The key is the manifest's record of every session (its inputs and rules) plus the configuration
@@ -74,7 +75,9 @@ def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.
     columns = ["session_id", "run_id", *INDEX_COLUMNS]
     indices = [run_indices(pd.read_parquet(store.samples(sid), columns=columns), settings.aggregates) for sid in with_runs]
     table = runs_table(sessions, questionnaire, pd.concat(indices, ignore_index=True) if indices else pd.DataFrame(columns=columns), settings, hash_)
-    write_parquet(store.runs, table, metadata={"aggregates": asdict(settings.aggregates)})  # the features' definition, for training
+    # the features' definition, for training and the export: how the signals were conditioned and
+    # differentiated, and how each index is aggregated over a run
+    write_parquet(store.runs, table, metadata={"aggregates": asdict(settings.aggregates), "signals": {"conditioning": asdict(conditioning), "derivatives": asdict(derivatives)}})
     manifest["dataset"] = {"key": key, "config_hash": hash_, "config": {"dataset": asdict(settings), "derivatives": asdict(derivatives)}}
     write_json(store.manifest, manifest)
     return table

@@ -592,6 +592,6 @@ def ingest(
         run = _Run(raw_root, out, settings, tables, manifest, rules_hash, dict(manifest["sessions"]), figures)
         with tqdm(total=len(folders), unit="session", disable=not progress, desc="ingest", leave=False) as bar:
             outcomes += _in_threads(run, folders, bar) if client is None else _on_dask(run, folders, bar, client)
-        rebuilt = dataset.update(out, manifest, tables.frames["sessions"], tables.frames["questionnaire"], dataset_settings, settings.derivatives)
+        rebuilt = dataset.update(out, manifest, tables.frames["sessions"], tables.frames["questionnaire"], dataset_settings, settings.derivatives, settings.conditioning)
     quarantined = sorted(s for s, entry in manifest["sessions"].items() if entry["failures"])
     return IngestResult(outcomes, quarantined, rebuilt)

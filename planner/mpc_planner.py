@@ -93,6 +93,8 @@ SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance", "comfort")
 RESCUED = "rescued by ipopt"
 #: The lateral indices whose peaks over the manoeuvre the confidence term reads (an epigraph).
 PEAK_INDICES = LATERAL_INDICES
+#: The parameters of each moving obstacle at each predicted point (:meth:`PathPlanner._moving_rows`).
+MOVING_ROWS = 5
 #: The epigraph's tightening: this much confidence cost per peak the size of the model's
 #: ``peak_scale`` (the training domain's largest), a thousandth of the class costs' range.
 TIGHTENING = 1e-3
@@ -151,7 +153,6 @@ class PathPlanner:
         self._edges_d_m = tuple(self._along_frame(edge) for edge in (scenario.road.right_edge_xy_m, scenario.road.left_edge_xy_m))
         self.obstacles = tuple(self.in_frame(o) for o in scenario.obstacles)
         self.moving = scenario.moving
-        self.moving_sides = np.array([self._passing_side(self._moving_box(o, *self._first_pose(o))) for o in self.moving])
         steady = steady_state_per_curvature(vehicle, self.speed_mps)
         self._heading_per_curvature, self._steer_per_curvature = float(steady[1]), float(steady[4])
         self.obstacle_sides = np.array([self._passing_side(o) for o in self.obstacles])
@@ -182,12 +183,6 @@ class PathPlanner:
         s, d = self.frame.to_frenet(obstacle.x_m, obstacle.y_m)
         relative = math.remainder(obstacle.psi_rad - float(self.frame.heading_at(s)), 2 * math.pi)
         return dataclasses.replace(obstacle, x_m=float(s), y_m=float(d), psi_rad=relative)
-
-    def _first_pose(self, obstacle) -> tuple[float, float]:
-        """A moving obstacle's ``(s, d)`` in the frame when it first appears."""
-        x, y, _ = obstacle.trajectory.pose_at([obstacle.trajectory.t_s[0]])
-        s, d = self.frame.to_frenet(x, y)
-        return float(s[0]), float(d[0])
 
     @staticmethod
     def _moving_box(obstacle, s_m, d_m) -> StaticObstacle:
@@ -272,16 +267,17 @@ class PathPlanner:
         weight_k = casadi.SX.sym("weight")
         # the road where the stage is: its edges as offsets, and its curvature's steady heading and steering
         right_k, left_k, kappa_k = casadi.SX.sym("right_edge_d"), casadi.SX.sym("left_edge_d"), casadi.SX.sym("curvature")
-        # each moving obstacle where it will be at the stage's time: s, d, its field's weight (there and seen), its keep-out's mask
+        # each moving obstacle where it will be at the stage's time: s, d, its field's weight (there
+        # and seen), its keep-out's mask and the side it is passed on there
         n_moving = len(self.moving)
-        moving_k = casadi.SX.sym("moving", 4 * n_moving)
-        moving_boxes = [self._moving_box(o, moving_k[4 * i], moving_k[4 * i + 1]) for i, o in enumerate(self.moving)]
+        moving_k = casadi.SX.sym("moving", MOVING_ROWS * n_moving)
+        moving_boxes = [self._moving_box(o, moving_k[MOVING_ROWS * i], moving_k[MOVING_ROWS * i + 1]) for i, o in enumerate(self.moving)]
         indices, sideslip = out(xk[:6], uk, self.speed_mps)
         px, py, psi = xk[0], xk[1], xk[2]  # s, d and the heading error (planner.prediction.ROAD_STATES)
         psi_steady, steer_steady = self._heading_per_curvature * kappa_k, self._steer_per_curvature * kappa_k
         j_track = py**2 + s.heading_weight * (psi - psi_steady) ** 2 + s.steer_rate_weight * uk**2
         obstacle_field = sum((seen[i] * fields.obstacle_potential(px, py, o, v.length_m, v.width_m, s.fields) for i, o in enumerate(self.obstacles)), casadi.SX(0))
-        obstacle_field += sum((moving_k[4 * i + 2] * fields.obstacle_potential(px, py, box, v.length_m, v.width_m, s.fields) for i, box in enumerate(moving_boxes)), casadi.SX(0))
+        obstacle_field += sum((moving_k[MOVING_ROWS * i + 2] * fields.obstacle_potential(px, py, box, v.length_m, v.width_m, s.fields) for i, box in enumerate(moving_boxes)), casadi.SX(0))
         j_scene = w.S * obstacle_field + w.L * fields.road_potential(py, right_k, left_k, v.width_m, s.fields)
         penalty = s.slack_weight * (casadi.sum1(sk[:3]) + casadi.sumsqr(sk[:3])) + comfort.slack_weight * (sk[3] + sk[3] ** 2)
         g, lbg, ubg = [], [], []
@@ -305,7 +301,7 @@ class PathPlanner:
         for i, o in enumerate(self.obstacles):
             g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
         for i, box in enumerate(moving_boxes):
-            g.append(moving_k[4 * i + 3] * (self.moving_sides[i] * (py - box.y_m) - self._half_extents(box)[1]) + sk[2])
+            g.append(moving_k[MOVING_ROWS * i + 3] * (moving_k[MOVING_ROWS * i + 4] * (py - box.y_m) - self._half_extents(box)[1]) + sk[2])
         g.append(onset_k * (self.side * (xk[5] - steer_steady) - s.onset_steer_rad) + sk[2])
         g.append(approach_k * (self.side * (psi - psi_steady) + s.approach_heading_tolerance_rad) + sk[2])
         lbg += [0.0] * (n_obstacles + n_moving + 2)
@@ -332,7 +328,7 @@ class PathPlanner:
         width = n_x + 1 + n_slack
         n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + 4 * n_moving * (n + 1))
+        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + MOVING_ROWS * n_moving * (n + 1))
         x0, past = p[:6], p[6 : 6 + n_peaks]
         rest = p[6 + n_peaks :]
         onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
@@ -340,7 +336,7 @@ class PathPlanner:
         step_curvature = rest[5 * n + 5 : 6 * n + 5]  # each step's mean curvature: the road's turn over it by its length
         beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
         visible = rest[6 * n + 5 + n_obstacles * (n + 1) : 6 * n + 5 + n_obstacles * (n + 2)]
-        moving = casadi.reshape(rest[6 * n + 5 + n_obstacles * (n + 2) :], 4 * n_moving, n + 1)
+        moving = casadi.reshape(rest[6 * n + 5 + n_obstacles * (n + 2) :], MOVING_ROWS * n_moving, n + 1)
         self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
         self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
         self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
@@ -453,18 +449,21 @@ class PathPlanner:
         return np.array(rows, float).reshape(len(rows), predicted_x_m.size)
 
     def _moving_rows(self, state: np.ndarray, predicted_x_m: np.ndarray, time_s: float) -> np.ndarray:
-        """Per moving obstacle and predicted point (4 rows each, points as columns): its ``s`` and
-        ``d`` at the point's time, its field's weight (1 where it exists and its near face is
-        within the perception range of the car's front now) and its keep-out's mask (1 where the
-        predicted point lies beside it then)."""
+        """Per moving obstacle and predicted point (:data:`MOVING_ROWS` rows each, points as
+        columns): its ``s`` and ``d`` at the point's time, its field's weight (1 where it exists
+        and its near face is within the perception range of the car's front now), its keep-out's
+        mask (1 where the predicted point lies beside it then) and the side it is passed on there
+        (:meth:`_passing_side` of where it is then: a car that changes lanes is passed on the side
+        it has left)."""
         rows = []
         front = state[0] + self.vehicle.length_m / 2
         for o in self.moving:
             s, d, present = self.moving_in_frame(o, time_s + self.times_s)
-            box = self._moving_box(o, 0.0, 0.0)
+            along = self._half_extents(self._moving_box(o, 0.0, 0.0))[0]
             weight = present * (s - o.length_m / 2 - front <= self.settings.perception_range_m)
-            rows += [s, d, weight, weight * (np.abs(predicted_x_m - s) <= self._half_extents(box)[0])]
-        return np.array(rows, float).reshape(4 * len(self.moving), predicted_x_m.size)
+            sides = [self._passing_side(self._moving_box(o, float(sk), float(dk))) for sk, dk in zip(s, d)]
+            rows += [s, d, weight, weight * (np.abs(predicted_x_m - s) <= along), sides]
+        return np.array(rows, float).reshape(MOVING_ROWS * len(self.moving), predicted_x_m.size)
 
     def _approach(self, predicted_x_m: np.ndarray, visible: np.ndarray) -> np.ndarray:
         """1 at the predicted points (after the first) still short of an obstacle in the ego's lane.

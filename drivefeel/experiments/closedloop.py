@@ -19,12 +19,25 @@ Otherwise the loop falls back, and records each fallback with the solver's statu
     length ahead of the car and the car could still stop at ``comfortable_brake_mps2`` short of
     the nearest obstacle ahead in its lane one period from now; the planner is asked again at
     every period.
+``swerve_and_brake``
+    Where the solver found a plan that is not safe (it gave up a keep-out under pressure) and the
+    car could no longer stop short of the obstacle ahead in its lane even at ``max_brake_mps2``:
+    follow that plan and brake at ``max_brake_mps2``; the planner is asked again at every period,
+    at the lower speed, where the same road allows a sharper path. A safe plan ends it.
 ``lane_keeping_brake``
     Otherwise: follow the centre of the lane the car is in and brake, at
     ``comfortable_brake_mps2`` or harder (up to ``max_brake_mps2``) when an obstacle ahead in that
-    lane needs it, commanding the plant's deceleration directly. The planner plans at constant
-    speed, so braking is final: the run ends when the car is down to ``stop_speed_mps`` (status
-    ``stopped``).
+    lane needs it, commanding the plant's deceleration directly. This braking is final: the run
+    ends when the car is down to ``stop_speed_mps`` (status ``stopped``).
+
+Speed: the plant's speed holder follows a reference that rises at ``comfortable_acceleration_mps2``
+towards the target speed (:func:`target_speed_mps`: the start speed held, or the goal's speed
+interval) and restarts from the measured speed after a brake. A run from rest starts the plant at
+``stop_speed_mps`` (its models are singular at standstill) and follows its lane's centre without a
+plan up to ``min_planning_speed_mps``. The planner predicts at the speed it measures, held over its
+horizon, as the paper's planner does; the loop keeps one planner per ``speed_band_mps`` from the
+start speed (built on first use, :class:`_Planners`), so a run at a held speed uses one planner at
+exactly its speed, as before.
 
 Moving obstacles (``Scenario.moving``) are judged where they are when it matters: at the plan's
 predicted times in the plan check, at the current time for the brake's gap ahead and the collision
@@ -81,6 +94,9 @@ from vehicle.steering_point import (
 HORIZON_STATES = ("x_m", "y_m", "psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
 #: Loop modes, in the log's ``mode`` column.
 PLAN, SHIFTED_PLAN, LANE_KEEPING_BRAKE = "plan", "shifted_plan", "lane_keeping_brake"
+#: The loop's modes besides those: following the lane without a plan below the planning speed
+#: (from rest), and following an unsafe plan while braking hard (no room left to stop in the lane).
+LANE_FOLLOWING, SWERVE_AND_BRAKE = "lane_following", "swerve_and_brake"
 #: A plan whose comfort slack exceeds this (m/s² of lateral acceleration) used more than comfort.
 COMFORT_TOLERANCE_MPS2 = 1e-3
 #: How the loop's control ended, the summary's ``status``: braked to a stop, or not.
@@ -177,37 +193,39 @@ def stitched_state(states: np.ndarray, times_s: np.ndarray, elapsed_s: float, me
     return measured
 
 
-def path_indices(log: pd.DataFrame, conditioning: Conditioning = Conditioning()) -> pd.DataFrame:
+def path_indices(log: pd.DataFrame, conditioning: Conditioning = Conditioning(), derivatives: DerivativeFilter = DerivativeFilter()) -> pd.DataFrame:
     """The five indices at every point of an executed path, per sample as at ingestion: the
-    signals conditioned as the run logs were (the low-pass of ``[ingest.conditioning]``'s
-    defaults), then the two derivatives from the ingestion's differentiator. The log's own
-    ``lateral_jerk_mps3`` (of the unfiltered a_y, for the summary) is not this index."""
+    signals conditioned as the run logs were, then the two derivatives from the ingestion's
+    differentiator (a confidence model's export says which: :attr:`models.export.ConfidenceModel.conditioning`
+    and ``derivatives``; the defaults are ``[ingest]``'s). The log's own ``lateral_jerk_mps3``
+    (of the unfiltered a_y, for the summary) is not this index."""
     t = log["t_s"].to_numpy()
     frame = conditioned(log[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].reset_index(drop=True), conditioning)
-    frame["lateral_jerk_mps3"] = _derivative(t, frame["ay_mps2"].to_numpy())
-    frame["yaw_acc_radps2"] = _derivative(t, frame["yaw_rate_radps"].to_numpy())
+    frame["lateral_jerk_mps3"] = _derivative(t, frame["ay_mps2"].to_numpy(), derivatives)
+    frame["yaw_acc_radps2"] = _derivative(t, frame["yaw_rate_radps"].to_numpy(), derivatives)
     return frame[list(INDEX_COLUMNS)].set_axis(log.index)
 
 
-def _derivative(t_s: np.ndarray, values: np.ndarray) -> np.ndarray:
-    return derivative(t_s, values, DerivativeFilter()) if len(values) > 3 else np.zeros(len(values))
+def _derivative(t_s: np.ndarray, values: np.ndarray, derivatives: DerivativeFilter = DerivativeFilter()) -> np.ndarray:
+    return derivative(t_s, values, derivatives) if len(values) > 3 else np.zeros(len(values))
 
 
-def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False, conditioning: Conditioning = Conditioning()) -> np.ndarray:
+def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False, conditioning: Conditioning = Conditioning(), derivatives: DerivativeFilter = DerivativeFilter()) -> np.ndarray:
     """The executed manoeuvre's aggregates (peaks) of ``names`` so far, as the training rows define
     them. While the run goes on (``finished=False``), a derived index counts only its settled
     samples (:func:`vehicle.indices.settled_samples`): the differentiator's edge at the newest
     sample is not yet what the finished run's derivative will be there (at 10 km/h it put
     spurious peaks of lateral jerk into the planner's past, which then spent them), nor, for
     every index, the low-pass's (:func:`vehicle.conditioning.settled_low_pass_samples`).
-    ``conditioning`` is how the rows are conditioned first (the ingestion's, as the plant's
-    signals are raw; off for samples that were conditioned already)."""
+    ``conditioning`` is how the rows are conditioned first (the training rows', as the plant's
+    signals are raw; off for samples that were conditioned already), ``derivatives`` the
+    differentiator."""
     frame = pd.DataFrame(rows, columns=["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"])
-    indices = path_indices(frame, conditioning)
+    indices = path_indices(frame, conditioning, derivatives)
     n = len(frame)
     dt = float(np.median(np.diff(frame["t_s"]))) if n > 1 else 0.0
     low_passed = n if finished or n < 2 else settled_low_pass_samples(n, dt, conditioning)
-    derived = n if finished or n < 2 else min(low_passed, settled_samples(n, dt, DerivativeFilter()))
+    derived = n if finished or n < 2 else min(low_passed, settled_samples(n, dt, derivatives))
     peaks = []
     for name in names:
         values = indices[name].to_numpy()
@@ -433,44 +451,55 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
         The champion's export for the planner's ``J_confidence``; ``None`` leaves it out.
     settings : LoopSettings
     """
-    speed = scenario.ego.speed_mps
-    planner_settings = dataclasses.replace(settings.planner, replan_period_s=settings.planner_period_s)
-    planner = PathPlanner(scenario, vehicle, confidence, planner_settings)
+    target = target_speed_mps(scenario, settings)
+    start_speed = max(scenario.ego.speed_mps, settings.stop_speed_mps)
+    planners = _Planners(scenario, vehicle, confidence, settings)
+    planner = planners.at(max(start_speed, settings.min_planning_speed_mps))
+    first_planner = planner
     tracker = PathTracker(vehicle, settings.tracker)
-    plant = Plant(vehicle, settings.plant, speed_mps=speed, x_m=scenario.ego.x_m, y_m=scenario.ego.y_m, psi_rad=scenario.ego.psi_rad)
+    plant = Plant(vehicle, settings.plant, speed_mps=start_speed, x_m=scenario.ego.x_m, y_m=scenario.ego.y_m, psi_rad=scenario.ego.psi_rad)
     safety = _Safety(scenario, vehicle)
     dt = settings.tracker.dt_s
     per_plan = max(1, int(round(settings.planner_period_s / dt)))
     steps = int(round(scenario.duration_s / dt))
-    deceleration = 0.0
+    deceleration, speed_reference = 0.0, start_speed
     rows, horizons, fallbacks = [], [], []
     reference: ReferencePath | None = None
-    accepted: np.ndarray | None = None  # the states of the plan in force, made at accepted_at
-    accepted_at = 0.0
+    accepted: np.ndarray | None = None  # the states of the plan in force, made at accepted_at by accepted_by
+    accepted_at, accepted_by = 0.0, planner
     mode, outcome, brake_lane, n_plans = PLAN, None, None, 0
     for k in range(steps + 1):
         m = plant.measure() | {"t_s": k * dt}  # the step's time without the plant's summed rounding
         planned: Plan | None = None
-        if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE:
+        if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE and m["vx_mps"] < settings.min_planning_speed_mps:
+            mode, reference, accepted = LANE_FOLLOWING, _lane_ahead(scenario.ego_lane, m["x_m"], m["y_m"], max(10.0, 2 * m["vx_mps"])), None
+        elif k % per_plan == 0 and mode != LANE_KEEPING_BRAKE:
+            planner = planners.at(m["vx_mps"])
             state = np.array([m["x_m"], m["y_m"], m["psi_rad"], m["vy_mps"], m["yaw_rate_radps"], m["steer_rad"]])
             measured = state
             if mode == PLAN and accepted is not None:
-                state = stitched_state(accepted, planner.times_s, m["t_s"] - accepted_at, state, settings)
-            past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates) if planner.uses_confidence else None
+                state = stitched_state(accepted, accepted_by.times_s, m["t_s"] - accepted_at, state, settings)
+            past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates, conditioning=confidence.conditioning, derivatives=confidence.derivatives) if planner.uses_confidence else None
             planned = planner.plan(state, past, m["t_s"])
             reason = "" if planned.success else f"solver: {planned.status}"
             reason = reason or safety.unsafe(planned.states, m["t_s"] + planner.times_s)
             horizons.append(_horizon_rows(n_plans, m["t_s"], planner.times_s, planned, accepted=not reason, stitched=state is not measured))
             n_plans += 1
             if not reason:
-                reference, mode = plan_reference(planned.states, speed), PLAN
-                accepted, accepted_at = planned.states, m["t_s"]
+                reference, mode = plan_reference(planned.states, planner.speed_mps), PLAN
+                accepted, accepted_at, accepted_by = planned.states, m["t_s"], planner
             else:
                 lane = _nearest_lane(scenario, m["x_m"], m["y_m"])
                 gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], lane, m["t_s"]) - settings.planner.limits.clearance_m
-                stopping = m["vx_mps"] * settings.planner_period_s + m["vx_mps"] ** 2 / (2 * settings.comfortable_brake_mps2)
+                reach = m["vx_mps"] * settings.planner_period_s
+                stopping, hardest = (reach + m["vx_mps"] ** 2 / (2 * brake) for brake in (settings.comfortable_brake_mps2, settings.max_brake_mps2))
                 usable = reference is not None and reference.x_m[-1] - m["x_m"] > vehicle.length_m and gap > stopping
-                mode = SHIFTED_PLAN if usable else LANE_KEEPING_BRAKE
+                if usable:
+                    mode = SHIFTED_PLAN
+                elif planned.success and gap <= hardest:
+                    mode, reference = SWERVE_AND_BRAKE, plan_reference(planned.states, planner.speed_mps)
+                else:
+                    mode = LANE_KEEPING_BRAKE
                 fallbacks.append({"t_s": m["t_s"], "fallback": mode, "status": planned.status, "reason": reason})
         if mode == LANE_KEEPING_BRAKE:
             brake_lane = brake_lane or _nearest_lane(scenario, m["x_m"], m["y_m"])
@@ -478,12 +507,18 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             gap = safety.gap_ahead_m(m["x_m"], m["y_m"], m["psi_rad"], brake_lane, m["t_s"])
             needed = m["vx_mps"] ** 2 / (2 * max(gap - settings.planner.limits.clearance_m, 0.1))
             deceleration = min(max(needed, settings.comfortable_brake_mps2), settings.max_brake_mps2)
+        elif mode == SWERVE_AND_BRAKE:
+            deceleration = settings.max_brake_mps2
+        else:
+            deceleration = 0.0
+        braking = mode in (LANE_KEEPING_BRAKE, SWERVE_AND_BRAKE)
         out = tracker.step(m, reference)
         rows.append(
             {
                 **m,
                 "steer_cmd_rad": out.steer_cmd_rad,
-                "brake_mps2": deceleration if mode == LANE_KEEPING_BRAKE else 0.0,
+                "brake_mps2": deceleration,
+                "speed_reference_mps": np.nan if braking else speed_reference,
                 "mode": mode,
                 "plan_status": planned.status if planned else None,
                 "plan_iterations": planned.iterations if planned else np.nan,
@@ -500,13 +535,48 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
         if outcome is not None:
             break
         if k < steps:
-            plant.advance(out.steer_cmd_rad, dt, acceleration_mps2=-deceleration if mode == LANE_KEEPING_BRAKE else None)
+            if braking:
+                speed_reference = m["vx_mps"]  # after the brake the reference rises again from here
+                plant.advance(out.steer_cmd_rad, dt, acceleration_mps2=-deceleration)
+            else:
+                step = settings.comfortable_acceleration_mps2 * dt
+                speed_reference = float(np.clip(target, speed_reference - step, speed_reference + step))
+                plant.advance(out.steer_cmd_rad, dt, target_speed_mps=speed_reference)
     log = pd.DataFrame(rows)
     log["lateral_jerk_mps3"] = _derivative(log["t_s"].to_numpy(), log["ay_mps2"].to_numpy())
     horizon_frame = _horizon_frame(horizons)
     fallback_frame = pd.DataFrame(fallbacks, columns=["t_s", "fallback", "status", "reason"])
-    summary = summarise(scenario, vehicle, log, fallback_frame, planner, settings, outcome or Outcome(TIME_LIMIT, rows[-1]["t_s"]))
+    summary = summarise(scenario, vehicle, log, fallback_frame, first_planner, settings, outcome or Outcome(TIME_LIMIT, rows[-1]["t_s"]))
     return LoopResult(log, horizon_frame, fallback_frame, summary)
+
+
+def target_speed_mps(scenario: Scenario, settings: LoopSettings) -> float:
+    """The speed the loop's reference rises or falls to: the start speed held, brought into the
+    goal's speed interval where it has one; from rest, the interval's middle or ``cruise_speed_mps``."""
+    speed, goal = scenario.ego.speed_mps, scenario.goal
+    interval = goal.speed_mps if goal is not None else None
+    if speed > 0:
+        return float(np.clip(speed, *interval)) if interval is not None else speed
+    return float(np.mean(interval)) if interval is not None else settings.cruise_speed_mps
+
+
+class _Planners:
+    """One planner per speed band (``speed_band_mps`` wide, from the start speed), built on first
+    use: the planner predicts at a held speed, which the band's is."""
+
+    def __init__(self, scenario: Scenario, vehicle: VehicleParams, confidence, settings: LoopSettings):
+        self.scenario, self.vehicle, self.confidence, self.settings = scenario, vehicle, confidence, settings
+        self.anchor_mps = max(scenario.ego.speed_mps, settings.min_planning_speed_mps)
+        self._built: dict[int, PathPlanner] = {}
+
+    def at(self, speed_mps: float) -> PathPlanner:
+        band = int(round((speed_mps - self.anchor_mps) / self.settings.speed_band_mps))
+        if band not in self._built:
+            speed = max(self.anchor_mps + band * self.settings.speed_band_mps, self.settings.min_planning_speed_mps)
+            scenario = dataclasses.replace(self.scenario, ego=dataclasses.replace(self.scenario.ego, speed_mps=speed))
+            settings = dataclasses.replace(self.settings.planner, replan_period_s=self.settings.planner_period_s)
+            self._built[band] = PathPlanner(scenario, self.vehicle, self.confidence, settings)
+        return self._built[band]
 
 
 def _horizon_rows(index: int, t_s: float, times_s: np.ndarray, plan: Plan, accepted: bool, stitched: bool) -> np.ndarray:
@@ -564,7 +634,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     offset_m = lane.lateral_offset_m(log["x_m"].to_numpy(), log["y_m"].to_numpy())
     manoeuvre_onset = None
     ahead = [o for o in planner.obstacles if planner.in_the_way(o)]  # in the frame: x_m along the road, y_m across
-    speed = scenario.ego.speed_mps
+    speed = target_speed_mps(scenario, settings)  # the speed it avoids at: the held speed, or the one a run from rest speeds up to
     if ahead:
         first = min(ahead, key=lambda o: o.x_m)
         near_face = first.x_m - first.length_m / 2

@@ -40,6 +40,21 @@ class LoopSettings:
         steering unwind in the 0.1 s the plan is in force, the next plan starts from the unwound
         state and schedules it again, and planner B drove 0.6 m further across than any of its
         plans meant, off the road. Set ``stitch_lateral_m = 0`` to plan from the measured state.
+    comfortable_acceleration_mps2 : float
+        How fast the speed reference rises towards the target speed (from rest, or after a brake):
+        1.5 m/s^2, within nuPlan's comfortable longitudinal acceleration (at most 2.40 m/s^2) with
+        room for the speed holder's overshoot.
+    speed_band_mps : float
+        The planner predicts at the speed it measures, held over its horizon; the loop keeps one
+        planner per band of this width from the start speed (built on first use), so a run at a
+        held speed keeps one planner at exactly its speed.
+    cruise_speed_mps : float
+        The speed a run from rest speeds up to when its goal gives no speed interval: 50 km/h,
+        the usual urban limit.
+    min_planning_speed_mps : float
+        Below this speed (a start from rest) the car follows its lane's centre without a plan:
+        10 km/h, the lowest speed of the paper's psychological last point to steer (the planner's
+        onset constraint is not defined below it) and of the bundled scenarios.
     """
 
     planner_period_s: float = 0.1
@@ -51,6 +66,10 @@ class LoopSettings:
     tracker: TrackerSettings = field(default_factory=TrackerSettings)
     stitch_lateral_m: float = 0.5
     stitch_longitudinal_m: float = 2.5
+    comfortable_acceleration_mps2: float = 1.5
+    speed_band_mps: float = 1.0
+    cruise_speed_mps: float = 50.0 / 3.6
+    min_planning_speed_mps: float = 10.0 / 3.6
 
     def __post_init__(self):
         if self.stitch_lateral_m < 0 or self.stitch_longitudinal_m < 0:
@@ -59,6 +78,8 @@ class LoopSettings:
             raise ValueError("the planner's period must be at least the tracker's step")
         if not 0 < self.comfortable_brake_mps2 <= self.max_brake_mps2:
             raise ValueError("the brake decelerations must satisfy 0 < comfortable <= max")
+        if not (self.comfortable_acceleration_mps2 > 0 and self.speed_band_mps > 0 and self.min_planning_speed_mps > self.stop_speed_mps):
+            raise ValueError("comfortable_acceleration_mps2 and speed_band_mps must be > 0, min_planning_speed_mps above stop_speed_mps")
 
 
 @dataclass(frozen=True)

@@ -91,7 +91,7 @@ def path_labels(log: pd.DataFrame, model) -> np.ndarray:
     on the manoeuvre up to that point (each index aggregated as the export says, e.g. the peak
     |a_y| so far and the mean speed so far). A point whose manoeuvre so far lies outside the
     training domain is :data:`~schemas.labels.OUT_OF_DOMAIN`, not a label."""
-    features = running_indices(path_indices(log), model.aggregates).to_numpy()
+    features = running_indices(path_indices(log, model.conditioning, model.derivatives), model.aggregates).to_numpy()
     labels = model.predict(features).astype(object)
     labels[~model.in_domain(features)] = OUT_OF_DOMAIN
     return labels.astype(str)

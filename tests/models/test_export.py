@@ -50,6 +50,7 @@ def test_a_damaged_or_foreign_export_is_refused(fitted, tmp_path):
         "version": lambda d: d.update(version=export.VERSION + 1),
         "features": lambda d: d["features"].reverse(),
         "checksum": lambda d: d["parameters"]["mean"].__setitem__(0, d["parameters"]["mean"][0] + 1.0),
+        "signals": lambda d: d.pop("signals"),
     }
     for field, change in cases.items():
         with pytest.raises(export.ExportError, match=field):
@@ -109,3 +110,17 @@ def test_the_loader_needs_no_mlflow_sklearn_or_pickle(fitted, tmp_path):
     for module in ("models/export.py", "models/cost.py"):
         source = (REPO / module).read_text()
         assert "pickle" not in source.replace("no pickle", "") and "joblib" not in source
+
+
+def test_the_export_carries_how_its_training_rows_signals_were_conditioned_and_differentiated(fitted):
+    from vehicle.conditioning import Conditioning
+    from vehicle.indices import DerivativeFilter
+
+    name, clf = fitted
+    conditioning, derivatives = Conditioning(cutoff_hz=2.0, order=2), DerivativeFilter(window_s=0.3)
+    model = export.load(export.document(clf, name, conditioning=conditioning, derivatives=derivatives))
+    assert model.conditioning == conditioning and model.derivatives == derivatives
+    broken = export.document(clf, name)
+    broken["signals"]["conditioning"]["cutoff_hz"] = -1.0
+    with pytest.raises(export.ExportError, match="signals"):
+        export.load(broken)

@@ -95,6 +95,12 @@ def test_the_champion_alias_points_at_the_champions_model_and_exports(trained, r
     assert model.classifier == result.champion
     doc = json.loads(out.read_text())
     assert doc["provenance"]["data_sha256"] == read_dataset(runs_parquet)[1]
+    # the features' definition travels with the model: the store's conditioning and differentiator
+    from pipeline.settings import IngestSettings
+
+    table_attrs = read_dataset(runs_parquet)[0].attrs
+    assert (model.conditioning, model.derivatives) == (table_attrs["conditioning"], table_attrs["derivatives"])
+    assert model.conditioning == IngestSettings().conditioning and model.derivatives == IngestSettings().derivatives
     # the exported function is the champion refit on all runs: its labels equal the logged model's
     table = pd.read_parquet(runs_parquet)
     logged = mlflow.pyfunc.load_model(f"models:/{QUICK.registered_model}@{QUICK.alias}")

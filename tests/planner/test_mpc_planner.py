@@ -31,7 +31,7 @@ def receding_horizon(scenario):
     return planner, np.array(states), plans
 
 
-@pytest.fixture(scope="module", params=[p.stem for p in bundled()])
+@pytest.fixture(scope="module", params=[p.stem for p in bundled() if load_scenario(p).obstacles])  # every one with an obstacle to avoid, straight or curved
 def run(request):
     scenario = load_scenario(next(p for p in bundled() if p.stem == request.param))
     return scenario, *receding_horizon(scenario)
