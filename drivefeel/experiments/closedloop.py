@@ -34,7 +34,8 @@ Speed: the plant's speed holder follows a reference that rises at ``comfortable_
 towards the target speed (:func:`target_speed_mps`: the start speed held, or the goal's speed
 interval) and restarts from the measured speed after a brake. A run from rest starts the plant at
 ``stop_speed_mps`` (its models are singular at standstill) and follows its lane's centre without a
-plan up to ``min_planning_speed_mps``. The planner predicts at the speed it measures, held over its
+plan up to ``min_planning_speed_mps`` (once it has planned, it plans on below that speed, at it).
+The planner predicts at the speed it measures, held over its
 horizon, as the paper's planner does; the loop keeps one planner per ``speed_band_mps`` from the
 start speed (built on first use, :class:`_Planners`), so a run at a held speed uses one planner at
 exactly its speed, as before.
@@ -471,7 +472,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     for k in range(steps + 1):
         m = plant.measure() | {"t_s": k * dt}  # the step's time without the plant's summed rounding
         planned: Plan | None = None
-        if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE and m["vx_mps"] < settings.min_planning_speed_mps:
+        if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE and not n_plans and m["vx_mps"] < settings.min_planning_speed_mps:
             mode, reference, accepted = LANE_FOLLOWING, _lane_ahead(scenario.ego_lane, m["x_m"], m["y_m"], max(10.0, 2 * m["vx_mps"])), None
         elif k % per_plan == 0 and mode != LANE_KEEPING_BRAKE:
             planner = planners.at(m["vx_mps"])
@@ -567,16 +568,18 @@ class _Planners:
     def __init__(self, scenario: Scenario, vehicle: VehicleParams, confidence, settings: LoopSettings):
         self.scenario, self.vehicle, self.confidence, self.settings = scenario, vehicle, confidence, settings
         self.anchor_mps = max(scenario.ego.speed_mps, settings.min_planning_speed_mps)
-        self._built: dict[int, PathPlanner] = {}
+        self._built: dict[float, PathPlanner] = {}
 
     def at(self, speed_mps: float) -> PathPlanner:
-        band = int(round((speed_mps - self.anchor_mps) / self.settings.speed_band_mps))
-        if band not in self._built:
-            speed = max(self.anchor_mps + band * self.settings.speed_band_mps, self.settings.min_planning_speed_mps)
+        """The planner of the band ``speed_mps`` is in (never below ``min_planning_speed_mps``)."""
+        band = round((speed_mps - self.anchor_mps) / self.settings.speed_band_mps)
+        speed = max(self.anchor_mps + band * self.settings.speed_band_mps, self.settings.min_planning_speed_mps)
+        key = round(speed, 9)
+        if key not in self._built:
             scenario = dataclasses.replace(self.scenario, ego=dataclasses.replace(self.scenario.ego, speed_mps=speed))
             settings = dataclasses.replace(self.settings.planner, replan_period_s=self.settings.planner_period_s)
-            self._built[band] = PathPlanner(scenario, self.vehicle, self.confidence, settings)
-        return self._built[band]
+            self._built[key] = PathPlanner(scenario, self.vehicle, self.confidence, settings)
+        return self._built[key]
 
 
 def _horizon_rows(index: int, t_s: float, times_s: np.ndarray, plan: Plan, accepted: bool, stitched: bool) -> np.ndarray:

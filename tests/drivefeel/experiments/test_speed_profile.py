@@ -91,3 +91,19 @@ def test_the_planner_sees_a_faster_car_coming_up_in_the_next_lane():
     clearance = {"seen": clearance_to_car(seen.log), "blind": clearance_to_car(blind.log)}
     assert not seen.summary["collision"] and clearance["seen"] > 0.5, clearance
     assert clearance["blind"] <= 0.0
+
+
+def test_one_planner_per_speed_band_and_none_below_the_planning_speed():
+    """At 10 km/h, the lowest planning speed, the multi-body plant's speed dips a few mm/s below
+    the start speed: the loop keeps the planner it has (a new one would start cold; once, a new
+    band at the same speed and lane following below it ended that run in eight fallbacks)."""
+    from drivefeel.experiments.closedloop import _Planners
+    from planner.scenario import load_bundled
+
+    scenario = load_bundled("single_obstacle_10kmh")
+    planners = _Planners(scenario, CAR, None, FAST)
+    start = planners.at(scenario.ego.speed_mps)
+    assert planners.at(scenario.ego.speed_mps - 0.004) is start and planners.at(0.5) is start
+    assert start.speed_mps == scenario.ego.speed_mps
+    faster = planners.at(scenario.ego.speed_mps + 1.2)
+    assert faster is not start and faster.speed_mps == pytest.approx(scenario.ego.speed_mps + FAST.speed_band_mps)
