@@ -62,6 +62,8 @@ SETTINGS = LoopSettings(plant=PlantSettings(model="st"))
 KINDS = ("no moving car", "same direction", "oncoming")
 #: How many of the worst cases by each figure are listed.
 WORST = 5
+#: The rows so far are written after every this many layouts.
+WRITE_EVERY = 10
 
 
 def kind_of(drawn) -> str:
@@ -141,12 +143,26 @@ def run_layout(seed: int) -> dict:
     return row
 
 
-def run_all(seeds: list[int], workers: int) -> list[dict]:
-    """Every seed's row, printing progress as each one finishes."""
+def write_rows(out: Path, rows: list[dict]) -> pd.DataFrame:
+    """The rows so far as a table by seed, written to ``layouts.parquet`` and ``layouts.csv`` in ``out``."""
+    table = pd.DataFrame(rows).sort_values("seed").reset_index(drop=True)
+    for column in ("outcome", "collided_with", "why"):
+        if column not in table:
+            table[column] = None
+    write_parquet(out / "layouts.parquet", table)
+    atomic_write(out / "layouts.csv", lambda path: table.to_csv(path, index=False))
+    return table
+
+
+def run_all(seeds: list[int], workers: int, out: Path) -> list[dict]:
+    """Every seed's row, printing progress as each one finishes and writing the rows so far every
+    :data:`WRITE_EVERY` (a long run interrupted still leaves its rows)."""
     rows, began = [], time.perf_counter()
 
     def report(row: dict) -> None:
         rows.append(row)
+        if len(rows) % WRITE_EVERY == 0:
+            write_rows(out, rows)
         done = f"{row.get('outcome', 'CRASH')}" + (f" ({row['why']})" if isinstance(row.get("why"), str) else "")
         print(f"  [{len(rows):>3}/{len(seeds)} {(time.perf_counter() - began) / 60:5.1f} min] seed {row['seed']:>3} {row['kind']:<14} {'gap' if row['gap'] else 'no gap':<6} {row['wall_s']:5.1f} s  {done}", flush=True)
 
@@ -219,13 +235,7 @@ def main(argv: list[str] | None = None) -> None:
     seeds = list(range(args.first, args.first + args.seeds))
     print(f"layouts benchmark: seeds {seeds[0]}-{seeds[-1]} of planner.layouts.layout, closed loop on the single-track plant, planner A; commit {commit}, {args.workers} worker(s)", flush=True)
     began = time.perf_counter()
-    rows = run_all(seeds, args.workers)
-    table = pd.DataFrame(rows).sort_values("seed").reset_index(drop=True)
-    for column in ("outcome", "collided_with", "why"):
-        if column not in table:
-            table[column] = None
-    write_parquet(out / "layouts.parquet", table)
-    atomic_write(out / "layouts.csv", lambda path: table.to_csv(path, index=False))
+    table = write_rows(out, run_all(seeds, args.workers, out))
     wall = time.perf_counter() - began
     print(f"\n{len(table)} layouts in {wall / 60:.1f} min ({table['wall_s'].median():.1f} s median per run); rows in {out}/layouts.parquet and layouts.csv\n")
     print(counts_table(table).to_string(index=False))
