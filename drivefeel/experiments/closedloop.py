@@ -52,7 +52,7 @@ from foundation.catalog import LoopRunFolder
 from foundation.files import write_json, write_parquet
 from planner.commonroad import read_commonroad
 from planner.mpc_planner import PEAK_INDICES, RESCUED, PathPlanner, Plan
-from planner.mpc_tracker import PathTracker, ReferencePath
+from planner.mpc_tracker import PathTracker, ReferencePath, steady_state_per_curvature
 from planner.scenario import (
     Scenario,
     ScenarioError,
@@ -531,8 +531,9 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     at every logged time, ``None`` where no projection collides, and
     ``time_to_collision_within_bound`` nuPlan's verdict on it (every one above :data:`TTC_LEAST_MIN_S`).
     Steering onset is where the car's front was when the road-wheel angle first reached
-    ``onset_steer_rad`` towards the passing side, measured back from the near face of the first
-    obstacle in the ego's lane; beside it the two last points to steer for that obstacle.
+    ``onset_steer_rad`` towards the passing side beyond the steady steering the bend calls for
+    there, measured back along the road from the near face of the first obstacle in the ego's
+    lane; beside it the two last points to steer for that obstacle.
     "Back in lane" is the first time after which the whole footprint stays inside the original
     lane (0 if it never left, ``None`` if it never came back). ``horizon_m`` is how far ahead the
     planner looks (its horizon at the scenario's speed). ``judges`` holds the independent judges of
@@ -568,7 +569,9 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
     if ahead:
         first = min(ahead, key=lambda o: o.x_m)
         near_face = first.x_m - first.length_m / 2
-        steering = planner.side * log["steer_rad"].to_numpy() >= settings.planner.onset_steer_rad
+        # the steering beyond what the bend calls for (the linear bicycle's steady steering at kappa(s)), as the planner's onset constraint reads it
+        steady_steer = steady_state_per_curvature(vehicle, speed)[4] * planner.frame.curvature_at(x_m)
+        steering = planner.side * (log["steer_rad"].to_numpy() - steady_steer) >= settings.planner.onset_steer_rad
         if steering.any():
             onset["steering_onset_m"] = float(near_face - (x_m[np.argmax(steering)] + vehicle.length_m / 2))
         manoeuvre_onset = judges.manoeuvre_onset_m(x_m, offset_m, planner.side, near_face, vehicle.length_m / 2)
@@ -614,7 +617,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         "fallbacks_by_kind": {str(k): int(v) for k, v in fallbacks["fallback"].value_counts().items()},
         "judges": {
             "nuplan": judges.nuplan_comfort(log),
-            **judges.settling(log["t_s"].to_numpy(), offset_m, log["ay_mps2"].to_numpy()),
+            **judges.settling(log["t_s"].to_numpy(), offset_m, log["ay_mps2"].to_numpy() - judges.road_lateral_acceleration_mps2(planner.frame, x_m, np.hypot(log["vx_mps"], log["vy_mps"]).to_numpy())),
             "manoeuvre_onset_m": manoeuvre_onset,
         },
         "settings": dataclasses.asdict(settings),

@@ -22,12 +22,21 @@ check                      bound                    signal (window, polynomial o
 Each check reports its peak (the largest magnitude, signed), the time spent outside the bound and
 whether it passed (strictly inside the bound at every sample, as nuPlan's ``within_bound``).
 
-**Settling and weave** (this module's definitions, fixed before any planner was judged by them):
-the car is *settled* at a sample when it is within :data:`SETTLED_OFFSET_M` of its lane's centre
-line with |a_y| below :data:`SETTLED_AY_MPS2`; ``settling_s`` is the time from which it stays settled
+Comfort is what a passenger feels, on a bend as on a straight, so these checks read the absolute
+accelerations and yaw (a 4.4 m/s^2 curve driven perfectly fails ``lat_acceleration`` as it would
+in nuPlan).
+
+**Settling and weave** (this module's definitions, fixed before any planner was judged by them)
+judge how the car returns to its lane, so they read the lateral acceleration *beyond the road's*:
+a_y less ``v^2 kappa`` (:func:`road_lateral_acceleration_mps2`), the curvature ``kappa`` of the
+ego lane's centre line at the car's foot on it. On a bend a car driving its lane perfectly has
+``a_y = v^2 kappa`` (2.5-4.4 m/s^2 on the bundled curves) and would never count as settled; on a
+straight road ``kappa`` is 0 and the a_y is the log's. The car is *settled* at a sample when it is
+within :data:`SETTLED_OFFSET_M` of its lane's centre line (across the lane) with that a_y below
+:data:`SETTLED_AY_MPS2`; ``settling_s`` is the time from which it stays settled
 to the end of the run, ``None`` if it is not settled for the last :data:`SETTLED_HOLD_S` (a weave
 passing through the band at the last sample has not settled). ``rms_ay_last_3s_mps2`` is the RMS
-of a_y over the last :data:`TAIL_S` of the run. ``offset_crossings_after_return`` counts the sign
+of that a_y over the last :data:`TAIL_S` of the run. ``offset_crossings_after_return`` counts the sign
 changes of the lateral offset (beyond a :data:`CROSSING_DEADBAND_M` dead band, so that numerical
 jitter around zero is no crossing) after the car first came back within :data:`SETTLED_OFFSET_M` of
 its lane's centre from its largest excursion: a car that swings across its lane after the
@@ -37,7 +46,8 @@ obstacle weaves.
 that the car is in when its front reaches the near face of the first obstacle in its lane; it
 starts at the last sample before that at which the car was still within :data:`MANOEUVRE_START_M`
 of its lane's centre (or on the other side of it). ``manoeuvre_onset_m`` is the distance from the
-car's front there to that near face. A wiggle or weave before the manoeuvre crosses the lane's
+car's front there to that near face, along the road: positions are arc lengths of the car's and
+the obstacle's feet on the ego lane's centre line (the planner's frame), offsets are across it. A wiggle or weave before the manoeuvre crosses the lane's
 centre before it, so it cannot set the onset.
 """
 
@@ -47,7 +57,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.signal import savgol_filter
+
+from planner.reference import ReferencePath
 
 #: nuPlan's sampling period of ego states, at which its filters' windows are counted.
 NUPLAN_PERIOD_S = 0.1
@@ -85,6 +96,8 @@ MANOEUVRE_START_M = 0.05
 
 def _savgol(values: np.ndarray, window: int, order: int, deriv: int = 0) -> np.ndarray:
     """nuPlan's filter: the window shrinks to the series' length, the result is rounded."""
+    from scipy.signal import savgol_filter
+
     window = min(window, len(values))
     if window <= order:
         return np.full(len(values), np.nan)
@@ -128,8 +141,17 @@ def nuplan_comfort(log: pd.DataFrame) -> dict:
     return {"checks": checks, "comfortable": all(c["passed"] for c in checks.values())}
 
 
+def road_lateral_acceleration_mps2(frame: ReferencePath, s_m: np.ndarray, speed_mps: np.ndarray) -> np.ndarray:
+    """The lateral acceleration the road calls for, ``v^2 kappa(s)``: what a car driving the centre
+    line of ``frame`` (the ego lane's, :meth:`planner.reference.ReferencePath.road_line`) at
+    ``speed_mps`` has at the arc lengths ``s_m``, positive to the left (ISO 8855)."""
+    return np.asarray(speed_mps, float) ** 2 * frame.curvature_at(s_m)
+
+
 def settling(t_s: np.ndarray, offset_m: np.ndarray, ay_mps2: np.ndarray) -> dict:
-    """Settling time, RMS a_y over the run's tail and the offset's crossings after the return (see the module)."""
+    """Settling time, RMS a_y over the run's tail and the offset's crossings after the return (see
+    the module); ``ay_mps2`` is the lateral acceleration beyond the road's (the log's a_y less
+    :func:`road_lateral_acceleration_mps2`), ``offset_m`` the offset from the lane's centre line."""
     settled = (np.abs(offset_m) < SETTLED_OFFSET_M) & (np.abs(ay_mps2) < SETTLED_AY_MPS2)
     unsettled = np.flatnonzero(~settled)
     settling_s = 0.0 if not len(unsettled) else float(t_s[unsettled[-1] + 1] - t_s[0]) if unsettled[-1] + 1 < len(t_s) else None
@@ -153,7 +175,9 @@ def settling(t_s: np.ndarray, offset_m: np.ndarray, ay_mps2: np.ndarray) -> dict
 
 def manoeuvre_onset_m(x_m: np.ndarray, offset_m: np.ndarray, side: float, near_face_x_m: float, front_overhang_m: float) -> float | None:
     """Distance from the car's front to the obstacle's near face where the avoidance manoeuvre
-    began (see the module); ``None`` when the car never moved towards ``side`` before passing it."""
+    began (see the module); ``None`` when the car never moved towards ``side`` before passing it.
+    ``x_m`` and ``near_face_x_m`` are along the road (arc lengths on the ego lane's centre line),
+    ``offset_m`` across it."""
     before = np.flatnonzero(x_m + front_overhang_m <= near_face_x_m)
     if not len(before):
         return None

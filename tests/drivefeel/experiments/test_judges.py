@@ -2,13 +2,23 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
 
 from drivefeel.experiments import judges
-from drivefeel.experiments.closedloop import run_closed_loop
+from drivefeel.experiments.closedloop import (
+    TIME_LIMIT,
+    Outcome,
+    run_closed_loop,
+    summarise,
+)
 from drivefeel.experiments.settings import LoopSettings
+from planner.mpc_planner import PathPlanner
+from planner.mpc_tracker import steady_state_per_curvature
+from planner.reference import ReferencePath
 from planner.scenario import load_bundled
 from vehicle.params import vehicle
 from vehicle.plant import PlantSettings
@@ -106,3 +116,62 @@ def test_a_closed_loop_carries_its_judges_and_they_agree_with_its_log():
     assert judged["returned"] and judged["settling_s"] is not None
     assert 0 < judged["manoeuvre_onset_m"] <= result.summary["steering_onset_m"] + 1e-9  # moving aside follows steering
     assert set(judges.judge_metrics(result.summary)) == set(judges.JUDGE_COLUMNS)
+
+
+def test_on_a_straight_road_the_judges_read_the_log_as_it_is():
+    """Road-relative a_y and steering beyond the bend's change nothing where the road is straight:
+    the figures are those of the log's own a_y and steering, to the last bit."""
+    scenario = load_bundled("single_obstacle_30kmh")
+    result = run_closed_loop(scenario, vehicle(), None, LoopSettings(plant=PlantSettings(model="st")))
+    log, lane, obstacle = result.log, scenario.ego_lane, scenario.obstacles[0]
+    offset = lane.lateral_offset_m(log["x_m"].to_numpy(), log["y_m"].to_numpy())
+    as_logged = judges.settling(log["t_s"].to_numpy(), offset, log["ay_mps2"].to_numpy())
+    assert {k: result.summary["judges"][k] for k in as_logged} == as_logged
+    side = 1.0 if obstacle.y_m <= lane.centre_xy_m[0][1] else -1.0
+    first = np.argmax(side * log["steer_rad"].to_numpy() >= LoopSettings().planner.onset_steer_rad)
+    start_x = lane.centre_xy_m[0][0]  # the planner's frame starts at the lane's start
+    near_face = obstacle.x_m - start_x - obstacle.length_m / 2
+    assert result.summary["steering_onset_m"] == pytest.approx(near_face - (log["x_m"].iloc[first] - start_x + vehicle().length_m / 2), abs=1e-9)
+
+
+def test_on_a_bend_settling_and_steering_onset_are_judged_beyond_what_the_road_calls_for():
+    """A car driving the 30 m curve's lane centre exactly, with the bend's steady steering, then
+    steering 0.01 rad more to the passing side from a known station: it is settled throughout
+    (its a_y is the road's v^2 kappa, 4.3 m/s^2 on the arc), its steering onset is that station,
+    and nuPlan's lateral acceleration, what a passenger feels, stays absolute."""
+    scenario = load_bundled("curve_30m_41kmh_obstacle")
+    car, settings = vehicle(), LoopSettings(plant=PlantSettings(model="st"))
+    planner = PathPlanner(scenario, car, None, dataclasses.replace(settings.planner, replan_period_s=settings.planner_period_s))
+    frame, v = planner.frame, scenario.ego.speed_mps
+    s0, _ = frame.to_frenet(scenario.ego.x_m, scenario.ego.y_m)
+    t = np.arange(0.0, 12.0 + 1e-9, DT_S)
+    s = float(s0) + v * t
+    kappa = frame.curvature_at(s)
+    x, y = frame.to_cartesian(s, np.zeros_like(s))
+    obstacle = planner.obstacles[0]
+    near_face = obstacle.x_m - obstacle.length_m / 2
+    steer_from_s = near_face - 30.0 - car.length_m / 2  # the car's front 30 m before the near face
+    assert abs(frame.curvature_at(steer_from_s)) > 0.9 / 30.0  # on the arc, where the bend's own steering is 0.086 rad
+    steer = steady_state_per_curvature(car, v)[4] * kappa + 0.01 * (s >= steer_from_s)
+    zero = np.zeros_like(t)
+    log = pd.DataFrame(
+        {"t_s": t, "x_m": x, "y_m": y, "psi_rad": frame.heading_at(s), "vx_mps": v, "vy_mps": zero, "ax_mps2": zero, "ay_mps2": v**2 * kappa, "yaw_rate_radps": v * kappa,
+         "steer_rad": steer, "lateral_jerk_mps3": zero, "mode": "plan", "plan_status": None, "plan_solve_s": np.nan, "plan_stitched": np.nan, "plan_comfort_excess_mps2": np.nan, "tracker_solve_s": zero}
+    )  # fmt: skip
+    fallbacks = pd.DataFrame(columns=["t_s", "fallback", "status", "reason"])
+    summary = summarise(scenario, car, log, fallbacks, planner, settings, Outcome(TIME_LIMIT, float(t[-1])))
+    judged = summary["judges"]
+    assert judged["settling_s"] == 0.0 and judged["rms_ay_last_3s_mps2"] < 1e-3
+    assert judges.settling(t, zero, log["ay_mps2"].to_numpy())["settling_s"] is None  # the log's a_y is never settled on the arc
+    assert summary["steering_onset_m"] == pytest.approx(30.0, abs=v * DT_S)
+    assert judged["nuplan"]["checks"]["lat_acceleration"]["peak"] == pytest.approx(v**2 / 30.0, rel=0.03)
+
+
+def test_the_road_calls_for_v_squared_kappa():
+    arc = np.arange(0.0, 30.0 * np.pi / 2, 2.0)  # a 30 m arc given every 2 m, as planner.reference states its accuracy for
+    frame = ReferencePath.road_line(np.column_stack([30.0 * np.sin(arc / 30.0), 30.0 - 30.0 * np.cos(arc / 30.0)]))
+    middle = np.linspace(10.0, frame.length_m - 10.0, 20)
+    # to the road line's curvature, which its 1 mm smoothing ripples by up to 1.5 % here (0.05 m/s^2 at 10 m/s)
+    assert judges.road_lateral_acceleration_mps2(frame, middle, np.full(20, 10.0)) == pytest.approx(100.0 / 30.0, rel=0.02)
+    straight = ReferencePath.road_line([(0.0, 2.0), (100.0, 2.0)])
+    assert np.abs(judges.road_lateral_acceleration_mps2(straight, middle, np.full(20, 10.0))).max() < 1e-12  # 0 to rounding
