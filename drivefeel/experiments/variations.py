@@ -1,8 +1,8 @@
 """Table 3 with uncertainty: planners A and B on the same variations of a scenario, judge by judge.
 
 One A/B pair on one scenario says little: a planner's result moves with where the obstacle stands
-and how fast the car comes. :func:`variations` draws variations of a scenario (obstacle along and
-across the road, the ego's speed); A and B drive each, and :func:`paired_table` gives, for every
+and how fast the car comes. :func:`variations` draws variations of a scenario (obstacles along and
+across the road, on a bend round it; the ego's speed); A and B drive each, and :func:`paired_table` gives, for every
 judge of :mod:`drivefeel.experiments.judges` and the safety figures, the mean of A, of B and of the
 paired differences B - A with a percentile-bootstrap interval over the variations. Which way is
 better is fixed per judge in :data:`JUDGED` before any result is seen; a verdict is only given
@@ -12,11 +12,13 @@ where the interval excludes zero.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pandas as pd
 
-from planner.scenario import Scenario
+from planner.reference import ReferencePath
+from planner.scenario import Scenario, StaticObstacle, Trajectory
 from schemas.labels import OUT_OF_DOMAIN
 from schemas.units import KMH
 from vehicle.steering_point import PSYCHOLOGICAL_LAST_POINT_TO_STEER_M
@@ -47,15 +49,51 @@ def variations(scenario: Scenario, count: int, seed: int, obstacle_shift_m: floa
     """``count`` variations of ``scenario``: each obstacle moved along and across the road and the
     ego's speed changed, each by a uniform draw within the given reach (all obstacles move together,
     so a double obstacle keeps its spacing). The speed stays within the paper's 10-80 km/h, where
-    the psychological last point to steer is known (the 10 km/h scenario varies upwards only)."""
+    the psychological last point to steer is known (the 10 km/h scenario varies upwards only).
+
+    Along and across are the road's: arc length and offset in the frame of the ego lane's centre
+    line (:meth:`planner.reference.ReferencePath.road_line`, the planner's), so on a bend an
+    obstacle moves round the curve and keeps its heading relative to the road (its true outline,
+    where it has one, turned and moved with it); on a straight road along x this is x and y. A
+    moving obstacle is moved along the road only, pose by pose at the same times (its trajectory
+    moved by the same arc length, each pose keeping its offset and its heading relative to the
+    road): it keeps to its lane and its timetable, so it passes each station earlier or later by
+    the shift over its speed; the offset, a parked obstacle's, is not drawn for it."""
     rng = np.random.default_rng(seed)
+    frame = ReferencePath.road_line(scenario.ego_lane.centre_xy_m)
     found = []
     for i in range(count):
         along, across, dv = rng.uniform(-1, 1, size=3) * (obstacle_shift_m, obstacle_offset_m, speed_delta_kmh * KMH)
-        obstacles = tuple(dataclasses.replace(o, x_m=o.x_m + along, y_m=o.y_m + across) for o in scenario.obstacles)
+        obstacles = tuple(_moved_obstacle(frame, o, along, across) for o in scenario.obstacles)
+        moving = tuple(dataclasses.replace(o, trajectory=_moved_trajectory(frame, o.trajectory, along)) for o in scenario.moving)
         ego = dataclasses.replace(scenario.ego, speed_mps=float(np.clip(scenario.ego.speed_mps + dv, min(PSYCHOLOGICAL_LAST_POINT_TO_STEER_M), max(PSYCHOLOGICAL_LAST_POINT_TO_STEER_M))))
-        found.append(dataclasses.replace(scenario, obstacles=obstacles, ego=ego, name=scenario.name))
+        found.append(dataclasses.replace(scenario, obstacles=obstacles, moving=moving, ego=ego, name=scenario.name))
     return found
+
+
+def _moved_poses(frame: ReferencePath, x_m, y_m, psi_rad, along_m: float, across_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Poses moved ``along_m`` along ``frame`` and ``across_m`` across it, each keeping its heading
+    relative to the frame's tangent."""
+    s, d = frame.to_frenet(x_m, y_m)
+    x, y = frame.to_cartesian(s + along_m, d + across_m)
+    return x, y, np.asarray(psi_rad, float) + frame.heading_at(s + along_m) - frame.heading_at(s)
+
+
+def _moved_obstacle(frame: ReferencePath, obstacle: StaticObstacle, along_m: float, across_m: float) -> StaticObstacle:
+    """``obstacle`` moved along and across the road (:func:`_moved_poses`), its outline with it, rigidly."""
+    x, y, psi = (float(v) for v in _moved_poses(frame, obstacle.x_m, obstacle.y_m, obstacle.psi_rad, along_m, across_m))
+    outline = obstacle.outline_xy_m
+    if outline is not None:
+        turn = psi - obstacle.psi_rad
+        dx, dy = (np.asarray(outline, float) - (obstacle.x_m, obstacle.y_m)).T
+        outline = tuple(zip((x + dx * math.cos(turn) - dy * math.sin(turn)).tolist(), (y + dx * math.sin(turn) + dy * math.cos(turn)).tolist()))
+    return dataclasses.replace(obstacle, x_m=x, y_m=y, psi_rad=psi, outline_xy_m=outline)
+
+
+def _moved_trajectory(frame: ReferencePath, trajectory: Trajectory, along_m: float) -> Trajectory:
+    """``trajectory``'s poses moved ``along_m`` along the road at the same times (:func:`_moved_poses`)."""
+    x, y, psi = _moved_poses(frame, trajectory.x_m, trajectory.y_m, trajectory.psi_rad, along_m, 0.0)
+    return Trajectory(trajectory.t_s, tuple(x.tolist()), tuple(y.tolist()), tuple(psi.tolist()))
 
 
 def judged_figures(summary: dict, labels: np.ndarray | None) -> dict:
