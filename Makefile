@@ -67,3 +67,4 @@ bench: $(STAMP)
 	$(PY) bench/train.py
 	$(PY) bench/planner.py
 	$(PY) bench/sweep.py
+	$(PY) bench/layouts.py
