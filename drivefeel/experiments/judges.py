@@ -23,8 +23,8 @@ Each check reports its peak (the largest magnitude, signed), the time spent outs
 whether it passed (strictly inside the bound at every sample, as nuPlan's ``within_bound``).
 
 Comfort is what a passenger feels, on a bend as on a straight, so these checks read the absolute
-accelerations and yaw (a 4.4 m/s^2 curve driven perfectly fails ``lat_acceleration`` as it would
-in nuPlan).
+accelerations and yaw (a bend taken at 5 m/s^2 fails ``lat_acceleration`` however cleanly it is
+driven, as in nuPlan).
 
 **Settling and weave** (this module's definitions, fixed before any planner was judged by them)
 judge how the car returns to its lane, so they read the lateral acceleration *beyond the road's*:
@@ -33,10 +33,10 @@ ego lane's centre line at the car's foot on it. On a bend a car driving its lane
 ``a_y = v^2 kappa`` (2.5-4.4 m/s^2 on the bundled curves) and would never count as settled; on a
 straight road ``kappa`` is 0 and the a_y is the log's. The car is *settled* at a sample when it is
 within :data:`SETTLED_OFFSET_M` of its lane's centre line (across the lane) with that a_y below
-:data:`SETTLED_AY_MPS2`; ``settling_s`` is the time from which it stays settled
-to the end of the run, ``None`` if it is not settled for the last :data:`SETTLED_HOLD_S` (a weave
-passing through the band at the last sample has not settled). ``rms_ay_last_3s_mps2`` is the RMS
-of that a_y over the last :data:`TAIL_S` of the run. ``offset_crossings_after_return`` counts the sign
+:data:`SETTLED_AY_MPS2`; ``settling_s`` is the time from which it stays settled to the end of
+the run, ``None`` if it is not settled for the last :data:`SETTLED_HOLD_S` (a weave passing
+through the band at the last sample has not settled). ``rms_ay_last_3s_mps2`` is the RMS of that
+a_y over the last :data:`TAIL_S` of the run. ``offset_crossings_after_return`` counts the sign
 changes of the lateral offset (beyond a :data:`CROSSING_DEADBAND_M` dead band, so that numerical
 jitter around zero is no crossing) after the car first came back within :data:`SETTLED_OFFSET_M` of
 its lane's centre from its largest excursion: a car that swings across its lane after the
@@ -47,8 +47,9 @@ that the car is in when its front reaches the near face of the first obstacle in
 starts at the last sample before that at which the car was still within :data:`MANOEUVRE_START_M`
 of its lane's centre (or on the other side of it). ``manoeuvre_onset_m`` is the distance from the
 car's front there to that near face, along the road: positions are arc lengths of the car's and
-the obstacle's feet on the ego lane's centre line (the planner's frame), offsets are across it. A wiggle or weave before the manoeuvre crosses the lane's
-centre before it, so it cannot set the onset.
+the obstacle's feet on the ego lane's centre line (the planner's frame), offsets are across it. A
+wiggle or weave before the manoeuvre crosses the lane's centre before it, so it cannot set the
+onset.
 """
 
 from __future__ import annotations
