@@ -6,7 +6,9 @@ line as a smoothing cubic spline, so its curvature is continuous). A point's Fre
 ``(s, d)``: the arc length of its foot on the path and its offset along the path's left normal
 there (ISO 8855: left positive); :meth:`ReferencePath.to_frenet` and
 :meth:`ReferencePath.to_cartesian` go both ways, exactly inverse to each other where the foot is
-unique (closer to the path than its radius of curvature). Beyond its ends the path runs on along
+unique (closer to the path than its radius of curvature), except that the chords' normals leave
+wedges at each sample: a point 3.5 m off a 30 m arc sampled every 0.1 m comes back up to 7 mm
+along the path from where it was placed, and to 1e-5 m across it. Beyond its ends the path runs on along
 its end tangents, so a horizon that reaches past a road's end still has coordinates.
 
 Between samples the path is linear in ``s`` (chords); a road line is sampled every
@@ -25,8 +27,9 @@ import numpy as np
 #: and its direction from the tangent's by at most 0.1 / (2 * 30) rad.
 ROAD_LINE_STEP_M = 0.1
 #: The road line's smoothing: the spline's RMS distance from the file's centre-line points (m). At
-#: 1 mm it follows a 30 m arc given every 2 m to 1 % in curvature and 0.2 mrad in heading at the
-#: line's ends (at 2 cm the ends swung by 9-18 mrad and the curvature was 2.4 % short).
+#: 1 mm it follows a 30 m arc given every 2 m to within 1.5 % in curvature (a ripple at the
+#: points' spacing) and 0.2 mrad in heading at the line's ends (at 2 cm the ends swung by 9-18 mrad
+#: and the curvature was 2.4 % short).
 ROAD_LINE_TOLERANCE_M = 0.001
 #: Chords longer than this get points inserted before the fit (a straight given by its two ends);
 #: shorter ones are left alone: points inserted on a curve's chords put corners into it.
