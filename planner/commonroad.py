@@ -151,6 +151,10 @@ class CommonRoadScenario(Scenario):
         The file's ``commonRoadVersion``, e.g. ``"2018b"``.
     time_step_s : float or None
         The file's ``timeStepSize``, the length of one of its time steps (None where absent).
+    planning_problem_id : str
+        The id of the planning problem the ego is read from (the file's first).
+    problem_start_xy_m : (float, float) or None
+        Where that problem's ego starts; a variation of the scenario may move ``ego``, this stays.
     route_lanelet_ids : tuple of str
         The lanelets the route runs through, from the ego's to the goal's (lane changes included).
     lane_lanelet_ids : tuple of tuple of str
@@ -167,6 +171,8 @@ class CommonRoadScenario(Scenario):
     benchmark_id: str = ""
     commonroad_version: str = ""
     time_step_s: float | None = None
+    planning_problem_id: str = ""
+    problem_start_xy_m: tuple[float, float] | None = None
     route_lanelet_ids: tuple[str, ...] = ()
     lane_lanelet_ids: tuple[tuple[str, ...], ...] = ()
     opposite_lanelet_ids: tuple[str, ...] = ()
@@ -962,6 +968,8 @@ class _Reader:
             benchmark_id=benchmark,
             commonroad_version=version,
             time_step_s=self.time_step_s,
+            planning_problem_id=problem.get("id", ""),
+            problem_start_xy_m=(x_m, y_m),
             route_lanelet_ids=tuple(route_ids),
             lane_lanelet_ids=tuple(tuple(id_ for id_, _ in lane) for lane in lanes),
             opposite_lanelet_ids=tuple(dict.fromkeys(id_ for lane in lanes for id_, flipped in lane if flipped)),

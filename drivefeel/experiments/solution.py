@@ -81,32 +81,23 @@ def header_for(scenario: Scenario) -> SolutionHeader:
     :mod:`planner.commonroad` reads the ego from), else the scenario's name with
     :class:`SolutionHeader`'s defaults.
 
-    :class:`~planner.commonroad.CommonRoadScenario` keeps neither the time step nor the planning
-    problem's id, so they are read from its file. A run whose ego started elsewhere than the
-    file's planning problem (a variation of the scenario) answers another problem: refused with
-    rule ``solution_start``.
+    The time step, the problem's id and where its ego starts are the ones
+    :class:`~planner.commonroad.CommonRoadScenario` read from the file. A run whose ego started
+    elsewhere than the file's planning problem (a variation of the scenario) answers another
+    problem: refused with rule ``solution_start``.
     """
     if not isinstance(scenario, CommonRoadScenario):
         return SolutionHeader(scenario_id=scenario.name)
-    root = _read_root(Path(scenario.source))
-    problem = root.find("planningProblem")
-    key = f"planningProblem[@id='{problem.get('id', '') if problem is not None else ''}']"
+    key = f"planningProblem[@id='{scenario.planning_problem_id}']"
     try:
-        step_s = float(root.get("timeStepSize", ""))
-        problem_id = int(problem.get("id", "")) if problem is not None else None
-        x_m, y_m = (float(problem.find(f"initialState/position/point/{axis}").text) for axis in ("x", "y"))
-    except (TypeError, ValueError, AttributeError):
+        step_s = float(scenario.time_step_s)
+        problem_id = int(scenario.planning_problem_id)
+        x_m, y_m = scenario.problem_start_xy_m
+    except (TypeError, ValueError):
         raise ScenarioError(scenario.source, f"commonRoad/@timeStepSize, {key}/@id, {key}/initialState/position/point", "solution_header", "a solution needs the file's time step, its planning problem's integer id and the ego's initial position") from None
     if math.hypot(x_m - scenario.ego.x_m, y_m - scenario.ego.y_m) > 1e-6:
         raise ScenarioError(scenario.source, f"{key}/initialState/position", "solution_start", f"the run's ego started at ({scenario.ego.x_m:.2f}, {scenario.ego.y_m:.2f}) m, the file's planning problem at ({x_m:.2f}, {y_m:.2f}) m, so the run answers another problem; no solution is written")
     return SolutionHeader(scenario_id=scenario.benchmark_id or scenario.name, version=scenario.commonroad_version, planning_problem_id=problem_id, time_step_s=step_s)
-
-
-def _read_root(path: Path) -> ET.Element:
-    try:
-        return ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as reason:
-        raise ScenarioError(path, "", "readable", str(reason)) from None
 
 
 def solution_xml(log: pd.DataFrame, vehicle: VehicleParams, header: SolutionHeader, computation_time_s: float | None = None, date: datetime.datetime | None = None) -> str:
