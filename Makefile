@@ -66,5 +66,6 @@ bench: $(STAMP)
 	$(PY) bench/simulate.py
 	$(PY) bench/train.py
 	$(PY) bench/planner.py
+	$(PY) bench/scenarios.py
 	$(PY) bench/sweep.py
 	$(PY) bench/layouts.py

@@ -159,6 +159,8 @@ class PathPlanner:
         in_the_way = [i for i, o in enumerate(self.obstacles) if self.in_the_way(o)]
         first = min(in_the_way, key=lambda i: self.obstacles[i].x_m, default=None)
         self.side = float(self.obstacle_sides[first]) if first is not None else 1.0
+        heavy, comfort = max(settings.slack_weight, 1.0), max(settings.comfort.slack_weight, 1.0)
+        self._slack_scale = np.array([heavy, heavy, heavy, comfort])  # per SLACK_GROUPS (see _build)
         self._build(confidence)
         self._guess: tuple[np.ndarray, np.ndarray] | None = None
         self._multipliers: np.ndarray | None = None
@@ -262,7 +264,11 @@ class PathPlanner:
         comfort = s.comfort
 
         # one stage: its share of the cost and its path constraints, with their bounds
-        xk, uk, sk = casadi.SX.sym("x", n_x), casadi.SX.sym("u", 1), casadi.SX.sym("slack", n_slack)
+        # the decision variables are the slacks times their penalty weights, so that their bounds'
+        # multipliers are of order one at the optimum, where fatrop starts them (it takes no dual
+        # warm start): unscaled, the first solves' dual infeasibility was the weight itself (1e3)
+        xk, uk, scaled_sk = casadi.SX.sym("x", n_x), casadi.SX.sym("u", 1), casadi.SX.sym("slack", n_slack)
+        sk = scaled_sk / casadi.DM(self._slack_scale)
         onset_k, approach_k, beside_k, seen = casadi.SX.sym("onset"), casadi.SX.sym("approach"), casadi.SX.sym("beside", n_obstacles), casadi.SX.sym("seen", n_obstacles)
         weight_k = casadi.SX.sym("weight")
         # the road where the stage is: its edges as offsets, and its curvature's steady heading and steering
@@ -312,7 +318,7 @@ class PathPlanner:
             lbg += [0.0] * (2 * n_peaks)
             ubg += [casadi.inf] * (2 * n_peaks)
         cost = weight_k * (w.Q * j_track + j_scene) + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, moving_k], [cost, casadi.vertcat(*g)])
+        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, moving_k], [cost, casadi.vertcat(*g)])
         if n_peaks:
             # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
             # R weighs it on the scale of the other terms, which are sums over the points
@@ -559,7 +565,8 @@ class PathPlanner:
         if success:
             self._guess = self._shifted(X, U)
             self._multipliers = np.array(result["lam_g"]).ravel()
-        comfort = float(z[self._slack_index[SLACK_GROUPS.index("comfort")]].max())
+        group = SLACK_GROUPS.index("comfort")
+        comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
         return Plan(self.from_frame(X[:6]), U.ravel(), success, status, int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())
 
     @staticmethod

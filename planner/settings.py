@@ -172,9 +172,14 @@ class PlannerSettings:
     max_iterations : int
         The solver's iteration limit.
     tolerance : float
-        The solver's convergence tolerance: 1e-6 (both solvers default to 1e-8). The plans are
-        in metres and radians, and the receding-horizon paths at 30 and 60 km/h did not change
-        in the third decimal of a metre, for one iteration fewer per solve.
+        The solver's convergence tolerance: 1e-4 (both solvers default to 1e-8). The plans are
+        in metres and radians. Against 1e-6, measured on the receding-horizon runs of
+        ``bench/planner.py`` (fatrop, 130-190 solves each): planner A's iterations fell by a third
+        (30 km/h 1271 to 842 in all, 60 km/h 901 to 646, the obstacle in the 50 m curve 1453 to
+        1033, the overtaking curve 1605 to 1129), its paths moved by at most 3.2 mm and its
+        median plan cost by at most 0.02 %; planner B's (the bench's stand-in champion) fell by a
+        quarter, its paths moved by at most 10 mm (5 mm on the straight roads) and its median
+        cost by at most 0.2 %.
     barrier_init : float
         fatrop's initial barrier parameter: 1e-3 instead of its 1e-1, since every solve but the
         first starts from the shifted previous solution, close to the new one. With the
@@ -226,7 +231,7 @@ class PlannerSettings:
     limits: PhysicalLimits = PhysicalLimits()
     prediction: PredictionSettings = PredictionSettings()
     max_iterations: int = 200
-    tolerance: float = 1e-6
+    tolerance: float = 1e-4
     barrier_init: float = 1e-3
     solver: str = "fatrop"
     compile: bool = False

@@ -17,6 +17,9 @@ CAR = vehicle()
 SCENARIO = load_bundled("single_obstacle_30kmh")
 #: 6 s of replanning at 30 km/h: the approach, the last point to steer and the swerve.
 STEPS = 60
+#: The backends are compared at a tight tolerance, where both solve the same problem to 0.5 mm; at
+#: the default 1e-4 each stops up to a few millimetres from the optimum, each at its own place.
+TIGHT = 1e-6
 
 
 def receding_horizon(planner: PathPlanner, steps: int = STEPS) -> tuple[np.ndarray, list]:
@@ -43,7 +46,7 @@ def cache(tmp_path_factory):
 @pytest.fixture(scope="module")
 def reference():
     """IPOPT's closed trajectory, interpreted: the plan every backend must reproduce."""
-    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="ipopt"))
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="ipopt", tolerance=TIGHT))
     assert planner.backend == "interpreted"
     return receding_horizon(planner)
 
@@ -51,7 +54,7 @@ def reference():
 @pytest.fixture(scope="module")
 def compiled(cache):
     """A compiled fatrop planner, built into the empty cache, and its library's modification time."""
-    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", compile=True))
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", compile=True, tolerance=TIGHT))
     libraries = list(cache.glob("*.so"))
     return planner, libraries, {p: p.stat().st_mtime_ns for p in libraries}
 
@@ -68,7 +71,7 @@ def assert_same_plans(result, reference) -> None:
 
 
 def test_interpreted_fatrop_plans_as_ipopt(reference):
-    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop"))
+    planner = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", tolerance=TIGHT))
     assert planner.backend == "interpreted" and planner.compile_time_s == 0.0
     assert_same_plans(receding_horizon(planner), reference)
 
@@ -82,7 +85,7 @@ def test_compiled_fatrop_plans_as_ipopt(compiled, reference):
 
 def test_a_second_planner_reuses_the_cached_library(compiled, cache):
     _, libraries, mtimes = compiled
-    again = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", compile=True))
+    again = PathPlanner(SCENARIO, CAR, settings=PlannerSettings(solver="fatrop", compile=True, tolerance=TIGHT))
     assert again.backend == "compiled" and again.compile_time_s == 0.0
     assert "cache" in again.backend_reason
     assert list(cache.glob("*.so")) == libraries
