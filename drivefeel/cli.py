@@ -516,7 +516,7 @@ def sweep(ctx: click.Context, sweep_file: Path, scheduler: str | None, workers: 
 
 @main.group()
 def view() -> None:
-    """Review in Rerun: a session, the classifier, or an evaluation.
+    """Review in Rerun: a session, the classifier, an evaluation or a simulation.
 
     Each command writes a recording (.rrd) and opens it in the Rerun viewer where there is a
     display; with --save, or headless, it only writes the file and says where. Recordings go to
@@ -591,6 +591,21 @@ def view_evaluation(name: str, store_dir: Path, evaluations_dir: Path | None, sa
 
     folder = EvaluationFolder(evaluations_dir / name) if evaluations_dir is not None else Store(store_dir).evaluation(name)
     _show(lambda path: record_evaluation(folder.root, path), save_path, folder.recording)
+
+
+@view.command("simulation")
+@click.argument("scenario")
+@store_option
+@click.option("--simulations", "simulations_dir", default=None, type=click.Path(file_okay=False, path_type=Path), help="Where drivefeel simulate wrote its run folders (its --out; default: the store's simulations/).")
+@save_option
+def view_simulation(scenario: str, store_dir: Path, simulations_dir: Path | None, save_path: Path | None) -> None:
+    """A `drivefeel simulate` run (SCENARIO: its folder's name): the scene as it is (curved roads,
+    moving obstacles on the time line), the car, every plan, the signals and the judges."""
+    from drivefeel.review.evaluation import record_evaluation
+    from foundation.catalog import LoopRunFolder
+
+    folder = LoopRunFolder(simulations_dir / scenario) if simulations_dir is not None else Store(store_dir).simulation(scenario)
+    _show(lambda path: record_evaluation(folder.root, path), save_path, folder.root / "recording.rrd")
 
 
 @main.command("config")

@@ -7,6 +7,7 @@ result. ``rerun FILE.rrd`` (the viewer the SDK installs) opens it later, or anyw
 
 from __future__ import annotations
 
+import math
 import os
 import subprocess
 import sys
@@ -20,8 +21,24 @@ from schemas.labels import POINT_CATEGORIES, label_rgb
 
 #: The application id of every drivefeel recording.
 APPLICATION_ID = "drivefeel"
-#: The one timeline: seconds from the start of a run (a duration).
+#: The first timeline: seconds from the start of a run (a duration).
 TIMELINE = "time"
+#: The second timeline of obstacle manoeuvres: how far the car is past the obstacle's near face
+#: along the road, in cm, negative before it. Rerun's timelines are integer sequences or times; a
+#: distance in whole centimetres keeps the last points to steer (distances) exact to 1 cm, and runs
+#: at one speed but different onsets line up on it, which a time to the obstacle would not give a
+#: car that brakes or speeds up.
+DISTANCE_TIMELINE = "past_obstacle_cm"
+#: The lateral exaggeration of the "lateral ×5" scene views: the scene is logged a second time
+#: under :data:`LATERAL_ROOT`, whose ``Transform3D`` scales y (across a straight road) by it.
+LATERAL_SCALE = 5.0
+LATERAL_ROOT = "/lateral_x5"
+#: Rerun's default 3D eye (a 55° vertical field of view) and the width over height of the panel the
+#: framing assumes: a wider panel shows more road on either side, a narrower one crops the ends.
+VIEW_FOV_Y_RAD = math.radians(55.0)
+PANEL_ASPECT = 2.5
+#: The margin around a framed manoeuvre, a share of its extent on each axis.
+FRAME_MARGIN = 0.15
 
 
 #: Label colours (RGB bytes), from :data:`schemas.labels.LABEL_COLOURS`.
@@ -72,18 +89,76 @@ def open_viewer(path: Path) -> None:
     subprocess.Popen([sys.executable, "-m", "rerun", str(path)], stdin=subprocess.DEVNULL, start_new_session=True)
 
 
-def send_series(stream, entity: str, t_s, values) -> None:
-    """A time series on :data:`TIMELINE`, bulk-logged as one column."""
+def index_columns(t_s, past_cm=None) -> list:
+    """The rows' indexes: ``t_s`` on :data:`TIMELINE` and, given, ``past_cm`` on :data:`DISTANCE_TIMELINE`."""
     import rerun as rr
 
-    stream.send_columns(entity, indexes=[rr.TimeColumn(TIMELINE, duration=np.asarray(t_s, float))], columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
+    indexes = [rr.TimeColumn(TIMELINE, duration=np.asarray(t_s, float))]
+    if past_cm is not None:
+        indexes.append(rr.TimeColumn(DISTANCE_TIMELINE, sequence=np.asarray(past_cm, np.int64)))
+    return indexes
 
 
-def series_style(stream, entity: str, name: str, rgb: tuple[int, int, int] | None = None) -> None:
-    """The series' legend name (and colour), logged once, statically."""
+def past_obstacle_cm(past_m) -> np.ndarray:
+    """Distances past an obstacle (m) as :data:`DISTANCE_TIMELINE` values, whole centimetres."""
+    return np.round(np.asarray(past_m, float) * 100.0).astype(np.int64)
+
+
+def send_series(stream, entity: str, t_s, values, past_cm=None) -> None:
+    """A time series on :data:`TIMELINE` (and :data:`DISTANCE_TIMELINE` given ``past_cm``), bulk-logged as one column.
+
+    ``values`` of shape (n, k) are k series from one entity (as limit lines are)."""
     import rerun as rr
 
-    stream.log(entity, rr.SeriesLines(names=name, colors=None if rgb is None else [rgb]), static=True)
+    stream.send_columns(entity, indexes=index_columns(t_s, past_cm), columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
+
+
+def series_style(stream, entity: str, name: str | list[str], rgb: tuple[int, int, int] | list | None = None) -> None:
+    """The series' name (and colour), logged once, statically; lists for an entity of several series."""
+    import rerun as rr
+
+    colours = None if rgb is None else (list(rgb) if isinstance(rgb, list) else [rgb])
+    stream.log(entity, rr.SeriesLines(names=name, colors=colours), static=True)
+
+
+def marker_style(stream, entity: str, name: str, rgb: tuple[int, int, int]) -> None:
+    """A series drawn as markers only (a last point to steer, the time a run settled)."""
+    import rerun as rr
+
+    stream.log(entity, rr.SeriesPoints(names=name, colors=[rgb], markers="diamond", marker_sizes=6.0), static=True)
+
+
+def series_view(name: str, contents: list[str]):
+    """A time series view without a legend (legends covered the data): its name says what is drawn and how it is coloured."""
+    import rerun.blueprint as rrb
+
+    return rrb.TimeSeriesView(origin="/", contents=contents, name=name, plot_legend=rrb.PlotLegend(visible=False))
+
+
+def log_lateral_root(stream) -> None:
+    """The entity every "lateral ×5" scene hangs under: y scaled by :data:`LATERAL_SCALE`."""
+    import rerun as rr
+
+    stream.log(LATERAL_ROOT, rr.Transform3D(scale=[1.0, LATERAL_SCALE, 1.0]), static=True)
+    stream.log(LATERAL_ROOT, rr.ViewCoordinates.FLU, static=True)
+
+
+def manoeuvre_bounds(points_xy: np.ndarray, fallback_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The lowest and highest (x, y) of ``points_xy`` (what matters: the car off its lane's centre,
+    the obstacles, the last points to steer), or of ``fallback_xy`` where there is none."""
+    chosen = np.asarray(points_xy, float).reshape(-1, 2)
+    if not len(chosen):
+        chosen = np.asarray(fallback_xy, float).reshape(-1, 2)
+    return chosen.min(axis=0), chosen.max(axis=0)
+
+
+def framed_eye(low_xy, high_xy, y_scale: float = 1.0, min_extent_m: float = 8.0):
+    """Eye controls that frame the box ``low_xy``..``high_xy`` (y scaled by ``y_scale``) from above,
+    with :data:`FRAME_MARGIN` around it, in a panel :data:`PANEL_ASPECT` wide for its height."""
+    low, high = np.asarray(low_xy, float) * [1.0, y_scale], np.asarray(high_xy, float) * [1.0, y_scale]
+    length, width = (np.maximum(high - low, [min_extent_m, min_extent_m / PANEL_ASPECT]) * (1 + 2 * FRAME_MARGIN)).tolist()
+    height_m = max(length / PANEL_ASPECT, width) / (2 * math.tan(VIEW_FOV_Y_RAD / 2))
+    return top_down(tuple(float(v) for v in (low + high) / 2), height_m)
 
 
 def colormap_rgb(values, vmin: float, vmax: float, name: str = "viridis") -> np.ndarray:

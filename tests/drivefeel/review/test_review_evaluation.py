@@ -1,7 +1,9 @@
 """The evaluation recording: a real (tiny) paper suite, recorded and read back with the SDK's reader.
 
 The suite runs A, B and the double obstacle on the single-track plant (about 10 s); every value
-read back is compared with the folder's own files, and the heat map with the planner's fields.
+read back is compared with the folder's own files, the heat map with the planner's fields and the
+judges with :mod:`drivefeel.experiments.judges`. A real ``drivefeel simulate`` folder of a curved
+scenario with an oncoming car checks the curved road and the moving boxes.
 """
 
 from __future__ import annotations
@@ -15,19 +17,34 @@ import pandas as pd
 import pytest
 import rerun as rr
 
+from drivefeel.experiments.closedloop import run_closed_loop, write_run
+from drivefeel.experiments.judges import (
+    NUPLAN_COMFORT,
+    SETTLED_OFFSET_M,
+    nuplan_signals,
+)
 from drivefeel.experiments.suite import write_suite
 from drivefeel.review.evaluation import (
     LIMITS,
+    RUN_RGB,
     SIGNALS,
     evaluation_blueprint,
     field_rgb,
+    load_evaluation,
     record_evaluation,
 )
-from drivefeel.review.recording import LABEL_RGB, ReviewError
+from drivefeel.review.recording import (
+    LABEL_RGB,
+    LATERAL_SCALE,
+    PANEL_ASPECT,
+    VIEW_FOV_Y_RAD,
+    ReviewError,
+)
 from planner import fields
 from planner.scenario import Weights, load_bundled
 from schemas.labels import POINT_CATEGORIES
 from tests import rrd
+from tests.support import fast_loop, views_of
 from vehicle.params import vehicle
 
 CAR = vehicle()
@@ -64,16 +81,38 @@ def scenario_of(summary, run):
     return dataclasses.replace(load_bundled(entry["scenario"]), weights=Weights(**entry["weights"]))
 
 
+def past_cm(log, scenario) -> np.ndarray:
+    """The car's front past the first obstacle's near face, cm, worked out here on the straight road: x along it."""
+    first = min(scenario.obstacles, key=lambda o: o.x_m)
+    return np.round((log["x_m"].to_numpy() + CAR.length_m / 2 - (first.x_m - first.length_m / 2)) * 100)
+
+
 def test_the_recording_is_written_beside_the_folder_with_the_layouts_entities(folder, summary, recording):
     assert recording == folder / "recording.rrd" and rrd.verify(recording).returncode == 0
     found = rrd.archetypes(recording)
     assert "TextDocument" in found["/evaluation/info"]
     assert list(summary["scenarios"]) == ["A", "B", "double_obstacle"]
     for run in summary["scenarios"]:
-        expected = {"": "ViewCoordinates", "/scene/road": "LineStrips3D", "/scene/lanes": "LineStrips3D", "/scene/obstacles": "Boxes3D", "/scene/field": "Mesh3D", "/path": "LineStrips3D", "/path_points": "Points3D", "/car": "Boxes3D", "/horizon": "LineStrips3D"}
-        expected |= {f"/signals/{c}": "Scalars" for c in SIGNALS} | {f"/limits/{c}": "Scalars" for c in LIMITS}
+        scene = {"/scene/road": "LineStrips3D", "/scene/lanes": "LineStrips3D", "/scene/obstacles": "Boxes3D", "/last_points": "Points3D", "/path": "LineStrips3D", "/car": "Boxes3D", "/horizon": "LineStrips3D"}
+        expected = scene | {"": "ViewCoordinates", "/path_points": "Points3D", "/judges/lateral_offset_m": "Scalars", "/judges/settled": "Scalars", "/markers/psychological": "Scalars", "/markers/physical": "Scalars"}
+        expected |= {f"/signals/{c}": "Scalars" for c in SIGNALS} | {f"/limits/{c}": "Scalars" for c in LIMITS} | {f"/judges/{c.name}": "Scalars" for c in NUPLAN_COMFORT}
         for suffix, archetype in expected.items():
             assert archetype in found[f"/runs/{run}{suffix}"], (run, suffix)
+        for suffix, archetype in scene.items():  # straight roads: the scene again, stretched across
+            assert archetype in found[f"/lateral_x5/runs/{run}{suffix}"], (run, suffix)
+        assert "/scene/field" not in {e.removeprefix(f"/runs/{run}") for e in found}
+    assert {e for e in found if e.startswith("/fields/")} == {"/fields/single_obstacle_30kmh_S50_L10", "/fields/double_obstacle_30kmh_S20_L10"}  # A's and B's scene and weights S, L are one
+    assert {e for e in found if e.startswith("/comfort_limits/")} == {f"/comfort_limits/{c.name}" for c in NUPLAN_COMFORT}
+    assert "Transform3D" in found["/lateral_x5"]
+
+
+def test_the_stretched_scene_is_the_scene_scaled_across_by_its_transform(static, temporal, summary):
+    assert [[1.0, LATERAL_SCALE, 1.0]] in rrd.column(static, "/lateral_x5", "Transform3D:scale")
+    for run in summary["scenarios"]:
+        for part in ("scene/road", "scene/obstacles", "path"):
+            assert rrd.Rows(static[f"/lateral_x5/runs/{run}/{part}"]) == rrd.Rows(static[f"/runs/{run}/{part}"])
+        plans = temporal[f"/runs/{run}/horizon"].column("time").to_pylist()
+        assert temporal[f"/lateral_x5/runs/{run}/car"].column("time").to_pylist() == plans  # the stretched car at the planner's rate
 
 
 def test_the_info_document_is_the_report(folder, static):
@@ -96,6 +135,59 @@ def test_each_signal_is_the_logs_column_row_for_row_and_solve_times_only_where_t
                 np.testing.assert_allclose(t, log["t_s"], atol=1e-9)
                 np.testing.assert_array_equal(values, log[column].to_numpy())
             assert rrd.column(static, f"/runs/{run}/signals/{column}", "SeriesLines:names")[0] == [f"{run} {SIGNALS[column]}"]
+
+
+def test_every_signal_is_also_on_the_distance_past_the_first_obstacle(folder, summary, temporal):
+    for run in summary["scenarios"]:
+        log, scenario = log_of(folder, run), scenario_of(summary, run)
+        for column in ("ay_mps2", "steer_rad"):
+            table = temporal[f"/runs/{run}/signals/{column}"]
+            np.testing.assert_allclose(table.column("past_obstacle_cm").to_numpy(), past_cm(log, scenario), atol=1)  # the lane's spline frame, to rounding
+        assert temporal[f"/runs/{run}/car"].column("past_obstacle_cm").to_numpy()[0] < 0 < temporal[f"/runs/{run}/car"].column("past_obstacle_cm").to_numpy()[-1]
+
+
+def test_a_is_blue_and_b_orange_in_every_signal_and_path(summary, static):
+    for run, rgb in RUN_RGB.items():
+        for column in SIGNALS:
+            assert rrd.column(static, f"/runs/{run}/signals/{column}", "SeriesLines:colors")[0] == rrd.packed(rgb)
+        assert rrd.column(static, f"/runs/{run}/path", "LineStrips3D:colors")[0] == rrd.packed(rgb)
+
+
+def test_the_judges_are_nuplans_signals_with_their_bounds_and_the_settling_time(folder, summary, temporal, static):
+    times = np.concatenate([log_of(folder, run)["t_s"].to_numpy()[[0, -1]] for run in summary["scenarios"]])
+    for check in NUPLAN_COMFORT:
+        table = temporal[f"/comfort_limits/{check.name}"]
+        np.testing.assert_allclose(table.column("time").cast("int64").to_numpy() / 1e9, [times.min(), times.max()], atol=1e-9)
+        assert rrd.column(temporal, f"/comfort_limits/{check.name}", "Scalars:scalars") == [[check.high, check.low]] * 2
+    assert rrd.column(temporal, "/settling_limits/lateral_offset_m", "Scalars:scalars") == [[SETTLED_OFFSET_M, -SETTLED_OFFSET_M]] * 2
+    for run in summary["scenarios"]:
+        log, judged = log_of(folder, run), nuplan_signals(log_of(folder, run))
+        for check in NUPLAN_COMFORT:
+            t, values = rrd.scalars(temporal, f"/runs/{run}/judges/{check.name}")
+            np.testing.assert_allclose(t, judged["t_s"], atol=1e-9)
+            np.testing.assert_array_equal(values, judged[check.name].to_numpy())
+        t, offset = rrd.scalars(temporal, f"/runs/{run}/judges/lateral_offset_m")
+        np.testing.assert_allclose(offset, log["y_m"] - scenario_of(summary, run).ego_lane.centre_xy_m[0][1], atol=1e-9)  # straight lanes: y off the centre
+        settling_s = summary["runs"][run]["judges"]["settling_s"]
+        t, _ = rrd.scalars(temporal, f"/runs/{run}/judges/settled")
+        assert settling_s is not None and t == pytest.approx([log["t_s"].iloc[0] + settling_s], abs=1e-9)
+    (text,) = rrd.column(static, "/groups/A_vs_B_single_obstacle_30kmh/judges", "TextDocument:text")[0]
+    for run in ("A", "B"):
+        onset = summary["runs"][run]["judges"]["manoeuvre_onset_m"]
+        assert f"| {run} | " in text and f"{onset:.2f}" in text
+
+
+def test_the_last_points_to_steer_are_the_summarys_on_the_distance_and_on_the_lane(summary, temporal, static):
+    for run in summary["scenarios"]:
+        scenario = scenario_of(summary, run)
+        first = min(scenario.obstacles, key=lambda o: o.x_m)
+        points = []
+        for point in ("psychological", "physical"):
+            metres = summary["runs"][run][f"{point}_last_point_m"]
+            table = temporal[f"/runs/{run}/markers/{point}"]
+            assert table.column("past_obstacle_cm").to_pylist() == [round(-metres * 100)] and "time" not in table.column_names
+            points.append((first.x_m - first.length_m / 2 - metres, scenario.ego_lane.centre_xy_m[0][1]))
+        np.testing.assert_allclose(f32(rrd.column(static, f"/runs/{run}/last_points", "Points3D:positions")[0])[:, :2], f32(points), atol=1e-3)
 
 
 def test_the_limits_are_the_planners_and_the_vehicles_as_plus_and_minus_at_the_first_and_last_time(folder, summary, temporal):
@@ -176,14 +268,15 @@ def test_the_field_is_the_planners_cost_field_on_a_log_colour_scale_under_the_ro
     planner = summary["settings"]["loop"]["planner"]
     settings = fields.FieldSettings(**planner["fields"])
     top = max(entry["weights"]["S"] for entry in summary["scenarios"].values()) / settings.xi
-    for run in summary["scenarios"]:
+    for run, entity in (("B", "/fields/single_obstacle_30kmh_S50_L10"), ("double_obstacle", "/fields/double_obstacle_30kmh_S20_L10")):
         scenario, log = scenario_of(summary, run), log_of(folder, run)
-        entity = f"/runs/{run}/scene/field"
         positions = np.array(rrd.column(static, entity, "Mesh3D:vertex_positions")[0])
         x, y = np.unique(positions[:, 0]), np.unique(positions[:, 1])
         assert len(positions) == len(x) * len(y) and np.all(positions[:, 2] == np.float32(-0.05))
         right, left = scenario.road.right_edge_xy_m[0][1], scenario.road.left_edge_xy_m[0][1]
-        assert x[0] <= log["x_m"].min() and x[-1] >= log["x_m"].max() and y[0] == pytest.approx(right) and y[-1] == pytest.approx(left)
+        assert y[0] == pytest.approx(right) and y[-1] == pytest.approx(left)
+        assert x[0] <= min(o.x_m - o.length_m for o in scenario.obstacles) - 20 and x[-1] >= max(o.x_m + o.length_m for o in scenario.obstacles) + 20  # the manoeuvre and more
+        assert x[-1] - x[0] < log["x_m"].max() - log["x_m"].min()  # not the whole road: beyond, the field is the road's alone
         w = scenario.weights
         values = w.S * fields.on_grid(fields.obstacle_field(list(scenario.obstacles), CAR.length_m, CAR.width_m, settings), x, y) + w.L * fields.on_grid(fields.road_field(right, left, CAR.width_m, settings), x, y)
         assert values.max() > 100 * max(values.min(), 1e-9)  # a heat map with something to show
@@ -197,28 +290,42 @@ def test_the_same_folder_recorded_twice_gives_the_same_content(folder, recording
     assert rrd.content(again) == rrd.content(recording)
 
 
-def views(container) -> list:
-    """Every view under a blueprint container, depth first."""
-    found = []
-    for part in container.contents:
-        found += views(part) if hasattr(part, "contents") and not hasattr(part, "origin") else [part]
-    return found
+def visible_box(view) -> tuple[float, float, float, float]:
+    """What a top-down 3D view shows (x0, x1, y0, y1) in a panel PANEL_ASPECT wide for its height."""
+    x, y, height = view.properties["EyeControls3D"].position.as_arrow_array().to_pylist()[0]
+    half = height * np.tan(VIEW_FOV_Y_RAD / 2)
+    return x - half * PANEL_ASPECT, x + half * PANEL_ASPECT, y - half, y + half
 
 
-def test_the_blueprint_puts_a_and_b_side_by_side_over_their_signals_with_a_tab_per_other_run():
-    eyes = {run: ((0.0, 0.0), 50.0) for run in ("A", "B", "S30", "double_obstacle")}
-    tabs = evaluation_blueprint(eyes).root_container.contents
-    assert [tab.name for tab in tabs] == ["planner A and planner B", "S30", "double_obstacle", "report"]
-    first = views(tabs[0])
-    assert [v.origin for v in first if v.class_identifier == "3D"] == ["/runs/A", "/runs/B"]
+def test_the_blueprint_has_a_tab_per_group_of_the_suite_with_scenes_framed_on_the_manoeuvre(folder, summary):
+    evaluation = load_evaluation(folder)
+    blueprint = evaluation_blueprint(evaluation)
+    tabs = blueprint.root_container.contents
+    assert [tab.name for tab in tabs] == ["A vs B, single_obstacle_30kmh", "S sweep, horizon 6 s", "speeds 30 km/h", "double obstacle", "report"]
+    assert blueprint.time_panel.timeline == "past_obstacle_cm"
+    first = list(views_of(tabs[0]))
+    scenes = [v for v in first if v.class_identifier == "3D"]
+    assert [str(v.name) for v in scenes] == ["A vs B, single_obstacle_30kmh, lateral ×5: A blue, B orange", "A vs B, single_obstacle_30kmh, true scale: A blue, B orange; points by label"]
+    assert list(scenes[0].contents) == ["/lateral_x5/runs/A/**", "/lateral_x5/runs/B/**"] and list(scenes[1].contents) == ["/runs/A/**", "/runs/B/**", "/fields/single_obstacle_30kmh_S50_L10"]
+    obstacle = scenario_of(summary, "A").obstacles[0]
+    for view, scale in zip(scenes, (LATERAL_SCALE, 1.0)):
+        x0, x1, y0, y1 = visible_box(view)
+        paths = [log_of(folder, run) for run in ("A", "B")]
+        assert x0 <= obstacle.x_m - 20 and x1 >= obstacle.x_m + 20  # the manoeuvre round the obstacle
+        assert x0 > min(p["x_m"].min() for p in paths) + 10  # not the whole road: the straight lead-in is left out
+        assert y0 <= min(p["y_m"].min() for p in paths) * scale and y1 >= max(p["y_m"].max() for p in paths) * scale
     series = [v for v in first if v.class_identifier == "TimeSeries"]
-    assert len(series) == len(SIGNALS)
+    assert len(series) == len(SIGNALS) + len(NUPLAN_COMFORT) + 1 and len(first) == len(series) + 3  # and the judges' table
+    assert all(v.properties["PlotLegend"].visible.as_arrow_array().to_pylist() == [False] for v in series)
+    markers = [f"/runs/{r}/markers/{p}" for r in ("A", "B") for p in ("psychological", "physical")]
     for view, column in zip(series, SIGNALS):
-        assert view.contents == [f"/runs/A/signals/{column}", f"/runs/B/signals/{column}"] + ([f"/runs/A/limits/{column}"] if column in LIMITS else [])
-    assert [v.origin for v in views(tabs[1]) if v.class_identifier == "3D"] == ["/runs/S30"]
+        assert list(view.contents) == [f"/runs/A/signals/{column}", f"/runs/B/signals/{column}"] + ([f"/runs/A/limits/{column}"] if column in LIMITS else []) + markers
+        assert str(view.name).endswith("single_obstacle_30kmh: A blue, B orange")
+    for view, check in zip(series[len(SIGNALS) :], NUPLAN_COMFORT):
+        assert list(view.contents) == [f"/runs/A/judges/{check.name}", f"/runs/B/judges/{check.name}", f"/comfort_limits/{check.name}"]
+    assert [v.origin for v in views_of(tabs[3]) if v.class_identifier == "3D"] == ["/", "/"]
     assert tabs[-1].origin == "/evaluation/info"
-    alone = evaluation_blueprint({"A": ((0.0, 0.0), 50.0), "double_obstacle": ((0.0, 0.0), 50.0)}).root_container.contents
-    assert alone[0].name == "planner A" and [v.origin for v in views(alone[0]) if v.class_identifier == "3D"] == ["/runs/A"]
+    assert len(list(views_of(blueprint.root_container))) == 4 * (3 + len(SIGNALS) + len(NUPLAN_COMFORT) + 1) + 1  # per group: two scenes, the judges' table, the plots
 
 
 def test_a_folder_without_a_summary_is_refused_by_name_and_leaves_no_file(tmp_path):
@@ -279,3 +386,37 @@ def test_every_label_has_its_colour(folder, tmp_path):
     log.to_parquet(copy / "logs" / "A.parquet")
     colours = rrd.column(rrd.tables(record_evaluation(copy), static=True), "/runs/A/path_points", "Points3D:colors")[0]
     assert colours == rrd.packed([LABEL_RGB[label] for label in log["label"]]) and len(set(colours)) == len(POINT_CATEGORIES) == 4
+
+
+@pytest.fixture(scope="module")
+def curved(tmp_path_factory):
+    """``overtaking_curve_50m_53kmh`` (a 50 m curve, an obstacle on it and an oncoming car) run and
+    written as ``drivefeel simulate`` does (single-track plant), and recorded."""
+    scenario = load_bundled("overtaking_curve_50m_53kmh")
+    folder = tmp_path_factory.mktemp("simulations") / scenario.name
+    result = run_closed_loop(scenario, CAR, None, fast_loop())
+    write_run(result, folder, {"scenario": scenario.name, "plant": "st", "model": None, "vehicle": CAR.name})
+    return folder, scenario, result.log, record_evaluation(folder)
+
+
+def test_a_simulation_of_a_curved_road_is_recorded_with_the_road_as_it_is_and_the_oncoming_car_on_the_time_line(curved):
+    folder, scenario, log, recording = curved
+    assert recording == folder / "recording.rrd" and rrd.verify(recording).returncode == 0
+    static, temporal = rrd.tables(recording, static=True), rrd.tables(recording)
+    root = f"/runs/{scenario.name}"
+    road = rrd.column(static, f"{root}/scene/road", "LineStrips3D:strips")[0]
+    np.testing.assert_array_equal(f32(road[1])[:, :2], f32(scenario.road.left_edge_xy_m))
+    assert np.ptp(f32(road[1])[:, 1]) > 90  # round the 180° curve of radius 50 m
+    (oncoming,) = scenario.moving
+    table = temporal[f"{root}/scene/moving"]
+    times = table.column("time").cast("int64").to_numpy() / 1e9
+    np.testing.assert_allclose(times, log["t_s"], atol=1e-9)
+    present = oncoming.trajectory.present(times)
+    centres = rrd.column(temporal, f"{root}/scene/moving", "Boxes3D:centers")
+    assert [len(c) for c in centres] == present.astype(int).tolist() and present.sum() > 10
+    x, y, _ = oncoming.trajectory.pose_at(times[present])
+    np.testing.assert_allclose(f32([c[0] for c, here in zip(centres, present) if here])[:, :2], f32(np.column_stack([x, y])), atol=1e-3)
+    assert not any(e.startswith("/lateral_x5/runs") or e.startswith("/fields") for e in rrd.archetypes(recording))  # a curve is not stretched across, nor given the straight road's field
+    tabs = evaluation_blueprint(load_evaluation(folder)).root_container.contents
+    assert [tab.name for tab in tabs] == [scenario.name, "report"]
+    assert [str(v.name) for v in views_of(tabs[0]) if v.class_identifier == "3D"] == [f"{scenario.name}, true scale: {scenario.name} green; points by label"]
