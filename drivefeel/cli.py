@@ -605,7 +605,7 @@ def view_simulation(scenario: str, store_dir: Path, simulations_dir: Path | None
     from foundation.catalog import LoopRunFolder
 
     folder = LoopRunFolder(simulations_dir / scenario) if simulations_dir is not None else Store(store_dir).simulation(scenario)
-    _show(lambda path: record_evaluation(folder.root, path), save_path, folder.root / "recording.rrd")
+    _show(lambda path: record_evaluation(folder.root, path, simulation=True), save_path, folder.root / "recording.rrd")
 
 
 @main.command("config")

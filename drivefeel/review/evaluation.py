@@ -14,7 +14,8 @@ The blueprint groups the runs as the suite's tables do (A vs B per scenario, the
 horizon, the speeds, the double obstacle; a simulation is one group): a tab per group, each with
 its scenes from above framed on the manoeuvre (:func:`scene_bounds`), its signals with their limits
 and its judges with their thresholds, every run of the group overlaid in its own colour
-(:func:`run_colours`: planner A blue, planner B orange, the others from a fixed palette) and named
+(:func:`run_colours`: planner A blue, planner B orange, the others from a fixed palette, distinct
+within a group) and named
 in the view's title; no legends. Choices the layout leaves open:
 
 - the field's heat map is coloured on a log scale, ``log10(1 + value)`` from 0 to
@@ -84,7 +85,6 @@ from planner.scenario import (
     ScenarioError,
     Weights,
     load_bundled,
-    load_scenario,
 )
 from vehicle.params import DEFAULT_PRESET, PRESETS, VehicleParams, vehicle
 
@@ -116,6 +116,7 @@ FRAMED_OFFSET_M = 0.1
 #: Colours (RGB): planners A and B as in the report's figures (tab:blue, tab:orange); other runs
 #: take the palette's colours in turn (tab10 without blue and orange), named in the views' titles.
 RUN_RGB = {"A": (31, 119, 180), "B": (255, 127, 14)}
+PLANNER_SHADES = {"A": (("blue", RUN_RGB["A"]), ("dark blue", (23, 63, 120))), "B": (("orange", RUN_RGB["B"]), ("dark orange", (178, 80, 0)))}
 PALETTE = {"green": (44, 160, 44), "red": (214, 39, 40), "purple": (148, 103, 189), "brown": (140, 86, 75), "pink": (227, 119, 194), "grey": (127, 127, 127), "olive": (188, 189, 34), "cyan": (23, 190, 207)}
 ROAD_EDGE_RGB, LANE_BOUNDARY_RGB, LANE_CENTRE_RGB = (235, 235, 235), (170, 170, 170), (120, 120, 120)
 OBSTACLE_RGB, MOVING_RGB, NEUTRAL_POINT_RGB, LIMIT_RGB = (128, 128, 128), (200, 80, 200), (190, 190, 190), (150, 150, 150)
@@ -287,20 +288,24 @@ def load_simulation(folder: Path | str) -> Evaluation:
     ``simulate`` resolved it) with its own weights: ``[planner]`` overrides the run had are not
     applied again, so a heat map of an overridden S or L is the scenario's (the info says so).
     """
-    from drivefeel.experiments.closedloop import resolve_scenario
+    from drivefeel.experiments.closedloop import format_summary, resolve_scenario
 
     folder = LoopRunFolder(Path(folder))
-    summary = _summary(folder.summary, "run drivefeel simulate again")
+    summary = _summary(folder.summary, "run drivefeel simulate first")
     notes = ["The field is drawn with the scenario's own weights S and L (a simulation's summary does not record [planner] overrides)."]
     car, field_settings, limits = _vehicle_and_settings(folder.summary, summary, "settings.planner", notes)
     source = _key(folder.summary, summary, "provenance.scenario")
     try:
-        scenario = load_scenario(source) if str(source).endswith(".toml") else resolve_scenario(str(source))
+        scenario = resolve_scenario(str(source))
     except ScenarioError as error:
         raise ReviewError(f"{folder.summary}: provenance.scenario: {error.message} (rule: known_scenario)") from None
     horizons = _table(folder.horizons, HORIZON_COLUMNS).sort_values(["plan", "k"], kind="stable")
     name = scenario.name
-    report = "\n".join([f"# Simulation {name}", "", f"Scenario `{source}`, outcome {summary.get('outcome')}, {summary.get('duration_s', 0):.1f} s.", ""])
+    try:
+        told = format_summary(summary)
+    except (KeyError, TypeError, ValueError):  # an older summary: the judges' table still tells the run
+        told = f"outcome {summary.get('outcome')}"
+    report = "\n".join([f"# Simulation {name}", "", f"Scenario `{source}`.", "", "```", told, "```", ""])
     return Evaluation(folder.root.resolve().name, report, {name: Run(scenario, _log(folder.log), horizons, summary)}, car, field_settings, limits, tuple(notes), {name: (name,)}, {})
 
 
@@ -471,16 +476,24 @@ def ab_planners(tables: dict) -> dict[str, str]:
 
 
 def run_colours(evaluation: Evaluation) -> dict[str, tuple[str, tuple[int, int, int]]]:
-    """Each run's colour and its name: planner A's runs of the A/B table blue, B's orange, the others the palette's in turn."""
-    palette = list(PALETTE.items())
-    colours, k = {}, 0
-    for name in evaluation.runs:
-        planner = evaluation.planners.get(name)
-        if planner is not None:
-            colours[name] = ("blue" if planner == "A" else "orange", RUN_RGB[planner])
-        else:
-            colours[name] = palette[k % len(palette)]
-            k += 1
+    """Each run's colour and its name, distinct within every group: the A/B table's planner A blue
+    and B orange (darker in its second and later pairs, so that two B runs in the speeds' tab
+    differ); the other runs the palette's, the i-th of a group its i-th colour unless taken (the
+    two sweeps' runs of one S share a colour)."""
+    colours: dict[str, tuple[str, tuple[int, int, int]]] = {}
+    seen = {"A": 0, "B": 0}
+    for name, planner in evaluation.planners.items():
+        shades = PLANNER_SHADES[planner]
+        colours[name] = shades[min(seen[planner], len(shades) - 1)]
+        seen[planner] += 1
+    names = list(PALETTE)
+    for runs in evaluation.groups.values():
+        taken = {colours[r][0] for r in runs if r in colours}
+        for i, run in enumerate(runs):
+            if run not in colours:
+                free = [n for n in names[i:] + names[:i] if n not in taken] or names
+                colours[run] = (free[0], PALETTE[free[0]])
+                taken.add(free[0])
     return colours
 
 
@@ -668,8 +681,10 @@ def evaluation_blueprint(evaluation: Evaluation):
         if all(is_straight(evaluation.runs[r].scenario.road) for r in runs):
             contents = [f"{LATERAL_ROOT}/runs/{r}/**" for r in runs]
             scenes.append(rrb.Spatial3DView(origin="/", contents=contents, name=f"{title}, lateral ×{LATERAL_SCALE:g}: {key}", eye_controls=framed_eye(low, high, LATERAL_SCALE), line_grid=False))
-        contents = [f"/runs/{r}/**" for r in runs] + ([field_entity(evaluation.runs[runs[0]])] if is_straight(evaluation.runs[runs[0]].scenario.road) else [])
-        scenes.append(rrb.Spatial3DView(origin="/", contents=contents, name=f"{title}, true scale: {key}; points by label", eye_controls=framed_eye(*scene_bounds(evaluation, runs, edges=True)), line_grid=False))
+        field = is_straight(evaluation.runs[runs[0]].scenario.road)
+        contents = [f"/runs/{r}/**" for r in runs] + ([field_entity(evaluation.runs[runs[0]])] if field else [])
+        about = f"; points by label; field of {runs[0]}" if field and len(runs) > 1 else "; points by label"
+        scenes.append(rrb.Spatial3DView(origin="/", contents=contents, name=f"{title}, true scale: {key}{about}", eye_controls=framed_eye(*scene_bounds(evaluation, runs, edges=True)), line_grid=False))
         markers = [f"/runs/{r}/markers/{point}" for r in runs for point in ("psychological", "physical")]
         signals = [series_view(f"{legend}, {title}: {key}", [f"/runs/{r}/signals/{column}" for r in runs] + ([f"/runs/{runs[0]}/limits/{column}"] if column in LIMITS else []) + markers) for column, legend in SIGNALS.items()]
         judges = [series_view(f"nuPlan {c.name} ({c.unit}), bound {c.low:g}..{c.high:g}, {title}: {key}", [f"/runs/{r}/judges/{c.name}" for r in runs] + [f"/comfort_limits/{c.name}"]) for c in NUPLAN_COMFORT]
@@ -681,13 +696,14 @@ def evaluation_blueprint(evaluation: Evaluation):
     return rrb.Blueprint(rrb.Tabs(*tabs, active_tab=0), rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"), rrb.TimePanel(state="expanded", timeline=DISTANCE_TIMELINE if aligned else TIMELINE))
 
 
-def record_evaluation(folder: Path | str, out: Path | str | None = None) -> Path:
-    """Record the evaluation (or simulation) in ``folder`` to ``out`` (default ``<folder>/recording.rrd``) and return its path.
+def record_evaluation(folder: Path | str, out: Path | str | None = None, simulation: bool = False) -> Path:
+    """Record the evaluation (or, with ``simulation`` or a ``log.parquet`` there, the simulation)
+    in ``folder`` to ``out`` (default ``<folder>/recording.rrd``) and return its path.
 
     The folder is read and checked whole before anything is written, so bad input is a
     ReviewError and leaves no file.
     """
     folder = Path(folder)
-    evaluation = load_evaluation(folder)
+    evaluation = load_simulation(folder) if simulation else load_evaluation(folder)
     out = EvaluationFolder(folder).recording if out is None else Path(out)
     return write_recording(out, f"evaluation:{evaluation.name}", f"drivefeel evaluation {evaluation.name}", evaluation_blueprint(evaluation), lambda stream: log_evaluation(stream, evaluation))

@@ -57,6 +57,7 @@ def test_view_model_saves_where_asked(project):
         (("view", "session", "sim2026-turning", "--run", "r999"), "r999"),
         (("view", "model", "--x", "speed_kmh"), "speed_kmh"),
         (("view", "evaluation", "no-such-suite"), "summary.json"),
+        (("view", "simulation", "no-such-scenario"), "simulations/no-such-scenario/summary.json: missing (rule: evaluation_folder) — run drivefeel simulate first"),
     ],
 )
 def test_bad_input_exits_2_with_the_reason_and_no_traceback(project, args, named):

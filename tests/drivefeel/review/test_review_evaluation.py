@@ -305,7 +305,7 @@ def test_the_blueprint_has_a_tab_per_group_of_the_suite_with_scenes_framed_on_th
     assert blueprint.time_panel.timeline == "past_obstacle_cm"
     first = list(views_of(tabs[0]))
     scenes = [v for v in first if v.class_identifier == "3D"]
-    assert [str(v.name) for v in scenes] == ["A vs B, single_obstacle_30kmh, lateral ×5: A blue, B orange", "A vs B, single_obstacle_30kmh, true scale: A blue, B orange; points by label"]
+    assert [str(v.name) for v in scenes] == ["A vs B, single_obstacle_30kmh, lateral ×5: A blue, B orange", "A vs B, single_obstacle_30kmh, true scale: A blue, B orange; points by label; field of A"]
     assert list(scenes[0].contents) == ["/lateral_x5/runs/A/**", "/lateral_x5/runs/B/**"] and list(scenes[1].contents) == ["/runs/A/**", "/runs/B/**", "/fields/single_obstacle_30kmh_S50_L10"]
     obstacle = scenario_of(summary, "A").obstacles[0]
     for view, scale in zip(scenes, (LATERAL_SCALE, 1.0)):
