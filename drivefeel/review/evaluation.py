@@ -57,6 +57,7 @@ from drivefeel.experiments.judges import (
 )
 from drivefeel.review.recording import (
     DISTANCE_TIMELINE,
+    FRAMED_OFFSET_M,
     LABEL_RGB,
     LATERAL_ROOT,
     LATERAL_SCALE,
@@ -111,8 +112,6 @@ FIELD_Z_M = -0.05
 BOX_HALF_HEIGHT_M = 0.75
 #: How far the heat map reaches beyond the framed manoeuvre along the road (m): the framing's margin and more.
 FIELD_MARGIN_M = 20.0
-#: A path point belongs to the manoeuvre (and is framed) once the car is this far off its lane's centre.
-FRAMED_OFFSET_M = 0.1
 #: Colours (RGB): planners A and B as in the report's figures (tab:blue, tab:orange); other runs
 #: take the palette's colours in turn (tab10 without blue and orange), named in the views' titles.
 RUN_RGB = {"A": (31, 119, 180), "B": (255, 127, 14)}

@@ -39,6 +39,11 @@ VIEW_FOV_Y_RAD = math.radians(55.0)
 PANEL_ASPECT = 2.5
 #: The margin around a framed manoeuvre, a share of its extent on each axis.
 FRAME_MARGIN = 0.15
+#: A path point belongs to the manoeuvre (and is framed) once the car is this far across from its
+#: lane's centre (a session's run: from where it started): beyond a driver's wander in the lane
+#: (up to about 0.4 m in the demo's 80 km/h runs) and a planner's tracking error on a bend (up to
+#: 0.3 m on overtaking_curve_50m_53kmh), well within an avoidance's lane change (3.5 m).
+FRAMED_OFFSET_M = 0.5
 
 
 #: Label colours (RGB bytes), from :data:`schemas.labels.LABEL_COLOURS`.

@@ -17,6 +17,7 @@ import pandas as pd
 
 from drivefeel.review.recording import (
     DISTANCE_TIMELINE,
+    FRAMED_OFFSET_M,
     LABEL_RGB,
     LATERAL_ROOT,
     LATERAL_SCALE,
@@ -52,10 +53,6 @@ UNLABELLED_RGB = (128, 128, 128)
 #: The obstacle's near face, and the two last points to steer (scene and plot markers).
 OBSTACLE_RGB = (90, 90, 90)
 LAST_POINT_RGB = {"psychological": (148, 103, 189), "physical": (23, 190, 207)}
-#: A path point is part of the manoeuvre (framed from above) once it is this far across from where
-#: the run started: beyond a driver's wander in the lane (up to about 0.4 m in the demo's runs
-#: after the return), well within a lane change's 3.5 m.
-FRAMED_OFFSET_M = 0.5
 
 
 @dataclass(frozen=True)
