@@ -42,7 +42,6 @@ Evaluation recordings (:mod:`drivefeel.review.evaluation`), recording id ``evalu
     /runs/<run>/scene/lanes           LineStrips3D  lane centre lines
     /runs/<run>/scene/obstacles       Boxes3D       static obstacle footprints
     /runs/<run>/scene/moving          Boxes3D       moving obstacles where they are, on ``time``
-    /runs/<run>/scene/field           Mesh3D        S * obstacle field + L * road field, heat map (straight roads)
     /runs/<run>/last_points           Points3D      where the car's front is at each last point to steer
     /runs/<run>/path                  LineStrips3D  the executed path (static), in the run's colour
     /runs/<run>/path_points           Points3D      every executed point coloured good / normal / poor (A and B)
@@ -56,7 +55,8 @@ Evaluation recordings (:mod:`drivefeel.review.evaluation`), recording id ``evalu
     /comfort_limits/<check>           Scalars       nuPlan's bound of that check (+ and -), over every run's times
     /settling_limits/lateral_offset_m Scalars       the settled band (+ and -)
     /groups/<group>/judges            TextDocument  the group's judges, a row per run
-    /lateral_x5                       Transform3D   y scaled by 5; below it /runs/<run>/{scene/road,scene/lanes,scene/obstacles,scene/moving,last_points,path,car,horizon} again (straight roads)
+    /fields/<scenario>_S<S>_L<L>      Mesh3D        S * obstacle field + L * road field, heat map, one per straight-road scenario and S and L
+    /lateral_x5                       Transform3D   y scaled by 5; below it /runs/<run>/{scene/road,scene/lanes,scene/obstacles,scene/moving,last_points,path,car,horizon} again (straight roads; the car at the planner's 10 Hz)
 
 Every temporal entity of a run with an obstacle in its lane is on ``past_obstacle_cm`` too.
 
