@@ -170,9 +170,12 @@ def session_markdown(data: SessionData) -> str:
         "(cm past its near face, negative before it; the diamonds mark the last points to steer), `time` is seconds from each log's start. "
         f"The scenes' \"lateral ×{LATERAL_SCALE:g}\" view stretches y, across the track, {LATERAL_SCALE:g} times.",
     ]
-    lines += ["", f"## Runs ({shown})", "", "| run | driver | test | label | AHP score | samples |", "| --- | --- | --- | --- | --- | --- |"]
-    for meta, run in zip(data.meta.itertuples(index=False), data.runs.itertuples(index=False)):
-        lines.append(f"| {meta.run_id} | {meta.driver_id} | {meta.test} | {_text(run.label)} | {_text(run.score)} | {len(data.samples[str(meta.run_id)])} |")
+    header = ["run", "driver", "test", "target km/h", "label", "AHP score", *ITEMS, "samples"]
+    lines += ["", f"## Runs ({shown})", "", "| " + " | ".join(header) + " |", "| " + " | ".join("---" for _ in header) + " |"]
+    for (_, meta), (_, run) in zip(data.meta.iterrows(), data.runs.iterrows()):
+        speed = meta.get("target_speed_mps")
+        cells = [meta["run_id"], meta["driver_id"], meta["test"], None if speed is None or pd.isna(speed) else float(speed) * 3.6, run["label"], run["score"], *(run[q] for q in ITEMS), len(data.samples[str(meta["run_id"])])]
+        lines.append("| " + " | ".join(_text(c) for c in cells) + " |")
     return "\n".join(lines) + "\n"
 
 

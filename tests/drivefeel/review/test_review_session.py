@@ -149,6 +149,9 @@ def test_the_session_document_says_simulated_first(static, source):
     [[text]] = rrd.column(static, "/session", "TextDocument:text")
     assert text.startswith(f"# SIMULATED session {SESSION}\n") and "**SIMULATED**" in text
     assert "## Runs (40)" in text and all(f"| {r} | " in text for r in source["runs"].index)
+    for r, run in source["runs"].iterrows():  # every run's answers in one table, as the blueprint has no tab per run
+        answers = " | ".join(f"{v:.4g}" for v in source["answers"].loc[r, ["q1", "q2", "q3", "q4", "q5"]])
+        assert f"| {run['label']} | {run['score']:.4g} | {answers} |" in text
 
 
 def test_the_blueprint_has_a_tab_per_test_and_speed_overlaying_its_runs_by_label_without_legends(store, recording, source):
