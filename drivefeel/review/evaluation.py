@@ -663,8 +663,8 @@ def group_key(title: str) -> str:
 
 def evaluation_blueprint(evaluation: Evaluation):
     """The layout: a tab per group (:attr:`Evaluation.groups`), its scenes from above framed on the
-    manoeuvre (lateral ×5 on a straight road, and true scale with the field and the points by
-    label) over its signals and, in a second tab, its judges; then the report.
+    manoeuvre side by side (lateral ×5 on a straight road, and true scale with the field and the
+    points by label) over its signals and, in a second tab, its judges; then the report.
 
     The plots follow the time panel's timeline: :data:`DISTANCE_TIMELINE` when every run has an
     obstacle in its lane (runs line up on it), else ``time``.
@@ -689,7 +689,7 @@ def evaluation_blueprint(evaluation: Evaluation):
         judges = [series_view(f"nuPlan {c.name} ({c.unit}), bound {c.low:g}..{c.high:g}, {title}: {key}", [f"/runs/{r}/judges/{c.name}" for r in runs] + [f"/comfort_limits/{c.name}"]) for c in NUPLAN_COMFORT]
         judges.append(series_view(f"offset from the lane's centre (m), settled band ±{SETTLED_OFFSET_M:g} m, diamonds: settled, {title}: {key}", [f"/runs/{r}/judges/lateral_offset_m" for r in runs] + [f"/runs/{r}/judges/settled" for r in runs] + ["/settling_limits/lateral_offset_m"]))
         below = rrb.Tabs(rrb.Grid(*signals, grid_columns=3, name="signals and limits"), rrb.Horizontal(rrb.Grid(*judges, grid_columns=4), rrb.TextDocumentView(origin=f"/groups/{group_key(title)}/judges", name=f"judges, {title}"), column_shares=[3, 1], name="judges"))
-        tabs.append(rrb.Vertical(rrb.Vertical(*scenes), below, row_shares=[0.5, 0.5], name=title))
+        tabs.append(rrb.Vertical(rrb.Horizontal(*scenes), below, row_shares=[0.45, 0.55], name=title))
     tabs.append(rrb.TextDocumentView(origin="/evaluation/info", name="report"))
     aligned = all(first_obstacle(run.scenario, evaluation.vehicle, lane_frame(run.scenario)) is not None for run in evaluation.runs.values())
     return rrb.Blueprint(rrb.Tabs(*tabs, active_tab=0), rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"), rrb.TimePanel(state="expanded", timeline=DISTANCE_TIMELINE if aligned else TIMELINE))

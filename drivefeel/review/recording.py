@@ -35,8 +35,9 @@ LATERAL_SCALE = 5.0
 LATERAL_ROOT = "/lateral_x5"
 #: Rerun's default 3D eye (a 55° vertical field of view) and the width over height of the panel the
 #: framing assumes: a wider panel shows more road on either side, a narrower one crops the ends.
+#: Two scenes side by side over the plots, in a 1600 x 900 viewer, are about 800 x 380 px each.
 VIEW_FOV_Y_RAD = math.radians(55.0)
-PANEL_ASPECT = 2.5
+PANEL_ASPECT = 2.0
 #: The margin around a framed manoeuvre, a share of its extent on each axis.
 FRAME_MARGIN = 0.15
 #: A path point belongs to the manoeuvre (and is framed) once the car is this far across from its

@@ -316,7 +316,7 @@ def session_groups(data: SessionData) -> list[Group]:
 
 def session_blueprint(groups: list[Group]):
     """The layout: a tab per group (test and speed), its paths from above (lateral ×5 and true
-    scale, framed on the manoeuvre) beside one plot per signal with every run of the group
+    scale side by side, framed on the manoeuvre) over one plot per signal with every run of the group
     overlaid, coloured by label; then the session document with every run's answers and label.
 
     The plots follow the time panel's timeline, :data:`DISTANCE_TIMELINE` (runs aligned on the
@@ -334,8 +334,8 @@ def session_blueprint(groups: list[Group]):
                 scenes.append(rrb.Spatial3DView(origin="/", contents=contents, name=title, eye_controls=framed_eye(group.low, group.high, scale), line_grid=False))
         markers = [f"/groups/{group.key}/markers/{point}" for point in group.last_points_m]
         plots = rrb.Grid(*[series_view(f"{column}, {group.name}, {key}", [f"/runs/{r}/signals/{column}" for r in group.runs] + markers) for column in group.columns], grid_columns=3)
-        body = [rrb.Vertical(*scenes), plots] if scenes else [plots]
-        tabs.append(rrb.Horizontal(*body, column_shares=[1, 2][: len(body)], name=f"{group.name} ({len(group.runs)} runs)"))
+        body = [rrb.Horizontal(*scenes), plots] if scenes else [plots]
+        tabs.append(rrb.Vertical(*body, row_shares=[2, 3][: len(body)], name=f"{group.name} ({len(group.runs)} runs)"))
     tabs.append(rrb.TextDocumentView(origin="/session", name="session and runs"))
     timeline = DISTANCE_TIMELINE if groups and all(g.aligned for g in groups) else TIMELINE
     return rrb.Blueprint(rrb.Tabs(*tabs, active_tab=0), rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"), rrb.TimePanel(state="expanded", timeline=timeline))
