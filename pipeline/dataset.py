@@ -24,6 +24,10 @@ from vehicle.indices import Aggregates, DerivativeFilter, run_indices
 
 RUN_KEYS = ("session_id", "run_id", "driver_id", "test", "simulated", "target_speed_mps")
 COLUMNS = (*RUN_KEYS, *INDEX_COLUMNS, *ITEMS, "score", "label", "config_hash")
+#: The layout of ``runs.parquet`` and its metadata, part of the key that decides whether it is
+#: rebuilt: a store written by a drivefeel whose table had another layout (2: the features'
+#: definition in the metadata) is rebuilt by the next ingest, not refused later by ``train``.
+RUNS_TABLE_FORMAT = 2
 
 
 @dataclass(frozen=True)
@@ -64,10 +68,11 @@ def update(out: Path, manifest: dict, sessions: pd.DataFrame, questionnaire: pd.
     """Rebuild ``out/runs.parquet`` unless the store's sessions and the configuration are unchanged.
 
     The key is the manifest's record of every session (its inputs and rules) plus the configuration
-    hash, kept in the manifest under ``dataset``. Returns the table written, or ``None``.
+    hash and :data:`RUNS_TABLE_FORMAT`, kept in the manifest under ``dataset``. Returns the table
+    written, or ``None``.
     """
     hash_ = config_hash(settings, derivatives)
-    key = sha256(json.dumps({"sessions": manifest["sessions"], "config_hash": hash_}, sort_keys=True).encode())
+    key = sha256(json.dumps({"sessions": manifest["sessions"], "config_hash": hash_, "format": RUNS_TABLE_FORMAT}, sort_keys=True).encode())
     store = Store(out)
     if manifest.get("dataset", {}).get("key") == key and store.runs.exists():
         return None

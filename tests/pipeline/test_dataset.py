@@ -9,10 +9,12 @@ import tomllib
 
 import numpy as np
 import pandas as pd
+import pyarrow.parquet as pq
 import pytest
 
 from drivefeel.settings import load_settings
 from foundation.config import SettingsError
+from foundation.files import PARQUET_METADATA_KEY, sha256
 from pipeline.dataset import COLUMNS, DatasetSettings, config_hash
 from pipeline.ingest import ingest
 from pipeline.scores import (
@@ -140,6 +142,22 @@ def test_unchanged_input_and_config_rebuild_nothing_and_a_changed_config_rebuild
     refiltered = ingest(DEMO, out, wider, dataset_settings=stricter)
     assert all(o.status == "ingested" for o in refiltered.outcomes)
     assert (refiltered.dataset["lateral_jerk_mps3"] < runs["lateral_jerk_mps3"]).mean() > 0.9  # smoother: lower peaks
+
+
+def test_a_runs_table_of_an_older_layout_is_rebuilt_by_the_next_ingest(tmp_path):
+    out = tmp_path / "store"
+    ingest(DEMO, out)
+    # as an older drivefeel left it: no features' definition in the metadata, a key without the format
+    runs = pd.read_parquet(out / "runs.parquet")
+    runs.to_parquet(out / "runs.parquet")
+    manifest = json.loads((out / "manifest.json").read_text())
+    manifest["dataset"]["key"] = sha256(json.dumps({"sessions": manifest["sessions"], "config_hash": manifest["dataset"]["config_hash"]}, sort_keys=True).encode())
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    assert PARQUET_METADATA_KEY not in (pq.read_schema(out / "runs.parquet").metadata or {})
+    again = ingest(DEMO, out)
+    assert again.dataset is not None and all(o.status == "up_to_date" for o in again.outcomes)
+    assert "signals" in json.loads(pq.read_schema(out / "runs.parquet").metadata[PARQUET_METADATA_KEY])
+    assert ingest(DEMO, out).dataset is None  # and then it is up to date
 
 
 def test_an_empty_raw_directory_gives_an_empty_dataset(tmp_path):
