@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 CONSTRAINTS ?= constraints.txt
 PIP_CONSTRAINTS := $(if $(CONSTRAINTS),-c $(CONSTRAINTS))
 
-.PHONY: demo demo-data test bench venv services services-stop
+.PHONY: demo demo-data test bench venv services services-stop review-check
 
 $(STAMP): pyproject.toml $(CONSTRAINTS)
 	python3 -m venv $(VENV)
@@ -68,3 +68,13 @@ bench: $(STAMP)
 	$(PY) bench/planner.py
 	$(PY) bench/sweep.py
 	$(PY) bench/layouts.py
+
+# issue 19's browser check (docs/review.md): each recording served with `rerun --serve-web`, opened in
+# Debian's Chromium on an Xvfb screen (scripts/install-browser.sh installs both), its views
+# screenshotted into docs/review/ and checked not blank. RECORDINGS= names other .rrd files (default:
+# the three `make demo` writes). Not part of `make test`: it needs the browser.
+RECORDINGS ?=
+review-check: $(STAMP)
+	scripts/install-browser.sh
+	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team,review]'
+	$(PY) scripts/review_check.py $(RECORDINGS)

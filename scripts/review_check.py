@@ -1,0 +1,392 @@
+"""The review check of issue 19: each recording opened in Rerun's web viewer in a real Chromium.
+
+For every recording, ``rerun --serve-web`` serves it and a Chromium window on an Xvfb screen
+opens the viewer (``--use-angle=swiftshader``: a ``--headless`` Chromium draws the viewer blank on
+these machines). The check screenshots the layout the recording opens on and then the first and
+the last tabs of its blueprint (one variant of the blueprint per tab, its ``active_tab`` changed, sent
+alongside the recording), and fails unless every screenshot differs from the empty viewer's (the
+criterion: docs/review.md). It writes the PNGs and ``index.json`` (what was shot, the measures)
+to --out.
+
+    make review-check                         # the demo's three recordings, into docs/review/
+    .venv/bin/python scripts/review_check.py A.rrd B.rrd --out /tmp/shots --tabs 2
+
+Needs Chromium and Xvfb (scripts/install-browser.sh) and the venv's ``review`` extra
+(websocket-client, for Chromium's DevTools protocol).
+"""
+
+from __future__ import annotations
+
+import argparse
+import base64
+import contextlib
+import io
+import json
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.parse
+import urllib.request
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+DEMO_RECORDINGS = (
+    "data/processed/evaluations/paper/recording.rrd",
+    "data/processed/recordings/session-sim2026-obstacle.rrd",
+    "data/processed/recordings/classifier.rrd",
+)
+CHROMIUM = "/usr/bin/chromium"
+# Chromium as root on a machine whose network is closed: no sandbox, no calls home, its own profile.
+CHROMIUM_FLAGS = (
+    "--no-sandbox",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-quic",
+    "--no-first-run",
+    "--no-default-browser-check",
+    "--disable-features=Translate,MediaRouter",
+    "--password-store=basic",
+)
+# A screenshot counts as showing something when at least this share of its pixels differ from the
+# empty viewer's by more than PIXEL_TOLERANCE (sum of the three 0-255 channel differences) and it
+# has at least MIN_COLOURS distinct colours; docs/review.md states and justifies the numbers.
+MIN_CHANGED_SHARE = 0.05
+PIXEL_TOLERANCE = 48
+MIN_COLOURS = 64
+
+
+class CheckError(Exception):
+    """A prerequisite or an input that the check cannot use, said with its fix."""
+
+
+@dataclass
+class Shot:
+    recording: str
+    view: str
+    png: str
+    changed_share: float
+    colours: int
+    settled_s: float
+    blank: bool
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for(predicate, timeout_s: float, what: str, step_s: float = 0.2):
+    """Poll ``predicate`` until it returns something truthy; CheckError naming ``what`` on timeout."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(step_s)
+    raise CheckError(f"timed out after {timeout_s:.0f} s waiting for {what}")
+
+
+@contextlib.contextmanager
+def process(args: list[str], log: Path, env: dict | None = None):
+    """Run ``args`` for the duration of the block, output to ``log``; ended (then killed) after it."""
+    with open(log, "wb") as out:
+        proc = subprocess.Popen(args, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env, start_new_session=True)
+    try:
+        yield proc
+    finally:
+        # The whole process group: the venv's `rerun` is a Python wrapper around rerun_cli's binary.
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+
+
+@contextlib.contextmanager
+def xvfb(size: tuple[int, int], workdir: Path):
+    """An Xvfb screen of ``size`` on a display number it picks itself; yields the DISPLAY value."""
+    read_fd, write_fd = os.pipe()
+    args = ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", f"{size[0]}x{size[1]}x24", "-nolisten", "tcp"]
+    with open(workdir / "xvfb.log", "wb") as out:
+        proc = subprocess.Popen(args, stdout=out, stderr=subprocess.STDOUT, pass_fds=(write_fd,), start_new_session=True)
+    os.close(write_fd)
+    try:
+        with os.fdopen(read_fd) as pipe:
+            number = pipe.readline().strip()
+        if not number:
+            raise CheckError(f"Xvfb did not start (see {workdir / 'xvfb.log'})")
+        yield f":{number}"
+    finally:
+        os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait()
+
+
+class DevTools:
+    """The few DevTools-protocol calls the check needs, on one page target of a Chromium."""
+
+    def __init__(self, ws_url: str):
+        import websocket
+
+        self._ws = websocket.create_connection(ws_url, timeout=60, suppress_origin=True)
+        self._next_id = 0
+
+    def call(self, method: str, **params):
+        self._next_id += 1
+        self._ws.send(json.dumps({"id": self._next_id, "method": method, "params": params}))
+        while True:
+            message = json.loads(self._ws.recv())
+            if message.get("id") == self._next_id:
+                if "error" in message:
+                    raise CheckError(f"Chromium refused {method}: {message['error'].get('message')}")
+                return message.get("result", {})
+
+    def close(self):
+        self._ws.close()
+
+
+@contextlib.contextmanager
+def chromium(display: str, size: tuple[int, int], workdir: Path, executable: str):
+    """A Chromium window on ``display`` with a fresh profile; yields a DevTools client on its page."""
+    profile = workdir / "chromium-profile"
+    args = [executable, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "--remote-debugging-port=0", f"--window-size={size[0]},{size[1]}", "--window-position=0,0", "about:blank"]
+    env = {**os.environ, "DISPLAY": display}
+    with process(args, workdir / "chromium.log", env=env):
+        port_file = profile / "DevToolsActivePort"
+        port = wait_for(lambda: port_file.exists() and port_file.read_text().split("\n")[0].strip(), 60, f"Chromium's DevTools port (see {workdir / 'chromium.log'})")
+
+        def page_target():
+            with urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=5) as answer:
+                return next((t["webSocketDebuggerUrl"] for t in json.load(answer) if t.get("type") == "page"), None)
+
+        tools = DevTools(wait_for(page_target, 30, "Chromium's page"))
+        try:
+            tools.call("Emulation.setDeviceMetricsOverride", width=size[0], height=size[1], deviceScaleFactor=1, mobile=False)
+            yield tools
+        finally:
+            tools.close()
+
+
+def measure(png: bytes, empty):
+    """(share of pixels unlike the empty viewer's, distinct colours, the RGB array) of a PNG screenshot."""
+    import numpy as np
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+    colours = len(np.unique(rgb.reshape(-1, 3) @ np.array([1 << 16, 1 << 8, 1]), axis=0))
+    if empty is None or empty.shape != rgb.shape:
+        return 1.0, colours, rgb
+    changed = np.abs(rgb - empty).sum(axis=2) > PIXEL_TOLERANCE
+    return float(changed.mean()), colours, rgb
+
+
+def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, quiet_s: float = 10.0):
+    """Open ``url`` and return the PNG once the page shows something unlike ``empty`` (the empty
+    viewer's pixels; None: anything) and has stopped changing for ``quiet_s``, and the seconds that
+    took; after ``timeout_s``, the last screenshot, whatever it shows.
+
+    The viewer shows its welcome screen until the recording has streamed in, which took up to
+    three minutes for the 12 MB evaluation on two loaded cores."""
+    tools.call("Page.navigate", url=url)
+    start = time.monotonic()
+    last, since = None, start
+    while True:
+        time.sleep(1.0)
+        png = base64.b64decode(tools.call("Page.captureScreenshot", format="png")["data"])
+        now = time.monotonic()
+        if now - start > timeout_s:
+            return png, now - start
+        if empty is not None and measure(png, empty)[0] < MIN_CHANGED_SHARE:
+            last, since = None, now
+        elif png != last:
+            last, since = png, now
+        elif now - since >= quiet_s:
+            return png, now - start
+
+
+@contextlib.contextmanager
+def served(paths: list[Path], workdir: Path, name: str):
+    """``rerun --serve-web`` on free loopback ports, serving ``paths``; yields the viewer's URL."""
+    grpc_port, web_port = free_port(), free_port()
+    rerun = str(Path(sys.executable).with_name("rerun"))
+    log = workdir / f"serve-{name}.log"
+    args = [rerun, "--serve-web", "--bind", "127.0.0.1", "--port", str(grpc_port), "--web-viewer-port", str(web_port), *map(str, paths)]
+    with process(args, log) as proc:
+
+        def ready():
+            if proc.poll() is not None:
+                raise CheckError(f"rerun --serve-web stopped with exit code {proc.returncode}: {log.read_text(errors='replace')[-2000:]}")
+            with contextlib.suppress(OSError), socket.create_connection(("127.0.0.1", web_port), timeout=1):
+                return True
+            return False
+
+        wait_for(ready, 60, f"rerun --serve-web on port {web_port} (see {log})")
+        proxy = urllib.parse.quote(f"rerun+http://127.0.0.1:{grpc_port}/proxy", safe="")
+        yield f"http://127.0.0.1:{web_port}/?url={proxy}&persist=0&hide_welcome_screen"
+
+
+TABS_KIND = 1  # rerun.blueprint.components.ContainerKind.Tabs, as stored in a blueprint's chunks
+
+
+@dataclass
+class Tab:
+    container: str  # the Tabs container's entity in the blueprint store
+    child: str  # the tab's view or container, as the container's contents name it
+    name: str
+
+
+def blueprint_tabs(path: Path):
+    """The recording's blueprint store (or None) and the tabs of its Tabs containers, in order."""
+    import rerun.chunk as rrc
+
+    reader = rrc.RrdReader(path)
+    stores = reader.blueprints()
+    if not stores:
+        return None, [], []
+    chunks = reader.stream(store=stores[0]).to_chunks()
+    latest: dict[tuple[str, str], object] = {}  # (entity, component) -> its last value in blueprint order
+    for chunk in chunks:
+        batch = chunk.to_record_batch()
+        order = batch.column("blueprint").to_pylist() if "blueprint" in batch.schema.names else [0] * batch.num_rows
+        for name in batch.schema.names:
+            if ":" in name:
+                values = batch.column(name).to_pylist()
+                for when, value in sorted(zip(order, values), key=lambda pair: pair[0]):
+                    if value is not None:
+                        latest[(chunk.entity_path, name)] = value
+    tabs = []
+    for (entity, component), kind in latest.items():
+        if component == "ContainerBlueprint:container_kind" and kind == [TABS_KIND]:
+            for child in latest.get((entity, "ContainerBlueprint:contents"), []):
+                name = latest.get((f"/{child}", "ViewBlueprint:display_name")) or latest.get((f"/{child}", "ContainerBlueprint:display_name")) or [child]
+                tabs.append(Tab(entity, child, name[0]))
+    return stores[0], chunks, tabs
+
+
+def write_tab_variant(store, chunks, tab: Tab, out: Path) -> Path:
+    """A copy of the blueprint with ``tab`` made its container's active tab, as an .rbl file.
+
+    Rerun's Python SDK has no public call for a blueprint stream built from chunks; this uses the
+    one behind ``rerun.blueprint.Blueprint.save`` (rerun-sdk 0.46)."""
+    import rerun as rr
+    import rerun.blueprint as rrb
+    import rerun_bindings
+
+    stream = rr.RecordingStream._from_native(rerun_bindings.new_blueprint(application_id=store.application_id, make_default=False, make_thread_default=False, default_enabled=True))
+    rr.send_chunks(chunks, recording=stream)
+    stream.set_time("blueprint", sequence=1 << 40)
+    stream.log(tab.container, rrb.archetypes.ContainerBlueprint.from_fields(active_tab=tab.child))
+    rerun_bindings.save_blueprint(str(out), stream.to_native())
+    return out
+
+
+def slug(text: str) -> str:
+    return "".join(c if c.isalnum() else "-" for c in text.lower()).strip("-").replace("--", "-")[:40]
+
+
+def shot_name(path: Path) -> str:
+    """A file-name stem for the recording: its own, or its folder's too when that says more."""
+    return f"{path.parent.name}-{path.stem}" if path.stem == "recording" else path.stem
+
+
+def views_of(path: Path, tabs_per_container: int, workdir: Path):
+    """(view name, extra files to serve) for the recording as it opens, then for the first
+    ``tabs_per_container`` tabs and the last tab of each Tabs container of its blueprint."""
+    store, chunks, tabs = blueprint_tabs(path)
+    views = [("as it opens", [])]
+    by_container: dict[str, list[Tab]] = {}
+    for tab in tabs:
+        by_container.setdefault(tab.container, []).append(tab)
+    for number, children in enumerate(by_container.values()):
+        # The first tab is the one the recordings open on (their Tabs have active_tab 0 or none).
+        chosen = sorted({*range(1, min(tabs_per_container, len(children))), len(children) - 1} - {0})
+        for index in chosen:
+            out = write_tab_variant(store, chunks, children[index], workdir / f"{shot_name(path)}-{number}-{index}.rbl")
+            views.append((f"tab {children[index].name!r}", [out]))
+    return views
+
+
+def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_container: int, timeout_s: float, executable: str) -> list[Shot]:
+    """Screenshot every view of every recording into ``out``; the list of shots, blank ones flagged."""
+    out.mkdir(parents=True, exist_ok=True)
+    shots: list[Shot] = []
+    with tempfile.TemporaryDirectory(prefix="review-check-") as tmp:
+        workdir = Path(tmp)
+        with xvfb(size, workdir) as display, chromium(display, size, workdir, executable) as tools:
+            with served([], workdir, "empty") as url:
+                png, settled = settled_screenshot(tools, url, timeout_s)
+            (out / "empty-viewer.png").write_bytes(png)
+            _, empty_colours, empty = measure(png, None)
+            print(f"empty viewer: {empty_colours} colours, settled in {settled:.0f} s", flush=True)
+            for path in recordings:
+                for number, (view, extra) in enumerate(views_of(path, tabs_per_container, workdir)):
+                    with served([path, *extra], workdir, f"{shot_name(path)}-{number}") as url:
+                        png, settled = settled_screenshot(tools, url, timeout_s, empty)
+                    name = f"{shot_name(path)}-{number}-{slug(view)}.png"
+                    (out / name).write_bytes(png)
+                    changed, colours, _ = measure(png, empty)
+                    blank = changed < MIN_CHANGED_SHARE or colours < MIN_COLOURS
+                    shots.append(Shot(str(path), view, name, round(changed, 4), colours, round(settled, 1), blank))
+                    print(f"{'BLANK' if blank else 'ok   '} {path} {view}: {changed:.1%} of pixels unlike the empty viewer, {colours} colours, settled in {settled:.0f} s -> {out / name}", flush=True)
+    index = {
+        "criterion": {"min_changed_share": MIN_CHANGED_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
+        "viewport": list(size),
+        "empty_viewer": {"png": "empty-viewer.png", "colours": empty_colours},
+        "shots": [asdict(s) for s in shots],
+    }
+    (out / "index.json").write_text(json.dumps(index, indent=2) + "\n")
+    return shots
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--size {text!r}: expected WIDTHxHEIGHT in pixels, e.g. 1280x800") from None
+    return width, height
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("recordings", nargs="*", type=Path, help="the .rrd files (default: the three `make demo` writes)")
+    parser.add_argument("--out", type=Path, default=REPO / "docs" / "review", help="where the PNGs and index.json go (default docs/review)")
+    parser.add_argument("--size", type=parse_size, default=(1280, 800), help="the browser's viewport, WIDTHxHEIGHT (default 1280x800)")
+    parser.add_argument("--tabs", type=int, default=2, help="how many of the first tabs of each Tabs container to screenshot, the one it opens on included; the last tab is shot too (default 2)")
+    parser.add_argument("--timeout", type=float, default=420.0, help="seconds to wait for a view to load and stop changing (default 420)")
+    parser.add_argument("--chromium", default=CHROMIUM, help=f"the browser (default {CHROMIUM})")
+    args = parser.parse_args(argv)
+    recordings = args.recordings or [REPO / p for p in DEMO_RECORDINGS]
+    try:
+        missing = [str(p) for p in recordings if not p.is_file()]
+        if missing:
+            raise CheckError(f"no recording at {', '.join(missing)}: run `make demo` first, or name existing .rrd files")
+        for tool, fix in ((args.chromium, "scripts/install-browser.sh"), ("Xvfb", "scripts/install-browser.sh"), (str(Path(sys.executable).with_name("rerun")), "make venv")):
+            if not shutil.which(tool):
+                raise CheckError(f"{tool} not found: run {fix}")
+        try:
+            import websocket  # noqa: F401
+        except ImportError:
+            raise CheckError("the Python package websocket-client is missing: pip install -e '.[review]' in the venv (make review-check does)") from None
+        shots = check(recordings, args.out, args.size, args.tabs, args.timeout, args.chromium)
+    except CheckError as error:
+        print(f"review-check: {error}", file=sys.stderr)
+        return 2
+    blank = [s for s in shots if s.blank]
+    print(f"review-check: {len(shots) - len(blank)} of {len(shots)} views show something (criterion: docs/review.md)")
+    return 1 if blank else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
