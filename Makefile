@@ -71,10 +71,11 @@ bench: $(STAMP)
 
 # issue 19's browser check (docs/review.md): each recording served with `rerun --serve-web`, opened in
 # Debian's Chromium on an Xvfb screen (scripts/install-browser.sh installs both), its views
-# screenshotted into docs/review/ and checked not blank. RECORDINGS= names other .rrd files (default:
-# the three `make demo` writes). Not part of `make test`: it needs the browser.
+# screenshotted into REVIEW_OUT (default docs/review/) and checked not blank. RECORDINGS= names other
+# .rrd files (default: the three `make demo` writes). Not part of `make test`: it needs the browser.
 RECORDINGS ?=
+REVIEW_OUT ?= docs/review
 review-check: $(STAMP)
 	scripts/install-browser.sh
 	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team,review]'
-	$(PY) scripts/review_check.py $(RECORDINGS)
+	$(PY) scripts/review_check.py --out $(REVIEW_OUT) $(RECORDINGS)

@@ -56,11 +56,15 @@ CHROMIUM_FLAGS = (
     "--disable-features=Translate,MediaRouter",
     "--password-store=basic",
 )
-# A screenshot counts as showing something when at least this share of its pixels differ from the
-# empty viewer's by more than PIXEL_TOLERANCE (sum of the three 0-255 channel differences) and it
-# has at least MIN_COLOURS distinct colours; docs/review.md states and justifies the numbers.
-MIN_CHANGED_SHARE = 0.05
+# A screenshot counts as showing something when at least MIN_CHANGED_TILES of its TILE x TILE pixel
+# tiles differ from the empty viewer's (1% or more of a tile's pixels by more than PIXEL_TOLERANCE,
+# the sum of the three 0-255 channel differences) and it has at least MIN_COLOURS distinct colours.
+# Tiles, not pixels: a clear line plot changes 5% of the pixels but half the tiles. docs/review.md
+# gives the values measured.
+TILE = 32
+TILE_SHARE = 0.01
 PIXEL_TOLERANCE = 48
+MIN_CHANGED_TILES = 0.25
 MIN_COLOURS = 64
 
 
@@ -73,7 +77,8 @@ class Shot:
     recording: str
     view: str
     png: str
-    changed_share: float
+    changed_tiles: float
+    changed_pixels: float
     colours: int
     settled_s: float
     blank: bool
@@ -180,16 +185,19 @@ def chromium(display: str, size: tuple[int, int], workdir: Path, executable: str
 
 
 def measure(png: bytes, empty):
-    """(share of pixels unlike the empty viewer's, distinct colours, the RGB array) of a PNG screenshot."""
+    """(share of tiles unlike the empty viewer's, share of pixels unlike it, distinct colours, the
+    RGB array) of a PNG screenshot; ``empty`` None or of another size: both shares 1."""
     import numpy as np
     from PIL import Image
 
     rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
     colours = len(np.unique(rgb.reshape(-1, 3) @ np.array([1 << 16, 1 << 8, 1]), axis=0))
     if empty is None or empty.shape != rgb.shape:
-        return 1.0, colours, rgb
+        return 1.0, 1.0, colours, rgb
     changed = np.abs(rgb - empty).sum(axis=2) > PIXEL_TOLERANCE
-    return float(changed.mean()), colours, rgb
+    rows, columns = changed.shape[0] // TILE, changed.shape[1] // TILE
+    tiles = changed[: rows * TILE, : columns * TILE].reshape(rows, TILE, columns, TILE).mean(axis=(1, 3))
+    return float((tiles >= TILE_SHARE).mean()), float(changed.mean()), colours, rgb
 
 
 def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, quiet_s: float = 10.0):
@@ -208,7 +216,7 @@ def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, 
         now = time.monotonic()
         if now - start > timeout_s:
             return png, now - start
-        if empty is not None and measure(png, empty)[0] < MIN_CHANGED_SHARE:
+        if empty is not None and measure(png, empty)[0] < MIN_CHANGED_TILES:
             last, since = None, now
         elif png != last:
             last, since = png, now
@@ -318,9 +326,31 @@ def views_of(path: Path, tabs_per_container: int, workdir: Path):
     return views
 
 
+def shown_path(path: Path) -> str:
+    """The recording's path as index.json gives it: relative to the repository when inside it."""
+    path = path.resolve()
+    return str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path)
+
+
+def remove_previous_shots(out: Path) -> None:
+    """Delete the PNGs that the last run's index.json lists, so that no stale view stays behind."""
+    index = out / "index.json"
+    if not index.is_file():
+        return
+    try:
+        previous = json.loads(index.read_text())
+        names = [previous["empty_viewer"]["png"], *(shot["png"] for shot in previous["shots"])]
+    except (ValueError, KeyError, TypeError):
+        raise CheckError(f"{index} is not an index this script wrote (keys empty_viewer, shots): remove it or choose another --out") from None
+    for name in names:
+        (out / Path(name).name).unlink(missing_ok=True)
+    index.unlink()
+
+
 def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_container: int, timeout_s: float, executable: str) -> list[Shot]:
     """Screenshot every view of every recording into ``out``; the list of shots, blank ones flagged."""
     out.mkdir(parents=True, exist_ok=True)
+    remove_previous_shots(out)
     shots: list[Shot] = []
     with tempfile.TemporaryDirectory(prefix="review-check-") as tmp:
         workdir = Path(tmp)
@@ -328,7 +358,7 @@ def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_con
             with served([], workdir, "empty") as url:
                 png, settled = settled_screenshot(tools, url, timeout_s)
             (out / "empty-viewer.png").write_bytes(png)
-            _, empty_colours, empty = measure(png, None)
+            _, _, empty_colours, empty = measure(png, None)
             print(f"empty viewer: {empty_colours} colours, settled in {settled:.0f} s", flush=True)
             for path in recordings:
                 for number, (view, extra) in enumerate(views_of(path, tabs_per_container, workdir)):
@@ -336,12 +366,12 @@ def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_con
                         png, settled = settled_screenshot(tools, url, timeout_s, empty)
                     name = f"{shot_name(path)}-{number}-{slug(view)}.png"
                     (out / name).write_bytes(png)
-                    changed, colours, _ = measure(png, empty)
-                    blank = changed < MIN_CHANGED_SHARE or colours < MIN_COLOURS
-                    shots.append(Shot(str(path), view, name, round(changed, 4), colours, round(settled, 1), blank))
-                    print(f"{'BLANK' if blank else 'ok   '} {path} {view}: {changed:.1%} of pixels unlike the empty viewer, {colours} colours, settled in {settled:.0f} s -> {out / name}", flush=True)
+                    tiles, pixels, colours, _ = measure(png, empty)
+                    blank = tiles < MIN_CHANGED_TILES or colours < MIN_COLOURS
+                    shots.append(Shot(shown_path(path), view, name, round(tiles, 3), round(pixels, 4), colours, round(settled, 1), blank))
+                    print(f"{'BLANK' if blank else 'ok   '} {path} {view}: {tiles:.0%} of tiles ({pixels:.1%} of pixels) unlike the empty viewer, {colours} colours, settled in {settled:.0f} s -> {out / name}", flush=True)
     index = {
-        "criterion": {"min_changed_share": MIN_CHANGED_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
+        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
         "viewport": list(size),
         "empty_viewer": {"png": "empty-viewer.png", "colours": empty_colours},
         "shots": [asdict(s) for s in shots],

@@ -74,18 +74,18 @@ def png(rgb: np.ndarray) -> bytes:
     return out.getvalue()
 
 
-def test_the_measure_counts_the_pixels_unlike_the_empty_viewer():
-    empty = np.full((40, 50, 3), 13)
-    _, colours, empty_rgb = review_check.measure(png(empty), None)
+def test_the_measure_counts_the_tiles_unlike_the_empty_viewer():
+    tile = review_check.TILE
+    empty = np.full((2 * tile, 4 * tile, 3), 13)
+    _, _, colours, empty_rgb = review_check.measure(png(empty), None)
     assert colours == 1
-    same, _, _ = review_check.measure(png(empty), empty_rgb)
-    assert same == 0.0
-    half = empty.copy()
-    half[:20] = [200, 60, 10]
-    changed, colours, _ = review_check.measure(png(half), empty_rgb)
-    assert changed == pytest.approx(0.5) and colours == 2
-    faint = empty + review_check.PIXEL_TOLERANCE // 3 - 1  # under the tolerance: compression noise, not content
-    assert review_check.measure(png(faint), empty_rgb)[0] == 0.0
+    assert review_check.measure(png(empty), empty_rgb)[:2] == (0.0, 0.0)
+    line = empty.copy()
+    line[tile // 2, :] = [200, 60, 10]  # one pixel row across the top tiles: a thin plotted line
+    tiles, pixels, colours, _ = review_check.measure(png(line), empty_rgb)
+    assert tiles == pytest.approx(0.5) and pixels == pytest.approx(1 / (2 * tile)) and colours == 2
+    faint = empty + review_check.PIXEL_TOLERANCE // 3 - 1  # under the tolerance: no content
+    assert review_check.measure(png(faint), empty_rgb)[:2] == (0.0, 0.0)
 
 
 def test_a_missing_recording_is_named_with_its_fix(tmp_path, capsys):
@@ -105,3 +105,15 @@ def test_every_view_of_a_recording_shows_something_in_chromium(tabbed_recording,
     assert not [shot for shot in shots if shot.blank], shots
     pictures = [(tmp_path / shot.png).read_bytes() for shot in shots]
     assert len(set(pictures)) == 3, "the tab variants did not change what the viewer shows"
+
+
+def test_a_new_run_removes_the_shots_the_last_one_listed(tmp_path):
+    (tmp_path / "empty-viewer.png").write_bytes(b"old")
+    (tmp_path / "old-0-as-it-opens.png").write_bytes(b"old")
+    (tmp_path / "notes.md").write_text("not ours")
+    (tmp_path / "index.json").write_text('{"empty_viewer": {"png": "empty-viewer.png"}, "shots": [{"png": "old-0-as-it-opens.png"}]}')
+    review_check.remove_previous_shots(tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.md"]
+    (tmp_path / "index.json").write_text('{"pages": []}')
+    with pytest.raises(review_check.CheckError, match="index.json is not an index"):
+        review_check.remove_previous_shots(tmp_path)
