@@ -200,13 +200,14 @@ def measure(png: bytes, empty):
     return float((tiles >= TILE_SHARE).mean()), float(changed.mean()), colours, rgb
 
 
-def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, quiet_s: float = 10.0):
+def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, quiet_s: float = 30.0):
     """Open ``url`` and return the PNG once the page shows something unlike ``empty`` (the empty
     viewer's pixels; None: anything) and has stopped changing for ``quiet_s``, and the seconds that
     took; after ``timeout_s``, the last screenshot, whatever it shows.
 
     The viewer shows its welcome screen until the recording has streamed in, which took up to
-    three minutes for the 12 MB evaluation on two loaded cores."""
+    three minutes for the 12 MB evaluation on two loaded cores; in between it may hold its layout
+    without data for a while (10 s of quiet once caught the session's layout with empty plots)."""
     tools.call("Page.navigate", url=url)
     start = time.monotonic()
     last, since = None, start
