@@ -398,6 +398,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timeout", type=float, default=420.0, help="seconds to wait for a view to load and stop changing (default 420)")
     parser.add_argument("--chromium", default=CHROMIUM, help=f"the browser (default {CHROMIUM})")
     args = parser.parse_args(argv)
+    # Killed (make's timeout, Ctrl-C in make): unwind, so that Xvfb, Chromium and the servers end too.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     recordings = args.recordings or [REPO / p for p in DEMO_RECORDINGS]
     try:
         missing = [str(p) for p in recordings if not p.is_file()]
