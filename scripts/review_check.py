@@ -348,6 +348,13 @@ def remove_previous_shots(out: Path) -> None:
     index.unlink()
 
 
+def fresh(workdir: Path, name: str) -> Path:
+    """An empty folder of its own under ``workdir``, for one browser's profile and log."""
+    folder = workdir / f"browser-{name}"
+    folder.mkdir()
+    return folder
+
+
 def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_container: int, timeout_s: float, executable: str) -> list[Shot]:
     """Screenshot every view of every recording into ``out``; the list of shots, blank ones flagged."""
     out.mkdir(parents=True, exist_ok=True)
@@ -355,15 +362,18 @@ def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_con
     shots: list[Shot] = []
     with tempfile.TemporaryDirectory(prefix="review-check-") as tmp:
         workdir = Path(tmp)
-        with xvfb(size, workdir) as display, chromium(display, size, workdir, executable) as tools:
-            with served([], workdir, "empty") as url:
+        with xvfb(size, workdir) as display:
+            # a fresh browser (its own profile) for every view: in one window the sixth page
+            # opened showed its layout with no data ("Size 0 B") and still passed as not blank
+            with served([], workdir, "empty") as url, chromium(display, size, fresh(workdir, "empty"), executable) as tools:
                 png, settled = settled_screenshot(tools, url, timeout_s)
             (out / "empty-viewer.png").write_bytes(png)
             _, _, empty_colours, empty = measure(png, None)
             print(f"empty viewer: {empty_colours} colours, settled in {settled:.0f} s", flush=True)
             for path in recordings:
                 for number, (view, extra) in enumerate(views_of(path, tabs_per_container, workdir)):
-                    with served([path, *extra], workdir, f"{shot_name(path)}-{number}") as url:
+                    name = f"{shot_name(path)}-{number}"
+                    with served([path, *extra], workdir, name) as url, chromium(display, size, fresh(workdir, name), executable) as tools:
                         png, settled = settled_screenshot(tools, url, timeout_s, empty)
                     name = f"{shot_name(path)}-{number}-{slug(view)}.png"
                     (out / name).write_bytes(png)
