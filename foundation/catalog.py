@@ -158,6 +158,14 @@ class EvaluationFolder:
         """Every plan a closed loop made."""
         return self.root / "horizons" / f"{run}.parquet"
 
+    def variations(self, scenario: str) -> Path:
+        """A scenario's Table 3 variations: every closed loop's path and signals, A's and B's."""
+        return self.root / "variations" / f"{scenario}.parquet"
+
+    def variation_judges(self, scenario: str) -> Path:
+        """A scenario's Table 3 variations: each closed loop's judged figures."""
+        return self.root / "variations" / f"{scenario}_judges.parquet"
+
     @property
     def figures(self) -> Path:
         return self.root / "figures"

@@ -30,7 +30,9 @@ run once.
 
 :func:`write_suite` writes ``<out>/<name>/``: ``logs/<run>.parquet`` per closed loop (A's and
 B's with the champion's ``label`` of every point), ``horizons/<run>.parquet`` (every plan),
-``summary.json`` (each run's bundled scenario and weights among it) and ``report.md`` with the figures (:mod:`drivefeel.experiments.figures`); :func:`log_to_mlflow`
+``variations/<scenario>.parquet`` and ``variations/<scenario>_judges.parquet`` (Table 3's
+variations: :func:`write_variations`), ``summary.json`` (each run's bundled scenario and weights
+among it) and ``report.md`` with the figures (:mod:`drivefeel.experiments.figures`); :func:`log_to_mlflow`
 records the suite as a parent run with one nested run per result in experiment
 ``drivefeel-planner``.
 """
@@ -39,7 +41,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -53,7 +55,13 @@ from drivefeel.experiments.passengers import Passengers, passenger_verdict
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
 from drivefeel.experiments.variations import judged_figures, paired_table, variations
 from foundation.catalog import EvaluationFolder
-from foundation.files import atomic_write, json_ready, write_json, write_parquet
+from foundation.files import (
+    PARQUET_METADATA_KEY,
+    atomic_write,
+    json_ready,
+    write_json,
+    write_parquet,
+)
 from foundation.tracking import ensure_experiment, quiet_mlflow
 from models import export
 from planner.scenario import Scenario, load_bundled
@@ -65,9 +73,23 @@ from vehicle.params import VehicleParams
 #: The MLflow experiment of the planner evaluations.
 EXPERIMENT = "drivefeel-planner"
 #: The summary entries each result table carries, per closed loop.
+#: The columns of a Table 3 variation's log the suite keeps (float32): its path and the signals the review plots.
+VARIATION_COLUMNS = ("t_s", "x_m", "y_m", "ay_mps2", "lateral_jerk_mps3", "yaw_rate_radps")
 RUN_METRICS = ("collision", "min_clearance_m", "max_abs_ay_mps2", "max_abs_lateral_jerk_mps3", "steering_onset_m", "psychological_last_point_m", "physical_last_point_m", "horizon_m", "back_in_lane_s", "fallbacks")
 
 
+
+
+@dataclass
+class VariedRuns:
+    """One scenario's Table 3 variations as the suite keeps them (their loops are not): every
+    closed loop's path and signals (``traces``: ``variation``, ``planner`` and
+    :data:`VARIATION_COLUMNS`), its judged figures (``figures``: the rows :func:`paired_table`
+    compares) and each variation's static obstacles where the draw moved them (``obstacles``)."""
+
+    traces: pd.DataFrame
+    figures: pd.DataFrame
+    obstacles: list[list[dict]]
 
 
 @dataclass
@@ -84,6 +106,7 @@ class SuiteResult:
     loop: LoopSettings
     planner: PlannerConfig
     model_classes: tuple[str, ...] | None
+    varied: dict[str, VariedRuns] = field(default_factory=dict)
 
 
 def path_labels(log: pd.DataFrame, model) -> np.ndarray:
@@ -150,10 +173,16 @@ def _metrics(summary: dict) -> dict:
     return {key: summary[key] for key in RUN_METRICS} | judge_metrics(summary)
 
 
-def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress, passengers: Passengers | None, workers: int = 1) -> dict[str, pd.DataFrame]:
+def _trace(log: pd.DataFrame, variation: int, planner: str) -> pd.DataFrame:
+    """A variation's closed loop as :class:`VariedRuns` keeps it."""
+    return log[list(VARIATION_COLUMNS)].astype(np.float32).assign(variation=np.int32(variation), planner=planner)[["variation", "planner", *VARIATION_COLUMNS]]
+
+
+def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSettings, load, progress, passengers: Passengers | None, workers: int = 1) -> tuple[dict[str, pd.DataFrame], dict[str, VariedRuns]]:
     """Table 3 over variations (:mod:`drivefeel.experiments.variations`): A and B on the same
     variations of every speed scenario and the double obstacle; the paired judges, the per-point
-    counts summed over the variations and, given simulated passengers, their verdict."""
+    counts summed over the variations and, given simulated passengers, their verdict; and each
+    scenario's variations (:class:`VariedRuns`)."""
     plant = dataclasses.replace(loop, plant=dataclasses.replace(loop.plant, model=settings.variation_plant))
     names = list(dict.fromkeys((*settings.speed_scenarios, settings.double_scenario)))
     drawn = {name: variations(load(name), settings.variations, settings.variation_seed + k, settings.obstacle_shift_m, settings.obstacle_offset_m, settings.speed_delta_kmh) for k, name in enumerate(names)}
@@ -165,25 +194,29 @@ def _table3(vehicle: VehicleParams, model, settings: SuiteSettings, loop: LoopSe
     if progress:
         progress(f"Table 3: {settings.variations} variations of {len(names)} scenarios, A and B ({len(jobs)} closed loops)")
     results = iter(run_loops(jobs, vehicle, model, workers, progress))
-    paired, counts, rated = [], [], []
+    paired, counts, rated, varied = [], [], [], {}
     for k, name in enumerate(names):
         figures, loops = {"A": [], "B": []}, {"A": [], "B": []}
         totals = {"A": dict.fromkeys(POINT_CATEGORIES, 0), "B": dict.fromkeys(POINT_CATEGORIES, 0)}
-        for _ in drawn[name]:
+        traces, rows = [], []
+        for i, _ in enumerate(drawn[name]):
             for planner in ("A", "B"):
                 result = next(results)
                 labels = path_labels(result.log, model)
                 figures[planner].append(judged_figures(result.summary, labels))
+                traces.append(_trace(result.log, i, planner))
+                rows.append({"variation": i, "planner": planner, **figures[planner][-1]})
                 loops[planner].append(result)
                 for label, count in label_counts(labels).items():
                     totals[planner][label] += count
         paired.append(paired_table(name, figures["A"], figures["B"], settings.interval_confidence, settings.interval_bootstrap, settings.variation_seed + k))
+        varied[name] = VariedRuns(pd.concat(traces, ignore_index=True), pd.DataFrame(rows), [[dataclasses.asdict(o) for o in scenario.obstacles] for scenario in drawn[name]])
         counts += [{"scenario": name, "planner": planner, "variations": settings.variations, **totals[planner]} for planner in ("A", "B")]
         if passengers is not None:
             verdict = passenger_verdict(loops["A"], loops["B"], passengers, seed=settings.variation_seed + k, confidence=settings.interval_confidence, bootstrap=settings.interval_bootstrap)
             rated.append({"scenario": name, "passengers": len(passengers.drivers), "variations": settings.variations, **{f"{key}{part}": verdict[key][field] for key in ("mean_a", "mean_b", "mean_difference") for part, field in (("", "mean"), ("_low", "low"), ("_high", "high"))}, "prefer_b_share": verdict["prefer_b_share"]["share"], "prefer_b_low": verdict["prefer_b_share"]["exact_low"], "prefer_b_high": verdict["prefer_b_share"]["exact_high"], "simulated": True})
     found = {"table3": pd.concat(paired, ignore_index=True), "table3_points": pd.DataFrame(counts)}
-    return found | ({"passengers": pd.DataFrame(rated)} if rated else {})
+    return found | ({"passengers": pd.DataFrame(rated)} if rated else {}), varied
 
 
 def run_paper_suite(
@@ -248,7 +281,7 @@ def run_paper_suite(
     jobs = [(name, scenario, model is not None and name not in planner_a, loops[name]) for name, scenario in scenarios.items()]
     runs = dict(zip(scenarios, run_loops(jobs, vehicle, model, workers, progress)))
     labels = {run: path_labels(runs[run].log, model) for _, a, b in pairs for run in (a, b)}
-    varied = _table3(vehicle, model, settings, loop, load, progress, passengers, workers) if model is not None and settings.variations else {}
+    varied, varied_runs = _table3(vehicle, model, settings, loop, load, progress, passengers, workers) if model is not None and settings.variations else ({}, {})
 
     tables = {"judges": pd.DataFrame([{"run": name, "scenario": scenarios[name].name, "R": scenarios[name].weights.R if name not in planner_a and model is not None else 0.0, "collision": runs[name].summary["collision"], "left_road": runs[name].summary["left_road"], **judge_metrics(runs[name].summary)} for name in runs])}
     if model is not None:
@@ -271,7 +304,29 @@ def run_paper_suite(
     limits = {"max_sideslip_rad": planner.max_sideslip_rad, "max_lateral_acceleration_mps2": planner.max_lateral_acceleration_mps2, "max_yaw_rate_radps": planner.max_yaw_rate_radps, "max_steer_rad": vehicle.max_steer_rad}
     peaks = {"max_sideslip_rad": dynamics["sideslip_rad"].abs().max(), "max_lateral_acceleration_mps2": dynamics["ay_mps2"].abs().max(), "max_yaw_rate_radps": dynamics["yaw_rate_radps"].abs().max(), "max_steer_rad": dynamics["steer_rad"].abs().max()}
     tables["dynamics"] = pd.DataFrame([{"quantity": key, "peak": float(peaks[key]), "limit": limits[key], "within": bool(peaks[key] <= limits[key])} for key in limits])
-    return SuiteResult(runs, scenarios, loops, labels, tables, settings, loop, planner_config, tuple(model.classes) if model is not None else None)
+    return SuiteResult(runs, scenarios, loops, labels, tables, settings, loop, planner_config, tuple(model.classes) if model is not None else None, varied_runs)
+
+
+def write_variations(folder: EvaluationFolder, scenario: str, varied: VariedRuns) -> tuple[Path, Path]:
+    """Write one scenario's Table 3 variations: the traces with one row group per variation and
+    planner (a reader takes one loop without the rest) and each variation's obstacles in the
+    schema's metadata, and the judged figures beside them; returns both paths."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    traces_path, figures_path = folder.variations(scenario), folder.variation_judges(scenario)
+    table = pa.Table.from_pandas(varied.traces, preserve_index=False)
+    table = table.replace_schema_metadata({**(table.schema.metadata or {}), PARQUET_METADATA_KEY: json.dumps({"scenario": scenario, "obstacles": varied.obstacles}).encode()})
+    groups = varied.traces.groupby(["variation", "planner"], sort=False).indices
+
+    def write(tmp: Path) -> None:
+        with pq.ParquetWriter(tmp, table.schema, use_dictionary=["planner"]) as writer:
+            for rows in groups.values():
+                writer.write_table(table.take(rows))
+
+    atomic_write(traces_path, write)
+    write_parquet(figures_path, varied.figures)
+    return traces_path, figures_path
 
 
 def summary_document(result: SuiteResult, provenance: dict) -> dict:
@@ -377,6 +432,8 @@ def write_suite(result: SuiteResult, out_dir: Path | str, provenance: dict) -> d
         write_parquet(paths[f"log:{name}"], run.log.assign(label=result.labels[name]) if name in result.labels else run.log)
         paths[f"horizons:{name}"] = folder.horizons(name)
         write_parquet(paths[f"horizons:{name}"], run.horizons)
+    for scenario, varied in result.varied.items():
+        paths[f"variations:{scenario}"], paths[f"variation_judges:{scenario}"] = write_variations(folder, scenario, varied)
     b_name = "B" if "B" in result.runs else "A"
     figure_dir = folder.figures
     names = {}
@@ -447,7 +504,7 @@ def log_to_mlflow(result: SuiteResult, paths: dict[str, Path], provenance: dict,
         "speeds": [b_name if n == result.settings.ab_scenario else n for n in result.settings.speed_scenarios],
         "judges": list(result.runs),
         "dynamics": [b_name],
-        "table3": [],  # the variations' loops are summarised, not kept
+        "table3": [],  # the variations are kept as tables (variations/), not as closed-loop logs
         "table3_points": [],
         "passengers": [],
     }

@@ -20,6 +20,7 @@ from drivefeel.experiments.figures import label_counts
 from drivefeel.experiments.settings import LoopSettings, SuiteSettings
 from drivefeel.experiments.suite import (
     EXPERIMENT,
+    VARIATION_COLUMNS,
     log_to_mlflow,
     path_labels,
     run_loops,
@@ -28,8 +29,11 @@ from drivefeel.experiments.suite import (
     summary_document,
     write_suite,
 )
+from drivefeel.experiments.variations import paired_table
 from drivefeel.settings import load_settings
+from foundation.catalog import EvaluationFolder
 from foundation.config import SettingsError
+from foundation.files import read_parquet_metadata
 from models import export
 from models.training import ModelSettings, export_model, train
 from planner.scenario import load_bundled
@@ -129,6 +133,31 @@ def test_the_suite_folder_holds_logs_figures_summary_and_report_reproducibly(sui
     pd.testing.assert_frame_equal(pd.read_parquet(first["log:B"]), suite.runs["B"].log.assign(label=suite.labels["B"]))
     pd.testing.assert_frame_equal(pd.read_parquet(first["horizons:S80"]), suite.runs["S80"].horizons)
     assert not [p for p in (tmp_path / "one").rglob(".*")]
+
+
+def test_table3s_variations_are_kept_one_row_group_per_variation_and_planner_with_the_figures_that_table3_pairs(suite, tmp_path):
+    import pyarrow.parquet as pq
+
+    paths = write_suite(suite, tmp_path / "out", {"suite": "paper", "vehicle": CAR.name})
+    folder = EvaluationFolder(tmp_path / "out")
+    assert list(suite.varied) == ["single_obstacle_30kmh", "single_obstacle_60kmh", "double_obstacle_30kmh"]
+    settings = suite.settings
+    for k, (scenario, varied) in enumerate(suite.varied.items()):
+        assert paths[f"variations:{scenario}"] == folder.variations(scenario) and paths[f"variation_judges:{scenario}"] == folder.variation_judges(scenario)
+        parquet = pq.ParquetFile(folder.variations(scenario))
+        groups = [parquet.read_row_group(i).to_pandas() for i in range(parquet.num_row_groups)]
+        assert [(g["variation"].iloc[0], g["planner"].iloc[0]) for g in groups] == [(v, p) for v in range(settings.variations) for p in ("A", "B")]
+        assert all(g[["variation", "planner"]].nunique().tolist() == [1, 1] for g in groups)
+        assert list(groups[0].columns) == ["variation", "planner", *VARIATION_COLUMNS] and (groups[0][list(VARIATION_COLUMNS)].dtypes == np.float32).all()
+        assert np.diff(groups[0]["t_s"]).min() > 0 and groups[0]["x_m"].iloc[-1] > groups[0]["x_m"].iloc[0] + 50  # a path driven along the road
+        obstacles = read_parquet_metadata(folder.variations(scenario))["obstacles"]
+        assert len(obstacles) == settings.variations and obstacles[0] == varied.obstacles[0] and obstacles[0][0]["x_m"] != load_bundled(scenario).obstacles[0].x_m  # the draw moved it
+        figures = pd.read_parquet(folder.variation_judges(scenario))
+        assert list(zip(figures["variation"], figures["planner"])) == [(v, p) for v in range(settings.variations) for p in ("A", "B")]
+        a, b = (figures[figures["planner"] == p].drop(columns=["variation", "planner"]).to_dict(orient="records") for p in ("A", "B"))
+        table3 = suite.tables["table3"]
+        again = paired_table(scenario, a, b, settings.interval_confidence, settings.interval_bootstrap, settings.variation_seed + k)
+        pd.testing.assert_frame_equal(again, table3[table3["scenario"] == scenario].reset_index(drop=True))  # the figures Table 3 pairs
 
 
 def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, tmp_path, mlflow_template):
