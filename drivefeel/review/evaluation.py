@@ -16,7 +16,10 @@ its scenes from above framed on the manoeuvre (:func:`scene_bounds`), its signal
 and its judges with their thresholds, every run of the group overlaid in its own colour
 (:func:`run_colours`: planner A blue, planner B orange, the others from a fixed palette, distinct
 within a group) and named
-in the view's title; no legends. Choices the layout leaves open:
+in the view's title; no legends. Table 3's variations (``variations/<scenario>.parquet``, kept by
+the suite without their logs) get one tab per scenario, not one per loop: every loop's path
+(thin, A blue, B orange) over the road and every variation's obstacles, its a_y and lateral
+jerk, and the report's paired differences B - A. Choices the layout leaves open:
 
 - the field's heat map is coloured on a log scale, ``log10(1 + value)`` from 0 to
   ``log10(1 + S_max / xi)``, the highest obstacle peak of the recording's runs: the obstacle field
@@ -77,6 +80,7 @@ from drivefeel.review.recording import (
     write_recording,
 )
 from foundation.catalog import EvaluationFolder, LoopRunFolder
+from foundation.files import read_parquet_metadata
 from planner import fields
 from planner.fields import FieldSettings
 from planner.reference import ReferencePath
@@ -154,6 +158,18 @@ class Evaluation:
     notes: tuple[str, ...]
     groups: dict[str, tuple[str, ...]]
     planners: dict[str, str]  # the A/B table's runs: planner A or B
+    varied: dict[str, "Varied"] = dataclasses.field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Varied:
+    """One scenario's Table 3 variations (``variations/<scenario>.parquet``): each closed loop as a
+    :class:`Run` without plans or summary, by (variation, planner), and the report's paired
+    differences (``table3``) with each loop's judged figures (``figures``)."""
+
+    runs: dict[tuple[int, str], Run]
+    table3: pd.DataFrame
+    figures: pd.DataFrame
 
 
 def _key(path: Path, document: dict, dotted: str):
@@ -277,7 +293,30 @@ def load_evaluation(folder: Path | str) -> Evaluation:
         horizons = _table(EvaluationFolder(folder).horizons(run), HORIZON_COLUMNS).sort_values(["plan", "k"], kind="stable")
         runs[run] = Run(scenario, log, horizons, _key(summary_path, summary, f"runs.{run}"))
     tables = summary.get("tables", {})
-    return Evaluation(folder.resolve().name, report_path.read_text(encoding="utf-8"), runs, car, field_settings, limits, tuple(notes), suite_groups(tables, runs), ab_planners(tables))
+    varied = {scenario: load_varied(EvaluationFolder(folder), scenario, pd.DataFrame(rows)) for scenario, rows in pd.DataFrame(tables.get("table3", [])).groupby("scenario", sort=False)} if tables.get("table3") else {}
+    return Evaluation(folder.resolve().name, report_path.read_text(encoding="utf-8"), runs, car, field_settings, limits, tuple(notes), suite_groups(tables, runs), ab_planners(tables), varied)
+
+
+def load_varied(folder: EvaluationFolder, scenario: str, table3: pd.DataFrame) -> Varied:
+    """A scenario's Table 3 variations, each loop's scenario the bundled one with the variation's obstacles."""
+    from planner.scenario import StaticObstacle
+
+    path = folder.variations(scenario)
+    traces = _table(path, ("variation", "planner", "t_s", "x_m", "y_m", "ay_mps2", "lateral_jerk_mps3"))
+    obstacles = read_parquet_metadata(path).get("obstacles")
+    if not isinstance(obstacles, list):
+        raise ReviewError(f"{path}: the schema's metadata has no obstacles (rule: variation_obstacles) — run drivefeel evaluate again")
+    try:
+        base = load_bundled(scenario)
+        drawn = [dataclasses.replace(base, obstacles=tuple(StaticObstacle(**o) for o in moved)) for moved in obstacles]
+    except (ScenarioError, TypeError) as error:
+        raise ReviewError(f"{path}: metadata obstacles or scenario {scenario!r}: {error} (rule: variation_obstacles)") from None
+    runs = {}
+    for (variation, planner), log in traces.groupby(["variation", "planner"], sort=True):
+        if not 0 <= variation < len(drawn):
+            raise ReviewError(f"{path}: variation {variation} has no obstacles in the metadata ({len(drawn)} variations) (rule: variation_obstacles)")
+        runs[(int(variation), str(planner))] = Run(drawn[variation], log.astype({c: float for c in log.columns if c not in ("variation", "planner")}).reset_index(drop=True), pd.DataFrame(columns=list(HORIZON_COLUMNS)), {})
+    return Varied(runs, table3.reset_index(drop=True), _table(folder.variation_judges(scenario), ("variation", "planner")))
 
 
 def load_simulation(folder: Path | str) -> Evaluation:
@@ -445,9 +484,14 @@ def scene_bounds(evaluation: Evaluation, runs: tuple[str, ...], edges: bool = Fa
     the last points to steer; the whole paths where no car left its lane's centre. With
     ``edges``, a straight road's width too (not in the stretched view: five road widths would
     set its height)."""
+    return runs_bounds([evaluation.runs[name] for name in runs], evaluation.vehicle, edges)
+
+
+def runs_bounds(runs: list[Run], car: VehicleParams, edges: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`scene_bounds` of these runs."""
     chosen, everything = [], []
-    for name in runs:
-        run, log = evaluation.runs[name], evaluation.runs[name].log
+    for run in runs:
+        log = run.log
         xy = log[["x_m", "y_m"]].to_numpy(float)
         everything.append(xy)
         off = np.abs(run.scenario.ego_lane.lateral_offset_m(xy[:, 0], xy[:, 1])) > FRAMED_OFFSET_M
@@ -460,9 +504,9 @@ def scene_bounds(evaluation: Evaluation, runs: tuple[str, ...], edges: bool = Fa
                     chosen.append(corners)
             _, centres, _, _ = moving_boxes(run, log["t_s"].to_numpy(float)[off][::10])
             chosen.append(centres[:, :2])
-        chosen.append(np.reshape(list(last_points_xy(run, evaluation.vehicle, lane_frame(run.scenario)).values()), (-1, 2)))
+        chosen.append(np.reshape(list(last_points_xy(run, car, lane_frame(run.scenario)).values()), (-1, 2)))
     low, high = manoeuvre_bounds(np.vstack(chosen), np.vstack(everything))
-    straight = [evaluation.runs[name].scenario for name in runs if is_straight(evaluation.runs[name].scenario.road)]
+    straight = [run.scenario for run in runs if is_straight(run.scenario.road)]
     if edges and len(straight) == len(runs):  # and the road from edge to edge: where the car could have gone
         edges = np.array([road_edges_y_m(scenario) for scenario in straight])
         low[1], high[1] = min(low[1], edges.min()), max(high[1], edges.max())
@@ -627,6 +671,78 @@ def log_run(stream, name: str, run: Run, evaluation: Evaluation, rgb: tuple[int,
             stream.send_columns(entity, indexes=[rr.TimeColumn(DISTANCE_TIMELINE, sequence=past_obstacle_cm([-metres]))], columns=rr.Scalars.columns(scalars=[0.0]))
 
 
+#: The signals of Table 3's variations the recording plots (the suite keeps these, :data:`drivefeel.experiments.suite.VARIATION_COLUMNS`).
+VARIED_SIGNALS = {"ay_mps2": "a_y (m/s²)", "lateral_jerk_mps3": "lateral jerk (m/s³)"}
+#: The paired differences of the report's Table 3 shown beside the variations.
+TABLE3_COLUMNS = ("judge", "n", "mean_a", "mean_b", "mean_diff", "diff_low", "diff_high", "verdict")
+
+
+def varied_root(scenario: str) -> str:
+    return f"/variations/{group_key(scenario)}"
+
+
+def varied_markdown(scenario: str, varied: Varied) -> str:
+    """The report's Table 3 rows of a scenario (B - A with its interval), then each loop's judged figures."""
+
+    def cell(value) -> str:
+        return "–" if value is None or (isinstance(value, float) and not np.isfinite(value)) else f"{value:.3f}" if isinstance(value, float) else str(value)
+
+    def rows(table: pd.DataFrame) -> list[str]:
+        return ["| " + " | ".join(table.columns) + " |", "| " + " | ".join(["---"] * len(table.columns)) + " |"] + ["| " + " | ".join(cell(v) for v in row) + " |" for row in table.itertuples(index=False)]
+
+    paired = varied.table3[[c for c in TABLE3_COLUMNS if c in varied.table3.columns]]
+    count = len({v for v, _ in varied.runs})
+    lines = [f"# Table 3 variations, {scenario}", "", f"A and B on the same {count} variations; B - A paired, mean with its bootstrap interval (the report's Table 3).", "", *rows(paired), "", "## Each loop's judged figures", "", *rows(varied.figures)]
+    return "\n".join(lines) + "\n"
+
+
+def log_varied(stream, scenario: str, varied: Varied, car: VehicleParams) -> None:
+    """A scenario's Table 3 variations under :func:`varied_root` (the scene again under
+    :data:`LATERAL_ROOT` on a straight road): the road once, every variation's obstacles as
+    outlines, every loop's path as a thin line, its a_y and lateral jerk, and the judges' table."""
+    import rerun as rr
+
+    root = varied_root(scenario)
+    first = next(iter(varied.runs.values()))
+    scenes = ("", LATERAL_ROOT) if is_straight(first.scenario.road) else ("",)
+    strips, colours = road_strips(first.scenario.road)
+    drawn = {v: run.scenario.obstacles for (v, _), run in varied.runs.items()}
+    boxes = [o for obstacles in drawn.values() for o in obstacles]
+    for scene in scenes:
+        stream.log(f"{scene}{root}/scene/road", rr.LineStrips3D(strips, colors=colours), static=True)
+        if boxes:
+            stream.log(f"{scene}{root}/scene/obstacles", rr.Boxes3D(centers=[(o.x_m, o.y_m, BOX_HALF_HEIGHT_M) for o in boxes], half_sizes=[(o.length_m / 2, o.width_m / 2, BOX_HALF_HEIGHT_M) for o in boxes], quaternions=yaw_quaternions([o.psi_rad for o in boxes]), colors=[OBSTACLE_RGB] * len(boxes)), static=True)
+        for (variation, planner), run in varied.runs.items():
+            path = plane(run.log["x_m"], run.log["y_m"])
+            stream.log(f"{scene}{root}/scene/paths/{planner}/v{variation}", rr.LineStrips3D([path], colors=[RUN_RGB[planner]], radii=rr.components.Radius.ui_points(1.0)), static=True)
+    for (variation, planner), run in varied.runs.items():
+        t = run.log["t_s"].to_numpy(float)
+        past = past_first_obstacle_m(run, car, lane_frame(run.scenario), t)
+        for column, legend in VARIED_SIGNALS.items():
+            entity = f"{root}/signals/{column}/{planner}/v{variation}"
+            send_series(stream, entity, t, run.log[column].to_numpy(float), None if past is None else past_obstacle_cm(past))
+            series_style(stream, entity, f"{planner} variation {variation} {legend}", RUN_RGB[planner])
+    stream.log(f"{root}/judges", rr.TextDocument(varied_markdown(scenario, varied), media_type=rr.MediaType.MARKDOWN), static=True)
+
+
+def varied_tab(scenario: str, varied: Varied, car: VehicleParams):
+    """A scenario's variations tab: the paths from above (lateral ×5 on a straight road, and true
+    scale) framed on every loop's manoeuvre, over a_y and lateral jerk and the judges' table."""
+    import rerun.blueprint as rrb
+
+    root, title = varied_root(scenario), f"Table 3 variations, {scenario}"
+    runs = list(varied.runs.values())
+    count = len({v for v, _ in varied.runs})
+    key = f"{count} variations, A blue, B orange"
+    scenes = []
+    if is_straight(runs[0].scenario.road):
+        scenes.append(rrb.Spatial3DView(origin="/", contents=[f"{LATERAL_ROOT}{root}/scene/**"], name=f"{title}, lateral ×{LATERAL_SCALE:g}: {key}", eye_controls=framed_eye(*runs_bounds(runs, car), LATERAL_SCALE), line_grid=False))
+    scenes.append(rrb.Spatial3DView(origin="/", contents=[f"{root}/scene/**"], name=f"{title}, true scale: {key}", eye_controls=framed_eye(*runs_bounds(runs, car, edges=True)), line_grid=False))
+    plots = [series_view(f"{legend}, {title}: {key}", [f"{root}/signals/{column}/**"]) for column, legend in VARIED_SIGNALS.items()]
+    below = rrb.Horizontal(rrb.Vertical(*plots), rrb.TextDocumentView(origin=f"{root}/judges", name=f"judges, {title}"), column_shares=[2, 1])
+    return rrb.Vertical(rrb.Horizontal(*scenes), below, row_shares=[0.45, 0.55], name=title)
+
+
 def log_evaluation(stream, evaluation: Evaluation) -> None:
     """Log the whole evaluation: the info document, every run, the judges' bounds and each group's judges."""
     import rerun as rr
@@ -654,6 +770,8 @@ def log_evaluation(stream, evaluation: Evaluation) -> None:
         series_style(stream, entity, [f"{what} {high:+g}", f"{what} {low:+g}"], [LIMIT_RGB, LIMIT_RGB])
     for title, runs in evaluation.groups.items():
         stream.log(f"/groups/{group_key(title)}/judges", rr.TextDocument(judges_markdown(title, evaluation, runs), media_type=rr.MediaType.MARKDOWN), static=True)
+    for scenario, varied in evaluation.varied.items():
+        log_varied(stream, scenario, varied, evaluation.vehicle)
 
 
 def group_key(title: str) -> str:
@@ -690,6 +808,7 @@ def evaluation_blueprint(evaluation: Evaluation):
         judges.append(series_view(f"offset from the lane's centre (m), settled band ±{SETTLED_OFFSET_M:g} m, diamonds: settled, {title}: {key}", [f"/runs/{r}/judges/lateral_offset_m" for r in runs] + [f"/runs/{r}/judges/settled" for r in runs] + ["/settling_limits/lateral_offset_m"]))
         below = rrb.Tabs(rrb.Grid(*signals, grid_columns=3, name="signals and limits"), rrb.Horizontal(rrb.Grid(*judges, grid_columns=4), rrb.TextDocumentView(origin=f"/groups/{group_key(title)}/judges", name=f"judges, {title}"), column_shares=[3, 1], name="judges"))
         tabs.append(rrb.Vertical(rrb.Horizontal(*scenes), below, row_shares=[0.45, 0.55], name=title))
+    tabs += [varied_tab(scenario, varied, evaluation.vehicle) for scenario, varied in evaluation.varied.items()]
     tabs.append(rrb.TextDocumentView(origin="/evaluation/info", name="report"))
     aligned = all(first_obstacle(run.scenario, evaluation.vehicle, lane_frame(run.scenario)) is not None for run in evaluation.runs.values())
     return rrb.Blueprint(rrb.Tabs(*tabs, active_tab=0), rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"), rrb.TimePanel(state="expanded", timeline=DISTANCE_TIMELINE if aligned else TIMELINE))

@@ -420,3 +420,59 @@ def test_a_simulation_of_a_curved_road_is_recorded_with_the_road_as_it_is_and_th
     tabs = evaluation_blueprint(load_evaluation(folder)).root_container.contents
     assert [tab.name for tab in tabs] == [scenario.name, "report"]
     assert [str(v.name) for v in views_of(tabs[0]) if v.class_identifier == "3D"] == [f"{scenario.name}, true scale: {scenario.name} green; points by label"]
+
+
+@pytest.fixture(scope="module")
+def varied_folder(tmp_path_factory, fixture_champion):
+    """The tiny suite with one Table 3 variation of each scenario (30 km/h and the double obstacle), written and recorded."""
+    from drivefeel.experiments.suite import run_paper_suite
+    from tests.support import tiny_suite_settings
+
+    suite = run_paper_suite(CAR, fixture_champion, dataclasses.replace(tiny_suite_settings(), variations=1), fast_loop())
+    out = tmp_path_factory.mktemp("varied") / "paper"
+    write_suite(suite, out, {"suite": "paper", "vehicle": CAR.name})
+    record_evaluation(out)
+    return out
+
+
+def test_table3s_variations_are_one_tab_per_scenario_with_every_loops_path_signals_and_the_paired_judges(varied_folder):
+    recording = varied_folder / "recording.rrd"
+    found, temporal, static = rrd.archetypes(recording), rrd.tables(recording), rrd.tables(recording, static=True)
+    table3 = pd.DataFrame(json.loads((varied_folder / "summary.json").read_text())["tables"]["table3"])
+    scenarios = list(dict.fromkeys(table3["scenario"]))
+    assert scenarios == ["single_obstacle_30kmh", "double_obstacle_30kmh"]
+    for scenario in scenarios:
+        root = f"/variations/{scenario}"
+        traces = pd.read_parquet(varied_folder / "variations" / f"{scenario}.parquet")
+        for scene in ("", "/lateral_x5"):
+            assert "LineStrips3D" in found[f"{scene}{root}/scene/road"] and "Boxes3D" in found[f"{scene}{root}/scene/obstacles"]
+        moved = load_evaluation(varied_folder).varied[scenario].runs[(0, "A")].scenario.obstacles
+        assert rrd.column(static, f"{root}/scene/obstacles", "Boxes3D:centers")[0][0][:2] == pytest.approx([moved[0].x_m, moved[0].y_m])
+        assert moved[0].x_m != load_bundled(scenario).obstacles[0].x_m  # the variation's obstacle, not the scenario's
+        for planner, rgb in (("A", (31, 119, 180)), ("B", (255, 127, 14))):
+            log = traces[(traces["variation"] == 0) & (traces["planner"] == planner)]
+            strip = np.asarray(rrd.column(static, f"{root}/scene/paths/{planner}/v0", "LineStrips3D:strips")[0][0])
+            assert np.allclose(strip[:, :2], log[["x_m", "y_m"]].to_numpy(float), atol=1e-4)
+            assert rrd.column(static, f"{root}/scene/paths/{planner}/v0", "LineStrips3D:colors")[0] == rrd.packed(rgb)
+            for column in ("ay_mps2", "lateral_jerk_mps3"):
+                t, values = rrd.scalars(temporal, f"{root}/signals/{column}/{planner}/v0")
+                assert np.allclose(t, log["t_s"], atol=1e-6) and np.allclose(values, log[column])
+                assert "past_obstacle_cm" in temporal[f"{root}/signals/{column}/{planner}/v0"].column_names
+        judges = rrd.column(static, f"{root}/judges", "TextDocument:text")[0][0]
+        for row in table3[table3["scenario"] == scenario].itertuples():
+            assert f"| {row.judge} |" in judges
+        assert "## Each loop's judged figures" in judges
+    blueprint = evaluation_blueprint(load_evaluation(varied_folder))
+    tabs = blueprint.root_container.contents
+    assert [tab.name for tab in tabs][-3:] == ["Table 3 variations, single_obstacle_30kmh", "Table 3 variations, double_obstacle_30kmh", "report"]
+    views = list(views_of(tabs[-3]))
+    assert [list(v.contents) for v in views[:4]] == [["/lateral_x5/variations/single_obstacle_30kmh/scene/**"], ["/variations/single_obstacle_30kmh/scene/**"], ["/variations/single_obstacle_30kmh/signals/ay_mps2/**"], ["/variations/single_obstacle_30kmh/signals/lateral_jerk_mps3/**"]]
+    assert len(views) == 5 and views[-1].class_identifier == "TextDocument" and views[-1].origin == "/variations/single_obstacle_30kmh/judges"
+    assert all(str(v.name).endswith("1 variations, A blue, B orange") for v in views[:4])
+    assert all(v.properties["PlotLegend"].visible.as_arrow_array().to_pylist() == [False] for v in views[2:4])
+    traces = pd.read_parquet(varied_folder / "variations" / "single_obstacle_30kmh.parquet")
+    obstacle = load_evaluation(varied_folder).varied["single_obstacle_30kmh"].runs[(0, "A")].scenario.obstacles[0]
+    for view, scale in zip(views[:2], (LATERAL_SCALE, 1.0)):
+        x0, x1, y0, y1 = visible_box(view)
+        assert x0 <= obstacle.x_m <= x1 and x0 > traces["x_m"].min() + 10  # the manoeuvre round the moved obstacle, not the lead-in
+        assert y0 <= traces["y_m"].min() * scale and y1 >= traces["y_m"].max() * scale
