@@ -135,10 +135,16 @@ def marker_style(stream, entity: str, name: str, rgb: tuple[int, int, int]) -> N
 
 
 def series_view(name: str, contents: list[str]):
-    """A time series view without a legend (legends covered the data): its name says what is drawn and how it is coloured."""
+    """A time series view without a legend (legends covered the data): its name says what is drawn and how it is coloured.
+
+    Its x axis spans all the data on whichever timeline is chosen: by default the web viewer
+    showed a sequence timeline (``past_obstacle_cm``) only some 20 m around the time cursor, which
+    opens at the timeline's end, past every run's data, so the plots came up empty (seen in
+    Chromium, ``make review-check``)."""
     import rerun.blueprint as rrb
 
-    return rrb.TimeSeriesView(origin="/", contents=contents, name=name, plot_legend=rrb.PlotLegend(visible=False))
+    everything = rrb.TimeRange(start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.infinite())
+    return rrb.TimeSeriesView(origin="/", contents=contents, name=name, plot_legend=rrb.PlotLegend(visible=False), axis_x=rrb.TimeAxis(view_range=everything))
 
 
 def log_lateral_root(stream) -> None:

@@ -317,6 +317,8 @@ def test_the_blueprint_has_a_tab_per_group_of_the_suite_with_scenes_framed_on_th
     series = [v for v in first if v.class_identifier == "TimeSeries"]
     assert len(series) == len(SIGNALS) + len(NUPLAN_COMFORT) + 1 and len(first) == len(series) + 3  # and the judges' table
     assert all(v.properties["PlotLegend"].visible.as_arrow_array().to_pylist() == [False] for v in series)
+    # the x axis spans all the data (by default the viewer showed a window round the cursor, empty)
+    assert all(v.properties["TimeAxis"].view_range.as_arrow_array().to_pylist() == [{"start": None, "end": None}] for v in series)
     markers = [f"/runs/{r}/markers/{p}" for r in ("A", "B") for p in ("psychological", "physical")]
     for view, column in zip(series, SIGNALS):
         assert list(view.contents) == [f"/runs/A/signals/{column}", f"/runs/B/signals/{column}"] + ([f"/runs/A/limits/{column}"] if column in LIMITS else []) + markers

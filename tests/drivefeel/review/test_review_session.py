@@ -179,6 +179,7 @@ def test_the_blueprint_has_a_tab_per_test_and_speed_overlaying_its_runs_by_label
             key = f"obstacle_avoidance_{speed}_km_h"
             assert list(view.contents) == [f"/runs/{r}/signals/{column}" for r in runs] + [f"/groups/{key}/markers/psychological", f"/groups/{key}/markers/physical"]
             assert view.properties["PlotLegend"].visible.as_arrow_array().to_pylist() == [False]
+            assert view.properties["TimeAxis"].view_range.as_arrow_array().to_pylist() == [{"start": None, "end": None}]
     other = session_blueprint(session_groups(read_session(store, OTHER)))
     assert other.time_panel.timeline == "time" and all(str(c).startswith("turning") for c in [t.name for t in other.root_container.contents][:-1])
 
