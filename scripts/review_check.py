@@ -275,9 +275,12 @@ def blueprint_tabs(path: Path):
                 for when, value in sorted(zip(order, values), key=lambda pair: pair[0]):
                     if value is not None:
                         latest[(chunk.entity_path, name)] = value
+    # only the outermost Tabs containers: a Tabs container inside another's tab is not on screen
+    # unless that tab is (a variant of it opened on the outer container's first tab, unchanged)
+    nested = {f"/{child}" for (entity, component), children in latest.items() if component == "ContainerBlueprint:contents" for child in children or []}
     tabs = []
     for (entity, component), kind in latest.items():
-        if component == "ContainerBlueprint:container_kind" and kind == [TABS_KIND]:
+        if component == "ContainerBlueprint:container_kind" and kind == [TABS_KIND] and entity not in nested:
             for child in latest.get((entity, "ContainerBlueprint:contents"), []):
                 name = latest.get((f"/{child}", "ViewBlueprint:display_name")) or latest.get((f"/{child}", "ContainerBlueprint:display_name")) or [child]
                 tabs.append(Tab(entity, child, name[0]))
