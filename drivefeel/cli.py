@@ -378,7 +378,8 @@ def simulate(ctx: click.Context, scenario: str, model_ref: str, store_dir: Path,
     """Run one closed loop (planner, tracker, plant) on SCENARIO and summarise it.
 
     SCENARIO is a bundled scenario's name (e.g. single_obstacle_30kmh), a scenario TOML file or a
-    CommonRoad XML file (straight roads only). Writes log.parquet, horizons.parquet,
+    CommonRoad XML file (2018b or 2020a: the route to the goal, curved or straight, static and
+    moving obstacles). Writes log.parquet, horizons.parquet,
     fallbacks.parquet, summary.json and solution.xml (the driven trajectory as a CommonRoad
     solution) to <out>/<scenario>/. The [planner] settings (style,
     weights) override the scenario's weights; [loop] sets the loop, plant, planner and tracker.

@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from models import cost, envelope
+from models.domain import magnitudes
 from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
 from schemas.units import KMH
 
@@ -36,7 +37,7 @@ def monotonicity(function, parameters: dict, cost_of=None, reach_factor: float =
     for speed_kmh in SPEEDS_KMH:
         for index in LATERAL_INDICES:
             column = INDEX_COLUMNS.index(index)
-            reach = reach_factor * envelope.magnitudes(domain, column)[1]
+            reach = reach_factor * magnitudes(domain, column)[1]
             for sign in (1.0, -1.0):
                 X = np.zeros((POINTS, len(INDEX_COLUMNS)))
                 X[:, INDEX_COLUMNS.index("vx_mps")] = speed_kmh * KMH

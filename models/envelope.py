@@ -43,6 +43,7 @@ from __future__ import annotations
 import numpy as np
 
 from models import cost
+from models.domain import magnitudes
 from schemas.signals import INDEX_COLUMNS
 
 SPEED = INDEX_COLUMNS.index("vx_mps")
@@ -62,12 +63,6 @@ def spec(speed_points: int = 5, index_points: int = 6) -> dict:
     if speed_points < 2 or index_points < 2:
         raise ValueError(f"the grid needs at least 2 points per axis, got {speed_points} speeds and {index_points} magnitudes")
     return {"method": METHOD, "speed_points": int(speed_points), "index_points": int(index_points)}
-
-
-def magnitudes(domain: dict, j: int) -> tuple[float, float]:
-    """The smallest and the largest magnitude of feature ``j`` over the training runs of ``domain``."""
-    low, high = domain["low"][j], domain["high"][j]
-    return (min(abs(low), abs(high)) if low * high > 0 else 0.0), max(abs(low), abs(high))
 
 
 def axes(parameters: dict, planner_cost: dict) -> list[np.ndarray]:

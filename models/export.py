@@ -27,7 +27,8 @@ import numpy as np
 
 from foundation.files import atomic_write
 from models import audit, cost, domain, envelope
-from schemas.signals import INDEX_COLUMNS
+from schemas.labels import GENTLER_THAN_DOMAIN, OUT_OF_DOMAIN
+from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
 from vehicle.conditioning import Conditioning
 from vehicle.indices import AGGREGATES, Aggregates, DerivativeFilter
 
@@ -120,7 +121,7 @@ class ConfidenceModel:
     @property
     def peak_scale(self) -> list[float]:
         """Each lateral index's largest training magnitude (the domain's reach), in peak order."""
-        return [max(envelope.magnitudes(self.parameters["domain"], j)[1], 1e-9) for j, name in enumerate(INDEX_COLUMNS) if name != "vx_mps"]
+        return [max(domain.magnitudes(self.parameters["domain"], j)[1], 1e-9) for j, name in enumerate(INDEX_COLUMNS) if name != "vx_mps"]
 
     def planner_costs(self, X) -> np.ndarray:
         """The planner's cost at the rows of ``X`` (manoeuvre features, SI)."""
@@ -139,10 +140,24 @@ class ConfidenceModel:
     def domain_excess(self, X) -> np.ndarray:
         """How far each row of ``X`` lies outside the training domain (:mod:`models.domain`), 0 inside."""
         X = np.atleast_2d(np.asarray(X, dtype=float))
-        return np.array(self.domain_function.map(len(X))(X.T)).ravel() if len(X) else np.zeros(0)
+        return np.array(self.domain_function.map(len(X))(X.T)).reshape(2, -1)[0] if len(X) else np.zeros(0)
 
     def in_domain(self, X) -> np.ndarray:
         return self.domain_excess(X) <= 0
+
+    def point_categories(self, X) -> np.ndarray:
+        """What each row of ``X`` (manoeuvre features, SI) counts as: the classifier's label inside
+        the training domain, :data:`~schemas.labels.GENTLER_THAN_DOMAIN` outside it where only
+        gentleness puts it there (:func:`models.domain.gentler_excess`), else
+        :data:`~schemas.labels.OUT_OF_DOMAIN`."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        if not len(X):
+            return np.zeros(0, dtype=str)
+        excess = np.array(self.domain_function.map(len(X))(X.T)).reshape(2, -1)
+        outside = excess[0] > 0
+        categories = self.predict(X).astype(object)
+        categories[outside] = np.where(excess[1, outside] > 0, OUT_OF_DOMAIN, GENTLER_THAN_DOMAIN)
+        return categories.astype(str)
 
 
 def _fail(field: str, message: str):
@@ -273,4 +288,6 @@ def _domain_function(parameters: dict):
     import casadi
 
     x = casadi.SX.sym("x", len(INDEX_COLUMNS))
-    return casadi.Function("domain_excess", [x], [domain.excess(parameters, x)], ["x"], ["excess"])
+    lateral = [name in LATERAL_INDICES for name in INDEX_COLUMNS]
+    excesses = casadi.vertcat(domain.excess(parameters, x), domain.gentler_excess(parameters, x, lateral))
+    return casadi.Function("domain_excess", [x], [excesses], ["x"], ["excess_and_gentler_excess"])

@@ -7,13 +7,18 @@ classes, the planner evaluation's per-point counts, the report's figures and the
 from __future__ import annotations
 
 LABELS = ("good", "normal", "poor")
-#: A point of a path whose features lie outside the classifier's training domain: it gets no label.
+#: A point of a path outside the classifier's training domain only because its manoeuvre so far
+#: is gentler than every training run in some lateral index: the classifier cannot rate it, but
+#: raising those indices to the gentlest training values would bring it inside. It gets no label.
+GENTLER_THAN_DOMAIN = "gentler_than_domain"
+#: A point of a path outside the training domain otherwise (harsher than every training run in
+#: some index, at a speed outside the training range, or an unseen mix): it gets no label.
 OUT_OF_DOMAIN = "out_of_domain"
-#: What a point of an executed path is counted as: one of the labels, or out of the domain.
-POINT_CATEGORIES = (*LABELS, OUT_OF_DOMAIN)
+#: What a point of an executed path is counted as: one of the labels, or one of the two ways out of the domain.
+POINT_CATEGORIES = (*LABELS, GENTLER_THAN_DOMAIN, OUT_OF_DOMAIN)
 
 #: Each category's colour (hex RGB), for the report's figures and the recordings alike.
-LABEL_COLOURS = {"good": "#2ca02c", "normal": "#ffbf00", "poor": "#d62728", OUT_OF_DOMAIN: "#9e9e9e"}
+LABEL_COLOURS = {"good": "#2ca02c", "normal": "#ffbf00", "poor": "#d62728", GENTLER_THAN_DOMAIN: "#c5b0d5", OUT_OF_DOMAIN: "#6e6e6e"}
 
 
 def label_rgb(label: str) -> tuple[int, int, int]:

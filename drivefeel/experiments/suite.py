@@ -66,7 +66,7 @@ from foundation.tracking import ensure_experiment, quiet_mlflow
 from models import export
 from planner.scenario import Scenario, load_bundled
 from planner.settings import PlannerConfig
-from schemas.labels import OUT_OF_DOMAIN, POINT_CATEGORIES
+from schemas.labels import POINT_CATEGORIES
 from vehicle.indices import running_indices
 from vehicle.params import VehicleParams
 
@@ -113,11 +113,8 @@ def path_labels(log: pd.DataFrame, model) -> np.ndarray:
     """The champion's class at every point of an executed path, judged as its training runs were:
     on the manoeuvre up to that point (each index aggregated as the export says, e.g. the peak
     |a_y| so far and the mean speed so far). A point whose manoeuvre so far lies outside the
-    training domain is :data:`~schemas.labels.OUT_OF_DOMAIN`, not a label."""
-    features = running_indices(path_indices(log, model.conditioning, model.derivatives), model.aggregates).to_numpy()
-    labels = model.predict(features).astype(object)
-    labels[~model.in_domain(features)] = OUT_OF_DOMAIN
-    return labels.astype(str)
+    training domain gets no label but the way it is out (``ConfidenceModel.point_categories``)."""
+    return model.point_categories(running_indices(path_indices(log, model.conditioning, model.derivatives), model.aggregates).to_numpy())
 
 
 def styled(scenario: Scenario, config: PlannerConfig) -> Scenario:
@@ -396,7 +393,7 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
             "",
             _markdown(table3),
             "",
-            "Points of every variation's path by the champion's label, each judged on the manoeuvre up to it as the training runs were; `out_of_domain` counts the points whose manoeuvre so far lies outside the training domain (the model the planner optimised: not a judge of B).",
+            "Points of every variation's path by the champion's label, each judged on the manoeuvre up to it as the training runs were; outside the training domain a point gets no label: `gentler_than_domain` counts the points whose manoeuvre so far is gentler than every training run in some lateral index and would lie inside if those indices were raised to the gentlest training values, `out_of_domain` the rest (harsher, at an untrained speed, or an unseen mix). The champion is the model planner B optimised: not a judge of B.",
             "",
             _markdown(result.tables["table3_points"]),
             "",
@@ -412,7 +409,7 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
             "",
         ]
     if "ab" in result.tables:
-        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion on the manoeuvre up to it (as its training runs were aggregated); `out_of_domain` where that lies outside the training domain.", "", _markdown(result.tables["ab"]), ""]
+        lines += ["## Planner A against planner B (Table 3)", "", "Every point of each executed path, classified by the champion on the manoeuvre up to it (as its training runs were aggregated); outside the training domain `gentler_than_domain` where only gentleness puts it there, `out_of_domain` otherwise.", "", _markdown(result.tables["ab"]), ""]
         lines += [f"![A and B paths, {key.partition(':')[2] or result.settings.ab_scenario}]({path})" for key, path in figure_paths.items() if key.split(":")[0] == "ab"] + [""]
     lines += ["## Obstacle-field weight S at 30 km/h (Figure 10)", "", "Each S with horizons of up to each of `horizon_s` (the suite's `sweep_horizon_s`). Compare the onset with `horizon_m`, how far ahead the planner looks: an onset just inside it was set by the horizon, not by S.", "", _markdown(result.tables["s_sweep"]), ""]
     lines += [f"![paths per S, horizon up to {key.removeprefix('s_sweep:H')} s]({path})" for key, path in figure_paths.items() if key.startswith("s_sweep:")] + [""]

@@ -19,7 +19,7 @@ import pandas as pd
 
 from planner.reference import ReferencePath
 from planner.scenario import Scenario, StaticObstacle, Trajectory
-from schemas.labels import OUT_OF_DOMAIN
+from schemas.labels import GENTLER_THAN_DOMAIN, OUT_OF_DOMAIN
 from schemas.units import KMH
 from vehicle.steering_point import PSYCHOLOGICAL_LAST_POINT_TO_STEER_M
 
@@ -39,6 +39,7 @@ JUDGED = {
     "manoeuvre_onset_m": 0,
     "good_share": +1,
     "poor_share": -1,
+    "gentler_than_domain_share": 0,
     "out_of_domain_share": 0,
 }
 #: Fewer pairs than this give no verdict: a percentile bootstrap over two or three pairs says nothing.
@@ -114,7 +115,7 @@ def judged_figures(summary: dict, labels: np.ndarray | None) -> dict:
         "manoeuvre_onset_m": judges["manoeuvre_onset_m"],
     }
     if labels is not None and len(labels):
-        figures |= {"good_share": float(np.mean(labels == "good")), "poor_share": float(np.mean(labels == "poor")), "out_of_domain_share": float(np.mean(labels == OUT_OF_DOMAIN))}
+        figures |= {"good_share": float(np.mean(labels == "good")), "poor_share": float(np.mean(labels == "poor")), "gentler_than_domain_share": float(np.mean(labels == GENTLER_THAN_DOMAIN)), "out_of_domain_share": float(np.mean(labels == OUT_OF_DOMAIN))}
     return {k: (np.nan if v is None else float(v)) for k, v in figures.items()}
 
 

@@ -58,3 +58,20 @@ def test_the_audit_finds_a_cost_that_rewards_motion_and_passes_one_that_does_not
     assert audit.monotonicity(rising, doc["parameters"])["monotone"] == found["sweeps"]
     assert audit.monotonicity(rising, doc["parameters"])["rewarding"] == 0
     assert audit.monotonicity(falling, doc["parameters"])["rewarding"] == found["sweeps"]
+
+
+def test_a_point_out_of_the_domain_is_gentler_or_out_and_never_both():
+    """Gentler than every training run (peaks near 0 at a trained speed) is its own category;
+    harsher than every run, or at an untrained speed, is out of the domain."""
+    X, y = _data()
+    X[:, 1:] = np.abs(X[:, 1:]) + np.array([0.5, 0.05, 1.0, 0.1])  # peaks, as the training rows have them
+    model = export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes"))
+    speed = np.median(X[:, 0])
+    gentle = np.array([[speed, 0.0, 0.0, 0.0, 0.0], [speed, 0.01, 0.001, 0.02, 0.002]])
+    harsh = np.array([[speed, 3 * X[:, 1].max(), 0.1, 1.0, 0.1], [X[:, 0].max() * 1.5, 1.0, 0.1, 1.0, 0.1]])
+    assert not model.in_domain(np.vstack([gentle, harsh])).any()
+    assert list(model.point_categories(gentle)) == ["gentler_than_domain"] * 2
+    assert list(model.point_categories(harsh)) == ["out_of_domain"] * 2
+    inside = model.in_domain(X)
+    assert np.array_equal(model.point_categories(X)[inside], model.predict(X)[inside])
+    assert len(model.point_categories(np.zeros((0, 5)))) == 0

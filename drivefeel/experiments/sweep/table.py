@@ -50,6 +50,7 @@ COLUMN_TYPES = {
     "good": "Int64",
     "normal": "Int64",
     "poor": "Int64",
+    "gentler_than_domain": "Int64",
     "out_of_domain": "Int64",
     "planner_solve_median_ms": "float64",
     "planner_solve_p95_ms": "float64",

@@ -63,7 +63,7 @@ def test_the_ab_table_counts_every_point_of_each_path(suite):
     ab = suite.tables["ab"]
     assert list(zip(ab["scenario"], ab["run"])) == [("single_obstacle_30kmh", "A"), ("single_obstacle_30kmh", "B"), ("single_obstacle_60kmh", "A_single_obstacle_60kmh"), ("single_obstacle_60kmh", "single_obstacle_60kmh")]
     for row in ab.itertuples():
-        assert row.good + row.normal + row.poor + row.out_of_domain == row.points == len(suite.runs[row.run].log) == len(suite.labels[row.run])
+        assert row.good + row.normal + row.poor + row.gentler_than_domain + row.out_of_domain == row.points == len(suite.runs[row.run].log) == len(suite.labels[row.run])
     assert not ab["collision"].any()
 
 
@@ -75,7 +75,7 @@ def test_planner_a_has_no_confidence_term_and_b_has_it(suite):
 
 def test_the_champion_labels_each_point_on_the_manoeuvre_so_far_as_its_training_runs(suite, champion):
     """A point is judged on the indices aggregated over the path up to it, as the export's features
-    say (mean speed, peaks so far); outside the training domain it is out_of_domain."""
+    say (mean speed, peaks so far); outside the training domain it is one of the two categories out of it."""
     log = suite.runs["B"].log
     X = path_indices(log)
     assert list(X.columns) == list(export.INDEX_COLUMNS) and np.isfinite(X.to_numpy()).all()
@@ -83,7 +83,8 @@ def test_the_champion_labels_each_point_on_the_manoeuvre_so_far_as_its_training_
     assert so_far.iloc[-1].to_dict() == pytest.approx(run_indices(X.assign(session_id="s", run_id="r"), champion.aggregates)[list(export.INDEX_COLUMNS)].iloc[0].to_dict())
     assert (np.diff(so_far["ay_mps2"]) >= 0).all() and so_far["ay_mps2"].iloc[-1] == pytest.approx(X["ay_mps2"].abs().max())
     predicted = np.asarray(champion.classes)[np.argmin(champion.evaluate(so_far.to_numpy())[0], axis=1)]
-    expected = np.where(champion.in_domain(so_far.to_numpy()), predicted, "out_of_domain")
+    expected = np.where(champion.in_domain(so_far.to_numpy()), predicted, champion.point_categories(so_far.to_numpy()))
+    assert not set(expected[~champion.in_domain(so_far.to_numpy())]) - {"gentler_than_domain", "out_of_domain"}
     assert np.array_equal(path_labels(log, champion), expected)
 
 
@@ -175,7 +176,7 @@ def test_each_result_is_a_nested_mlflow_run_with_params_metrics_and_logs(suite, 
     children = client.search_runs([experiment.experiment_id], f"tags.mlflow.parentRunId = '{parent}'")
     assert {r.info.run_name for r in children} == set(suite.tables)
     ab = next(r for r in children if r.info.run_name == "ab")
-    assert ab.data.metrics["A.good"] + ab.data.metrics["A.normal"] + ab.data.metrics["A.poor"] + ab.data.metrics["A.out_of_domain"] == len(suite.runs["A"].log)
+    assert ab.data.metrics["A.good"] + ab.data.metrics["A.normal"] + ab.data.metrics["A.poor"] + ab.data.metrics["A.gentler_than_domain"] + ab.data.metrics["A.out_of_domain"] == len(suite.runs["A"].log)
     assert ab.data.params["model_sha256"] == "1" * 64 and ab.data.params["data_sha256"] == "fixture"
     assert ab.data.params["B.scenario"] == "single_obstacle_30kmh"
     sweep = next(r for r in children if r.info.run_name == "s_sweep")
@@ -247,16 +248,16 @@ def demo_champion(tmp_path_factory, demo_store, mlflow_template):
 def test_with_the_demo_champion_neither_planner_has_a_poor_point_at_30_kmh(demo_champion):
     """The paper's Table 3 at 30 km/h on the default (multi-body) plant, each point judged on the
     manoeuvre so far as the training runs were. Neither path has a normal or a poor point. Planner
-    B's whole path lies out of the domain: its manoeuvre is gentler than every training run
-    (measured: peak lateral jerk 1.7 m/s³ against the gentlest run's 2.5), so the champion cannot
-    rate it, and the paper's "B has more good points" cannot be judged by it (measured: A 346 good
-    of 651, the rest out of the domain; B 0 good, 651 out of the domain)."""
+    B's whole path lies outside the domain only by being gentler than the training runs (some of
+    its peaks are below the gentlest run's), so the champion cannot rate it and the paper's "B has
+    more good points" cannot be judged by it; none of its points is harsher or stranger than the
+    training runs (out_of_domain)."""
     scenario = load_bundled("single_obstacle_30kmh")
     a_log, b_log = run_closed_loop(scenario, CAR).log, run_closed_loop(scenario, CAR, demo_champion).log
     a, b = (label_counts(path_labels(log, demo_champion)) for log in (a_log, b_log))
     for counts in (a, b):
         assert counts["poor"] == counts["normal"] == 0, (a, b)
-    assert a["good"] > 0 and b["out_of_domain"] == len(b_log)
+    assert a["good"] > 0 and b["gentler_than_domain"] == len(b_log) and a["out_of_domain"] == b["out_of_domain"] == 0, (a, b)
     peaks = path_indices(b_log).abs().max()
     low = dict(zip(INDEX_COLUMNS, demo_champion.parameters["domain"]["low"]))
     assert any(peaks[name] < low[name] for name in INDEX_COLUMNS if name != "vx_mps")  # gentler than any run, not stranger

@@ -83,7 +83,7 @@ def test_each_figure_is_a_png_written_atomically_and_reproducibly(kind, log, sce
 
 def test_the_label_counts_cover_every_label_in_the_legend_order():
     counts = figures.label_counts(np.array(["poor", "good", "good", "poor", "good"]))
-    assert counts == {"good": 3, "normal": 0, "poor": 2, "out_of_domain": 0}
+    assert counts == {"good": 3, "normal": 0, "poor": 2, "gentler_than_domain": 0, "out_of_domain": 0}
     assert list(counts) == list(figures.LABEL_COLOURS)
 
 

@@ -250,7 +250,7 @@ def test_a_failing_point_is_recorded_with_its_error_and_the_rest_go_on(two_worke
     ok = table[~broken]
     assert not ok["collision"].any() and ok["min_clearance_m"].gt(0).all() and ok["error"].isna().all()
     with_model = ok[ok["model"] == str(root / "model.json")]
-    assert (with_model["good"] + with_model["normal"] + with_model["poor"] + with_model["out_of_domain"] == with_model["points"]).all() and with_model["classifier"].eq("minimum_risk_bayes").all()
+    assert (with_model["good"] + with_model["normal"] + with_model["poor"] + with_model["gentler_than_domain"] + with_model["out_of_domain"] == with_model["points"]).all() and with_model["classifier"].eq("minimum_risk_bayes").all()
     assert ok.loc[ok["model"] == "none", "good"].isna().all()
     assert set(ok["S"]) == {30.0, 80.0} and ok["R"].eq(10.0).all() and ok["speed_kmh"].eq(30.0).all()  # the scenario's own where the grid says nothing
     for row in table.itertuples():

@@ -381,13 +381,13 @@ def test_an_unknown_vehicle_falls_back_to_the_default_and_says_so(folder, tmp_pa
 
 
 def test_every_label_has_its_colour(folder, tmp_path):
-    """Here A's points take every category: the three labels and out of the domain, four colours."""
+    """Here A's points take every category: the three labels and the two ways out of the domain, five colours."""
     copy = copy_of(folder, tmp_path)
     log = pd.read_parquet(copy / "logs" / "A.parquet")
     log["label"] = np.array(list(LABEL_RGB))[np.arange(len(log)) % len(LABEL_RGB)]
     log.to_parquet(copy / "logs" / "A.parquet")
     colours = rrd.column(rrd.tables(record_evaluation(copy), static=True), "/runs/A/path_points", "Points3D:colors")[0]
-    assert colours == rrd.packed([LABEL_RGB[label] for label in log["label"]]) and len(set(colours)) == len(POINT_CATEGORIES) == 4
+    assert colours == rrd.packed([LABEL_RGB[label] for label in log["label"]]) and len(set(colours)) == len(POINT_CATEGORIES) == 5
 
 
 @pytest.fixture(scope="module")
