@@ -45,8 +45,9 @@ functions can be compiled to C (:mod:`planner.codegen`), which the planner does 
 ``PlannerSettings.compile`` is set, falling back to the interpreted functions whenever that fails.
 
 Road-aligned coordinates: the planner plans in the frame of the ego lane's centre line
-(:meth:`planner.reference.ReferencePath.road_line`, a smoothing spline with continuous
-curvature): arc length ``s``, offset ``d`` and heading error (:data:`planner.prediction.ROAD_STATES`),
+(:attr:`planner.scenario.Scenario.frame`: the road's exact reference curve offset to the lane
+where the road was built from one, else a smoothing spline through the lane's polyline, both with
+continuous curvature): arc length ``s``, offset ``d`` and heading error (:data:`planner.prediction.ROAD_STATES`),
 with the road's curvature entering the prediction (each step's mean curvature, from the warm
 start's positions along the road) and the tracking cost (the steady heading error a bend calls
 for, and the steady steering that the last point to steer is measured from). The road's edges are
@@ -77,7 +78,6 @@ import shapely
 
 from planner import codegen, fields, prediction
 from planner.mpc_tracker import steady_state_per_curvature
-from planner.reference import ReferencePath
 from planner.scenario import Scenario, StaticObstacle
 from planner.settings import PlannerSettings
 from schemas.signals import INDEX_COLUMNS, LATERAL_INDICES
@@ -149,7 +149,7 @@ class PathPlanner:
             wrong = {name: getattr(confidence.aggregates, name) for name in PEAK_INDICES if getattr(confidence.aggregates, name) != "peak_abs"}
             if wrong:
                 raise ValueError(f"the planner reads a manoeuvre's lateral indices as peaks (peak_abs); the confidence model aggregates {', '.join(f'{k} as {v}' for k, v in wrong.items())}")
-        self.frame = ReferencePath.road_line(scenario.road.lanes[scenario.ego.lane].centre_xy_m)
+        self.frame = scenario.frame
         self._edges_d_m = tuple(self._along_frame(edge) for edge in (scenario.road.right_edge_xy_m, scenario.road.left_edge_xy_m))
         self.obstacles = tuple(self.in_frame(o) for o in scenario.obstacles)
         self.moving = scenario.moving

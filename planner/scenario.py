@@ -85,6 +85,7 @@ from typing import Any, NoReturn
 import numpy as np
 import shapely
 
+from planner.reference import ROAD_LINE_STEP_M, ReferencePath
 from schemas.units import KMH
 from vehicle import curves
 from vehicle.footprint import footprints
@@ -454,6 +455,26 @@ class Scenario:
     @property
     def ego_lane(self) -> Lane:
         return self.road.lanes[self.ego.lane]
+
+    @functools.cached_property
+    def frame(self) -> ReferencePath:
+        """The ego lane's centre line with continuous curvature: the planner's frame, and the one
+        the variations move obstacles in and the review draws fields in. Sampled from the road's
+        exact reference curve where it was built from one (its curvature as designed, offset to the
+        lane: ``kappa / (1 - d kappa)``); else fitted through the lane's polyline
+        (:meth:`ReferencePath.road_line`, whose curvature ripples by up to 1.5 % on a 30 m arc
+        given every 2 m)."""
+        reference = self.road.reference
+        if reference is None:
+            return ReferencePath.road_line(self.ego_lane.centre_xy_m)
+        start = self.ego_lane.centre_xy_m[0]
+        d_m = float(reference.stations(start[0], start[1])[1])
+        s_m = np.linspace(0.0, reference.length_m, max(2, math.ceil(reference.length_m / ROAD_LINE_STEP_M) + 1))
+        x_m, y_m = reference.offset_at(s_m, d_m)
+        samples = reference.samples
+        psi_rad = np.interp(s_m, samples["s_m"], samples["psi_rad"])
+        kappa = np.interp(s_m, samples["s_m"], samples["curvature_1pm"])
+        return ReferencePath(x_m, y_m, psi_rad, kappa / (1.0 - d_m * kappa))
 
 
 def trajectory_along(reference: curves.Curve, s_m: float, d_m: float, speed_mps: float, t1_s: float, oncoming: bool = False, dt_s: float = TRAJECTORY_STEP_S) -> Trajectory:

@@ -144,7 +144,7 @@ def nuplan_comfort(log: pd.DataFrame) -> dict:
 
 def road_lateral_acceleration_mps2(frame: ReferencePath, s_m: np.ndarray, speed_mps: np.ndarray) -> np.ndarray:
     """The lateral acceleration the road calls for, ``v^2 kappa(s)``: what a car driving the centre
-    line of ``frame`` (the ego lane's, :meth:`planner.reference.ReferencePath.road_line`) at
+    line of ``frame`` (the ego lane's, :attr:`planner.scenario.Scenario.frame`) at
     ``speed_mps`` has at the arc lengths ``s_m``, positive to the left (ISO 8855)."""
     return np.asarray(speed_mps, float) ** 2 * frame.curvature_at(s_m)
 

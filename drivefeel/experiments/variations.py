@@ -53,7 +53,7 @@ def variations(scenario: Scenario, count: int, seed: int, obstacle_shift_m: floa
     the psychological last point to steer is known (the 10 km/h scenario varies upwards only).
 
     Along and across are the road's: arc length and offset in the frame of the ego lane's centre
-    line (:meth:`planner.reference.ReferencePath.road_line`, the planner's), so on a bend an
+    line (:attr:`planner.scenario.Scenario.frame`, the planner's), so on a bend an
     obstacle moves round the curve and keeps its heading relative to the road (its true outline,
     where it has one, turned and moved with it); on a straight road along x this is x and y. A
     moving obstacle is moved along the road only, pose by pose at the same times (its trajectory
@@ -61,7 +61,7 @@ def variations(scenario: Scenario, count: int, seed: int, obstacle_shift_m: floa
     road): it keeps to its lane and its timetable, so it passes each station earlier or later by
     the shift over its speed; the offset, a parked obstacle's, is not drawn for it."""
     rng = np.random.default_rng(seed)
-    frame = ReferencePath.road_line(scenario.ego_lane.centre_xy_m)
+    frame = scenario.frame
     found = []
     for i in range(count):
         along, across, dv = rng.uniform(-1, 1, size=3) * (obstacle_shift_m, obstacle_offset_m, speed_delta_kmh * KMH)

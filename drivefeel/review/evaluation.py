@@ -424,11 +424,6 @@ def signal_values(log: pd.DataFrame, column: str) -> tuple[np.ndarray, np.ndarra
     return log["t_s"].to_numpy(float), log[column].to_numpy(float)
 
 
-def lane_frame(scenario: Scenario) -> ReferencePath:
-    """The ego lane's reference line, the planner's frame (:class:`planner.mpc_planner.PathPlanner`'s)."""
-    return ReferencePath.road_line(scenario.road.lanes[scenario.ego.lane].centre_xy_m)
-
-
 def first_obstacle(scenario: Scenario, car: VehicleParams, frame: ReferencePath):
     """The first static obstacle ahead of the start that a car on the lane's centre line would
     touch, with its near face's arc length on ``frame``; None when there is none."""
@@ -504,7 +499,7 @@ def runs_bounds(runs: list[Run], car: VehicleParams, edges: bool = False) -> tup
                     chosen.append(corners)
             _, centres, _, _ = moving_boxes(run, log["t_s"].to_numpy(float)[off][::10])
             chosen.append(centres[:, :2])
-        chosen.append(np.reshape(list(last_points_xy(run, car, lane_frame(run.scenario)).values()), (-1, 2)))
+        chosen.append(np.reshape(list(last_points_xy(run, car, run.scenario.frame).values()), (-1, 2)))
     low, high = manoeuvre_bounds(np.vstack(chosen), np.vstack(everything))
     straight = [run.scenario for run in runs if is_straight(run.scenario.road)]
     if edges and len(straight) == len(runs):  # and the road from edge to edge: where the car could have gone
@@ -589,7 +584,7 @@ def log_run(stream, name: str, run: Run, evaluation: Evaluation, rgb: tuple[int,
 
     root, log, car = f"/runs/{name}", run.log, evaluation.vehicle
     scenes = ("", LATERAL_ROOT) if is_straight(run.scenario.road) else ("",)
-    frame = lane_frame(run.scenario)
+    frame = run.scenario.frame
     t_log = log["t_s"].to_numpy(float)
 
     def past_cm(t_s):
@@ -717,7 +712,7 @@ def log_varied(stream, scenario: str, varied: Varied, car: VehicleParams) -> Non
             stream.log(f"{scene}{root}/scene/paths/{planner}/v{variation}", rr.LineStrips3D([path], colors=[RUN_RGB[planner]], radii=rr.components.Radius.ui_points(1.0)), static=True)
     for (variation, planner), run in varied.runs.items():
         t = run.log["t_s"].to_numpy(float)
-        past = past_first_obstacle_m(run, car, lane_frame(run.scenario), t)
+        past = past_first_obstacle_m(run, car, run.scenario.frame, t)
         for column, legend in VARIED_SIGNALS.items():
             entity = f"{root}/signals/{column}/{planner}/v{variation}"
             send_series(stream, entity, t, run.log[column].to_numpy(float), None if past is None else past_obstacle_cm(past))
@@ -758,7 +753,7 @@ def log_evaluation(stream, evaluation: Evaluation) -> None:
         log_run(stream, name, run, evaluation, colours[name][1])
         t = run.log["t_s"].to_numpy(float)
         spans_t += [t[0], t[-1]]
-        past = past_first_obstacle_m(run, evaluation.vehicle, lane_frame(run.scenario), t[[0, -1]])
+        past = past_first_obstacle_m(run, evaluation.vehicle, run.scenario.frame, t[[0, -1]])
         if past is not None:
             spans_past += list(past)
     t_span = [min(spans_t), max(spans_t)]
@@ -810,7 +805,7 @@ def evaluation_blueprint(evaluation: Evaluation):
         tabs.append(rrb.Vertical(rrb.Horizontal(*scenes), below, row_shares=[0.45, 0.55], name=title))
     tabs += [varied_tab(scenario, varied, evaluation.vehicle) for scenario, varied in evaluation.varied.items()]
     tabs.append(rrb.TextDocumentView(origin="/evaluation/info", name="report"))
-    aligned = all(first_obstacle(run.scenario, evaluation.vehicle, lane_frame(run.scenario)) is not None for run in evaluation.runs.values())
+    aligned = all(first_obstacle(run.scenario, evaluation.vehicle, run.scenario.frame) is not None for run in evaluation.runs.values())
     return rrb.Blueprint(rrb.Tabs(*tabs, active_tab=0), rrb.BlueprintPanel(state="collapsed"), rrb.SelectionPanel(state="collapsed"), rrb.TimePanel(state="expanded", timeline=DISTANCE_TIMELINE if aligned else TIMELINE))
 
 

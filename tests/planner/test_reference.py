@@ -63,3 +63,35 @@ def test_frenet_gives_the_pose_relative_to_the_path():
 def test_a_road_line_needs_two_distinct_points():
     with pytest.raises(ValueError, match="two distinct"):
         ReferencePath.road_line([(1.0, 1.0), (1.0, 1.0)])
+
+
+@pytest.mark.parametrize("lane", [0, 1])
+def test_a_curved_scenarios_frame_has_the_curvature_its_road_was_built_with(lane):
+    """A TOML road built along a curve gives the planner that curve's own curvature, offset to the
+    ego's lane (kappa / (1 - d kappa)), not a fit through the lane's polyline (which overshoots)."""
+    import dataclasses
+
+    from planner.scenario import load_bundled
+
+    scenario = load_bundled("curve_30m_41kmh")
+    scenario = dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, lane=lane))
+    frame, kappa = scenario.frame, scenario.road.reference.samples["curvature_1pm"]
+    d = lane * scenario.road.lanes[0].width_m
+    arc = 1 / 30.0 / (1 - d / 30.0)
+    assert kappa.max() == pytest.approx(1 / 30.0, rel=1e-12)
+    assert frame.curvature_1pm.max() == pytest.approx(arc, rel=1e-12) and frame.curvature_1pm.min() == 0.0
+    on_arc = frame.curvature_1pm == frame.curvature_1pm.max()
+    assert np.diff(frame.s_m)[on_arc[1:]].sum() == pytest.approx(77.164 * (1 - d / 30.0), rel=2e-3)  # the file's arc, offset
+    x, y = frame.to_cartesian(frame.s_m, np.zeros_like(frame.s_m))
+    assert np.abs(scenario.ego_lane.lateral_offset_m(x, y)).max() < 0.002  # on the lane's centre line
+    fitted = ReferencePath.road_line(scenario.ego_lane.centre_xy_m)
+    assert fitted.curvature_1pm.max() > 1.01 * arc  # what the frame was before
+
+
+def test_a_road_without_a_reference_curve_gets_the_fitted_frame():
+    from planner.scenario import load_bundled
+
+    scenario = load_bundled("single_obstacle_30kmh")
+    assert scenario.road.reference is None
+    fitted = ReferencePath.road_line(scenario.ego_lane.centre_xy_m)
+    assert np.array_equal(scenario.frame.x_m, fitted.x_m) and np.array_equal(scenario.frame.curvature_1pm, fitted.curvature_1pm)

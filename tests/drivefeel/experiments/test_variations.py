@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from drivefeel.experiments import variations
-from planner.reference import ReferencePath
 from planner.scenario import load_bundled
 from schemas.units import KMH
 
@@ -87,7 +86,7 @@ def test_on_the_straight_scenarios_along_and_across_are_x_and_y_as_before(name):
 
 
 def _stations(scenario, x, y, psi):
-    frame = ReferencePath.road_line(scenario.ego_lane.centre_xy_m)
+    frame = scenario.frame
     s, d = frame.to_frenet(x, y)
     return s, d, np.asarray(psi) - frame.heading_at(s)
 
