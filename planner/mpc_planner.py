@@ -32,8 +32,11 @@ one-sided: at every predicted point whose position along the road lies beside th
 (combined half-length plus the longitudinal margin, judged on the warm start's positions), the
 ego's centre must be on the passing side by the combined half-width plus the lateral margin. That
 constraint is linear in y, so no solve can slip to the other side. The first initial guess is a
-lane change to the first obstacle's side; later solves warm-start from the shifted previous
-solution.
+lane change to the first obstacle's side (on a bend, in steady cornering); later solves
+warm-start from the previous solution, its states, inputs and slacks, moved on by the time since
+it (:meth:`PathPlanner._warm_start`). fatrop takes only this primal start: CasADi's interface
+hands it no multipliers, and fatrop starts every bound multiplier at one and the equality
+multipliers at their least-squares estimate.
 
 Solvers: the NLP is laid out stage by stage (see :meth:`PathPlanner._build`), which lets fatrop,
 an interior-point method that factorises the KKT system by a Riccati recursion over the stages,
@@ -155,6 +158,7 @@ class PathPlanner:
         self.moving = scenario.moving
         steady = steady_state_per_curvature(vehicle, self.speed_mps)
         self._heading_per_curvature, self._steer_per_curvature = float(steady[1]), float(steady[4])
+        self._steady_per_curvature = np.asarray(steady, float)[1:]  # heading error, vy, yaw rate, steering (LINEAR)
         self.obstacle_sides = np.array([self._passing_side(o) for o in self.obstacles])
         in_the_way = [i for i, o in enumerate(self.obstacles) if self.in_the_way(o)]
         first = min(in_the_way, key=lambda i: self.obstacles[i].x_m, default=None)
@@ -162,7 +166,8 @@ class PathPlanner:
         heavy, comfort = max(settings.slack_weight, 1.0), max(settings.comfort.slack_weight, 1.0)
         self._slack_scale = np.array([heavy, heavy, heavy, comfort])  # per SLACK_GROUPS (see _build)
         self._build(confidence)
-        self._guess: tuple[np.ndarray, np.ndarray] | None = None
+        self._solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # the last success's states, inputs and slacks
+        self._solved_at_s = 0.0  # and the scenario time it planned from
         self._multipliers: np.ndarray | None = None
 
     def _along_frame(self, points_xy_m) -> tuple[np.ndarray, np.ndarray]:
@@ -486,23 +491,60 @@ class PathPlanner:
         return mask
 
     def _initial_guess(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Straight ahead at speed, drifting towards the passing side's lane: the side decided, seeded."""
+        """Along the road at speed, drifting towards the passing side's lane: the side decided,
+        seeded; on a bend, in its steady cornering (heading error, lateral velocity, yaw rate and
+        steering of the curvature at each point)."""
         n = self.settings.horizon_steps
         X = np.zeros((6, n + 1))
         X[0] = state[0] + self.speed_mps * self.times_s
+        X[2:6] = np.outer(self._steady_per_curvature, self.frame.curvature_at(X[0]))
         target = self.side * self.scenario.road.lanes[self.scenario.ego.lane].width_m
         in_the_way = any(self.in_the_way(o) and seen for o, seen in zip(self.obstacles, self._visible(state)))
         X[1] = np.linspace(state[1], target if in_the_way else state[1], n + 1)
         return X, np.zeros((1, n))
 
-    def _shifted(self, X: np.ndarray, U: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The warm start: a solution moved on by one replanning period, its end held (x at speed)."""
-        shift = self.settings.replan_period_s
+    def _shifted(self, X: np.ndarray, U: np.ndarray, shift_s: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """The warm start: a solution moved on by ``shift_s`` (default one replanning period), its end held (x at speed)."""
+        shift = self.settings.replan_period_s if shift_s is None else shift_s
         t_states, t_inputs = self.times_s, self.times_s[:-1]
         X_next = np.array([np.interp(t_states + shift, t_states, row) for row in X])
         X_next[0] += self.speed_mps * np.maximum(t_states + shift - t_states[-1], 0.0)
         U_next = np.array([np.interp(t_inputs + shift, t_inputs, row) for row in U])
         return X_next, U_next
+
+    def _warm_start(self, time_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """States, inputs and slacks of the last successful solve moved on to ``time_s``: by the
+        time since it, where the caller gives times and some has passed (a planner left for
+        another speed band's and come back to, or a failed solve in between), else by one
+        replanning period. The slacks too: fatrop takes no dual start, only this primal one, and
+        slacks started at zero cost ZAM_Over-1_1, whose plans use their soft constraints, 22 %
+        more iterations (764 against 624; the elapsed time's shift took it on to 481)."""
+        if self._solution is None:
+            return None
+        X, U, S = self._solution
+        elapsed = time_s - self._solved_at_s
+        shift = elapsed if elapsed > 0 else self.settings.replan_period_s
+        X_next, U_next = self._shifted(X, U, shift)
+        S_next = np.array([np.interp(self.times_s + shift, self.times_s, row) for row in S])
+        return X_next, U_next, S_next
+
+    def continue_from(self, other: PathPlanner) -> None:
+        """Warm-start from ``other``'s last successful solve: a planner of the same scenario at
+        another speed (the closed loop keeps one per speed band), its solution read on this
+        planner's steps, beyond its horizon's end held (progress at this planner's speed), unless
+        this planner's own is as recent. Without it, the first solve of each band starts from
+        :meth:`_initial_guess`: on ZAM_Over-1_1, four bands' first solves took 140 of the run's
+        471 iterations, 442 in all when each band's planner continued from the last one's."""
+        newer = other._solution is not None and (self._solution is None or other._solved_at_s > self._solved_at_s)
+        if not newer or other._x_index.shape != self._x_index.shape:
+            return
+        X, U, S = other._solution
+        t, beyond = other.times_s, np.maximum(self.times_s - other.times_s[-1], 0.0)
+        X_here = np.array([np.interp(self.times_s, t, row) for row in X])
+        X_here[0] += self.speed_mps * beyond
+        U_here = np.array([np.interp(self.times_s[:-1], t[:-1], row) for row in U])
+        self._solution = (X_here, U_here, np.array([np.interp(self.times_s, t, row) for row in S]))
+        self._solved_at_s = other._solved_at_s
 
     def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None, time_s: float = 0.0) -> Plan:
         """Solve from ``state`` (the prediction model's six states, :data:`planner.prediction.STATES`);
@@ -518,15 +560,16 @@ class PathPlanner:
         """
         state = np.asarray(state, float)
         if not np.isfinite(state).all():
-            X, U = self._guess if self._guess is not None else (np.zeros((6, self.settings.horizon_steps + 1)), np.zeros((1, self.settings.horizon_steps)))
-            return Plan(np.full((X.shape[1], 6), np.nan), U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
+            n = self.settings.horizon_steps
+            return Plan(np.full((n + 1, 6), np.nan), np.zeros(n), False, "invalid state: not finite", 0, 0.0, float("nan"))
         state = self.to_frame(state)
         n_peaks = self._x_index.shape[0] - 6
         past = np.zeros(n_peaks) if past_peaks is None or not n_peaks else np.abs(np.asarray(past_peaks, float))
-        if self._guess is None:
-            X, U = self._initial_guess(state)
+        warm = self._warm_start(time_s)
+        if warm is None:
+            (X, U), S = self._initial_guess(state), None
         else:
-            X, U = self._guess
+            X, U, S = warm
         if not np.isfinite(past).all():
             return Plan(self.from_frame(X[:6]), U.ravel(), False, "invalid state: not finite", 0, 0.0, float("nan"))
         if n_peaks:  # the epigraph's start: at least the past's peaks
@@ -534,6 +577,8 @@ class PathPlanner:
             X = np.vstack([X[:6], np.repeat(peaks[:, None], X.shape[1], axis=1)])
         z0 = np.zeros(self._n_z)
         z0[self._x_index], z0[self._u_index] = X, U
+        if S is not None:
+            z0[self._slack_index] = S
         predicted_x = X[0] - X[0, 0] + state[0]  # the warm start's progress along the road, from where the car is now
         visible = self._visible(state)
         beside = self._beside(predicted_x) * visible[:, None]
@@ -563,7 +608,7 @@ class PathPlanner:
         X, U = z[self._x_index], z[self._u_index]
         success = self._succeeded(result, stats)
         if success:
-            self._guess = self._shifted(X, U)
+            self._solution, self._solved_at_s = (X, U, z[self._slack_index]), time_s
             self._multipliers = np.array(result["lam_g"]).ravel()
         group = SLACK_GROUPS.index("comfort")
         comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
