@@ -7,7 +7,9 @@ scenario of :func:`planner.scenario.bundled` and each ``*.xml`` in ``../shared/d
 (left out, saying so, where that folder is absent). For each scenario and backend (fatrop compiled,
 the one the targets are on, and fatrop interpreted beside it) it prints the median, p95 and max of
 the planner's solve times (``plan_solve_s`` of the loop's log: the solver call), the number of
-solves and the loop's outcome, so a scenario that ends early is seen as such.
+solves, the solver's iterations (in all, and the median and p95 of the warm solves: unlike the
+times, they do not depend on what else the machine runs) and the loop's outcome, so a scenario
+that ends early is seen as such.
 
 The baseline of the same run is the interpreted solver on the same scenario: the ratio
 interpreted / compiled is printed beside each row. Targets (issue 18, compiled): median <= 5 ms,
@@ -61,12 +63,17 @@ def loop_figures(scenario, confidence, backend: str) -> dict:
     settings = LoopSettings(plant=PlantSettings(model="st"), planner=BACKENDS[backend])
     result = run_closed_loop(scenario, CAR, confidence, settings)
     solves = result.log["plan_solve_s"].dropna().to_numpy() * 1e3
+    iterations = result.log["plan_iterations"].dropna().to_numpy()
     warm = solves[1:] if len(solves) > 1 else solves
+    warm_iterations = iterations[1:] if len(iterations) > 1 else iterations
     return {
         "median_ms": float(np.median(warm)),
         "p95_ms": float(np.percentile(warm, 95)),
         "max_ms": float(warm.max()),
         "solves": len(solves),
+        "iterations": int(iterations.sum()),
+        "median_iterations": float(np.median(warm_iterations)),
+        "p95_iterations": float(np.percentile(warm_iterations, 95)),
         "outcome": result.summary.get("outcome", ""),
     }
 
@@ -80,7 +87,7 @@ def main(argv: list[str] | None = None) -> None:
     with tempfile.TemporaryDirectory(prefix="drivefeel_bench_cache_") as cache:
         os.environ[codegen.CACHE_DIR_ENV] = cache
         print(f"planner solves in the closed loop (st plant), {CAR.name}; {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}")
-        print(f"  {'scenario':<30} {'planner':<7} {'backend':<19} {'solves':>6} {'median':>9} {'p95':>9} {'max':>9} {'interp./comp.':>13}  outcome; targets median <= {TARGETS['median_ms']:g} ms, p95 <= {TARGETS['p95_ms']:g} ms")
+        print(f"  {'scenario':<30} {'planner':<7} {'backend':<19} {'solves':>6} {'median':>9} {'p95':>9} {'max':>9} {'interp./comp.':>13} {'iterations (all, median, p95)':>30}  outcome; targets median <= {TARGETS['median_ms']:g} ms, p95 <= {TARGETS['p95_ms']:g} ms")
         failing = []
         for name, scenario in scenarios():
             if args.only and name not in args.only:
@@ -94,7 +101,7 @@ def main(argv: list[str] | None = None) -> None:
                 for backend, f in figures.items():
                     ratio = f"{f['median_ms'] / compiled['median_ms']:>12.2f}x" if backend == INTERPRETED else f"{'':>13}"
                     tail = f"{f['outcome']}; {verdict(ok)}" if backend == CHOSEN else f["outcome"]
-                    print(f"  {name:<30} {planner:<7} {backend:<19} {f['solves']:>6} {f['median_ms']:>6.2f} ms {f['p95_ms']:>6.2f} ms {f['max_ms']:>6.2f} ms {ratio}  {tail}")
+                    print(f"  {name:<30} {planner:<7} {backend:<19} {f['solves']:>6} {f['median_ms']:>6.2f} ms {f['p95_ms']:>6.2f} ms {f['max_ms']:>6.2f} ms {ratio} {f['iterations']:>12d} {f['median_iterations']:>8.1f} {f['p95_iterations']:>8.1f}  {tail}")
         print(f"targets met on every scenario: {verdict(not failing)}" + (f" (not on: {', '.join(failing)})" if failing else ""))
 
 
