@@ -563,12 +563,14 @@ def target_speed_mps(scenario: Scenario, settings: LoopSettings) -> float:
 
 class _Planners:
     """One planner per speed band (``speed_band_mps`` wide, from the start speed), built on first
-    use: the planner predicts at a held speed, which the band's is."""
+    use: the planner predicts at a held speed, which the band's is. A band's planner taken up
+    after another's warm-starts from the other's last plan (:meth:`PathPlanner.continue_from`)."""
 
     def __init__(self, scenario: Scenario, vehicle: VehicleParams, confidence, settings: LoopSettings):
         self.scenario, self.vehicle, self.confidence, self.settings = scenario, vehicle, confidence, settings
         self.anchor_mps = max(scenario.ego.speed_mps, settings.min_planning_speed_mps)
         self._built: dict[float, PathPlanner] = {}
+        self._last: PathPlanner | None = None
 
     def at(self, speed_mps: float) -> PathPlanner:
         """The planner of the band ``speed_mps`` is in (never below ``min_planning_speed_mps``)."""
@@ -579,7 +581,11 @@ class _Planners:
             scenario = dataclasses.replace(self.scenario, ego=dataclasses.replace(self.scenario.ego, speed_mps=speed))
             settings = dataclasses.replace(self.settings.planner, replan_period_s=self.settings.planner_period_s)
             self._built[key] = PathPlanner(scenario, self.vehicle, self.confidence, settings)
-        return self._built[key]
+        planner = self._built[key]
+        if self._last is not None and self._last is not planner:
+            planner.continue_from(self._last)
+        self._last = planner
+        return planner
 
 
 def _horizon_rows(index: int, t_s: float, times_s: np.ndarray, plan: Plan, accepted: bool, stitched: bool) -> np.ndarray:

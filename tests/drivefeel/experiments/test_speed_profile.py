@@ -107,3 +107,21 @@ def test_one_planner_per_speed_band_and_none_below_the_planning_speed():
     assert start.speed_mps == scenario.ego.speed_mps
     faster = planners.at(scenario.ego.speed_mps + 1.2)
     assert faster is not start and faster.speed_mps == pytest.approx(scenario.ego.speed_mps + FAST.speed_band_mps)
+
+
+def test_a_band_taken_up_after_another_starts_from_its_last_plan():
+    """The loop's planners hand their last plan on when the speed changes band: the new band's
+    first solve starts from it, not cold (on ZAM_Over-1_1 the bands' first solves had taken 140 of
+    the run's 471 iterations)."""
+    from drivefeel.experiments.closedloop import _Planners
+    from planner.scenario import load_bundled
+
+    scenario = load_bundled("single_obstacle_30kmh")
+    planners = _Planners(scenario, CAR, None, FAST)
+    start = planners.at(scenario.ego.speed_mps)
+    state = np.array([scenario.ego.x_m, scenario.ego.y_m, 0.0, 0.0, 0.0, 0.0])
+    assert start.plan(state, time_s=0.0).success
+    faster = planners.at(scenario.ego.speed_mps + 1.2)
+    assert faster is not start and faster._warm_start(0.1) is not None  # before its own first solve
+    cold = _Planners(scenario, CAR, None, FAST).at(scenario.ego.speed_mps + 1.2)
+    assert cold._warm_start(0.1) is None
