@@ -586,7 +586,8 @@ def view_model(model_ref: str | None, store_dir: Path, data_path: Path | None, x
 @save_option
 def view_evaluation(name: str, store_dir: Path, evaluations_dir: Path | None, save_path: Path | None) -> None:
     """An evaluation (default paper): scenes and fields, every plan's horizon, A's and B's paths
-    coloured good / normal / poor, and the dynamics with their limits."""
+    coloured by category (good, normal, poor, or gentler than or out of the
+    training domain), and the dynamics with their limits."""
     from drivefeel.review.evaluation import record_evaluation
     from foundation.catalog import EvaluationFolder
 

@@ -44,7 +44,7 @@ Evaluation recordings (:mod:`drivefeel.review.evaluation`), recording id ``evalu
     /runs/<run>/scene/moving          Boxes3D       moving obstacles where they are, on ``time``
     /runs/<run>/last_points           Points3D      where the car's front is at each last point to steer
     /runs/<run>/path                  LineStrips3D  the executed path (static), in the run's colour
-    /runs/<run>/path_points           Points3D      every executed point coloured good / normal / poor (A and B)
+    /runs/<run>/path_points           Points3D      every executed point coloured by category: a label, gentler_than_domain or out_of_domain (A and B)
     /runs/<run>/car                   Boxes3D       the car's footprint, on ``time``
     /runs/<run>/horizon               LineStrips3D  the plan made at each replanning step, on ``time``
     /runs/<run>/signals/<column>      Scalars       a_y, lateral jerk, yaw rate, sideslip, wheel angle, solve time, on ``time``
