@@ -4,9 +4,10 @@ For every recording, ``rerun --serve-web`` serves it and a Chromium window on an
 opens the viewer (``--use-angle=swiftshader``: a ``--headless`` Chromium draws the viewer blank on
 these machines). The check screenshots the layout the recording opens on and then the first and
 the last tabs of its blueprint (one variant of the blueprint per tab, its ``active_tab`` changed, sent
-alongside the recording), and fails unless every screenshot differs from the empty viewer's (the
-criterion: docs/review.md). It writes the PNGs and ``index.json`` (what was shot, the measures)
-to --out.
+alongside the recording). A view passes only when the page received the recording's bytes from
+the server and its screenshot differs both from the empty viewer's and from the same layout with
+no data (the criterion: docs/review.md). It writes the PNGs and ``index.json`` (what was shot,
+the measures) to --out.
 
     make review-check                         # the demo's three recordings, into docs/review/
     .venv/bin/python scripts/review_check.py A.rrd B.rrd --out /tmp/shots --tabs 2
@@ -66,6 +67,15 @@ TILE_SHARE = 0.01
 PIXEL_TOLERANCE = 48
 MIN_CHANGED_TILES = 0.25
 MIN_COLOURS = 64
+# ... and the data is there and drawn: the page received at least MIN_RECEIVED of the bytes of the
+# served files' messages on the viewer's gRPC-web stream, and at least MIN_DATA_TILES of the tiles
+# differ from the same layout without data (the blueprint beside a recording of the same ids that
+# holds nothing): the layout's frames, titles and empty plots alone change 0 of those tiles.
+MIN_RECEIVED = 0.99
+MIN_DATA_TILES = 0.20
+# The web viewer reads a `rerun+http://.../proxy` URL with one gRPC-web call over fetch (seen in
+# Chromium's Network events: POST .../ReadMessages, application/grpc-web+proto).
+STREAM_PATH = "/rerun.sdk_comms.v1alpha1.MessageProxyService/ReadMessages"
 
 
 class CheckError(Exception):
@@ -73,15 +83,38 @@ class CheckError(Exception):
 
 
 @dataclass
+class Verdict:
+    """What a screenshot shows, measured against the references, and why it fails (if it does)."""
+
+    changed_tiles: float  # unlike the empty viewer
+    changed_pixels: float
+    data_tiles: float  # unlike the same layout without data
+    colours: int
+    received_bytes: int
+    expected_bytes: int
+    failures: list[str]
+
+    @property
+    def blank(self) -> bool:
+        return bool(self.failures)
+
+
+@dataclass
 class Shot:
     recording: str
     view: str
     png: str
+    layout_png: str
     changed_tiles: float
     changed_pixels: float
+    data_tiles: float
     colours: int
+    received_bytes: int
+    expected_bytes: int
+    file_bytes: int
     settled_s: float
     blank: bool
+    failures: list[str]
 
 
 def free_port() -> int:
@@ -147,6 +180,8 @@ class DevTools:
 
         self._ws = websocket.create_connection(ws_url, timeout=60, suppress_origin=True)
         self._next_id = 0
+        self._streams: set[str] = set()  # the requests of the viewer's ReadMessages calls
+        self.stream_bytes = 0  # the bytes the page received on them so far (decoded body bytes)
 
     def call(self, method: str, **params):
         self._next_id += 1
@@ -157,6 +192,17 @@ class DevTools:
                 if "error" in message:
                     raise CheckError(f"Chromium refused {method}: {message['error'].get('message')}")
                 return message.get("result", {})
+            self._count(message)
+
+    def _count(self, event: dict):
+        """Network events (after Network.enable) arrive between the answers: add up the bytes of
+        the ReadMessages stream. ``dataLength``, not ``encodedDataLength``: Chromium reports the
+        latter late and in lumps (10.5 of 15.5 MB when the body had all come)."""
+        params = event.get("params", {})
+        if event.get("method") == "Network.requestWillBeSent" and urllib.parse.urlsplit(params["request"]["url"]).path == STREAM_PATH:
+            self._streams.add(params["requestId"])
+        elif event.get("method") == "Network.dataReceived" and params.get("requestId") in self._streams:
+            self.stream_bytes += params["dataLength"]
 
     def close(self):
         self._ws.close()
@@ -200,14 +246,35 @@ def measure(png: bytes, empty):
     return float((tiles >= TILE_SHARE).mean()), float(changed.mean()), colours, rgb
 
 
-def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, quiet_s: float = 30.0):
-    """Open ``url`` and return the PNG once the page shows something unlike ``empty`` (the empty
-    viewer's pixels; None: anything) and has stopped changing for ``quiet_s``, and the seconds that
-    took; after ``timeout_s``, the last screenshot, whatever it shows.
+def judge(png: bytes, empty, layout, received: int, expected: int) -> Verdict:
+    """The criterion (docs/review.md) on one screenshot: ``empty`` the empty viewer's pixels,
+    ``layout`` those of the same layout without data (None: not taken), ``received`` the bytes the
+    page had on the stream when the screenshot was taken, ``expected`` the served files' messages."""
+    tiles, pixels, colours, _ = measure(png, empty)
+    data_tiles = measure(png, layout)[0] if layout is not None else 0.0
+    failures = []
+    if received < MIN_RECEIVED * expected:
+        failures.append(f"the page received {received:,} of the {expected:,} B of messages served (under {MIN_RECEIVED:.0%})")
+    if tiles < MIN_CHANGED_TILES:
+        failures.append(f"{tiles:.0%} of the tiles unlike the empty viewer (under {MIN_CHANGED_TILES:.0%})")
+    if colours < MIN_COLOURS:
+        failures.append(f"{colours} colours (under {MIN_COLOURS})")
+    if layout is None:
+        failures.append("the layout without data was not drawn (its screenshot is like the empty viewer's): nothing to compare with")
+    elif data_tiles < MIN_DATA_TILES:
+        failures.append(f"{data_tiles:.0%} of the tiles unlike the layout without data (under {MIN_DATA_TILES:.0%}): the data is not drawn")
+    return Verdict(round(tiles, 3), round(pixels, 4), round(data_tiles, 3), colours, received, expected, failures)
 
-    The viewer shows its welcome screen until the recording has streamed in, which took up to
-    three minutes for the 12 MB evaluation on two loaded cores; in between it may hold its layout
-    without data for a while (10 s of quiet once caught the session's layout with empty plots)."""
+
+def settled_screenshot(tools: DevTools, url: str, timeout_s: float, ready, quiet_s: float = 30.0):
+    """Open ``url`` and return the PNG once ``ready(png, bytes received)`` holds and the page has
+    stopped changing for ``quiet_s``, and the seconds that took; after ``timeout_s``, the last
+    screenshot, whatever it shows.
+
+    The viewer shows its welcome screen until the recording has streamed in, then may hold its
+    layout with only part of the data drawn for minutes: the session's layout with its scenes but
+    empty plots stayed unchanged from 68 s to 152 s after all 15.5 MB had arrived at 17 s."""
+    tools.call("Network.enable")
     tools.call("Page.navigate", url=url)
     start = time.monotonic()
     last, since = None, start
@@ -217,12 +284,34 @@ def settled_screenshot(tools: DevTools, url: str, timeout_s: float, empty=None, 
         now = time.monotonic()
         if now - start > timeout_s:
             return png, now - start
-        if empty is not None and measure(png, empty)[0] < MIN_CHANGED_TILES:
+        if not ready(png, tools.stream_bytes):
             last, since = None, now
         elif png != last:
             last, since = png, now
         elif now - since >= quiet_s:
             return png, now - start
+
+
+def message_bytes(path: Path) -> int:
+    """The bytes of the messages in an .rrd or .rbl file: what ``rerun --serve-web`` streams of it.
+
+    Rerun's file framing (rerun-sdk 0.46, "RRF2"): a 12-byte header, then per message a kind and a
+    length (little-endian u64 each) and the message; kind 0 ends the stream and carries the
+    file's footer (its chunk index), which is not streamed. The classifier's 742,086 B file holds
+    698,001 B of messages; the page received 698,292 B (gRPC-web's 5-byte frames added)."""
+    import struct
+
+    data = path.read_bytes()
+    if data[:4] != b"RRF2":
+        raise CheckError(f"{path}: not an .rrd of rerun-sdk 0.46's format (its first bytes {data[:4]!r}, expected b'RRF2'); update message_bytes in scripts/review_check.py for the installed Rerun")
+    total, position = 0, 12
+    while position + 16 <= len(data):
+        kind, length = struct.unpack_from("<QQ", data, position)
+        if kind == 0:
+            return total
+        total += length
+        position += 16 + length
+    raise CheckError(f"{path}: its messages run past the end of the file or have no end marker (kind 0): a truncated .rrd; write it again")
 
 
 @contextlib.contextmanager
@@ -287,8 +376,8 @@ def blueprint_tabs(path: Path):
     return stores[0], chunks, tabs
 
 
-def write_tab_variant(store, chunks, tab: Tab, out: Path) -> Path:
-    """A copy of the blueprint with ``tab`` made its container's active tab, as an .rbl file.
+def write_blueprint(store, chunks, out: Path, tab: Tab | None = None) -> Path:
+    """A copy of the blueprint as an .rbl file; with ``tab``, that tab made its container's active one.
 
     Rerun's Python SDK has no public call for a blueprint stream built from chunks; this uses the
     one behind ``rerun.blueprint.Blueprint.save`` (rerun-sdk 0.46)."""
@@ -298,9 +387,27 @@ def write_tab_variant(store, chunks, tab: Tab, out: Path) -> Path:
 
     stream = rr.RecordingStream._from_native(rerun_bindings.new_blueprint(application_id=store.application_id, make_default=False, make_thread_default=False, default_enabled=True))
     rr.send_chunks(chunks, recording=stream)
-    stream.set_time("blueprint", sequence=1 << 40)
-    stream.log(tab.container, rrb.archetypes.ContainerBlueprint.from_fields(active_tab=tab.child))
+    if tab is not None:
+        stream.set_time("blueprint", sequence=1 << 40)
+        stream.log(tab.container, rrb.archetypes.ContainerBlueprint.from_fields(active_tab=tab.child))
     rerun_bindings.save_blueprint(str(out), stream.to_native())
+    return out
+
+
+def write_without_data(path: Path, out: Path) -> Path:
+    """An .rrd of the recording's application and recording ids that holds no data (only what
+    the SDK sends by itself: the store's info and properties): served beside the recording's
+    blueprint, the viewer draws that layout with every view empty."""
+    import rerun as rr
+    import rerun.chunk as rrc
+
+    recordings = rrc.RrdReader(path).recordings()
+    if not recordings:
+        raise CheckError(f"{path}: holds no recording store (only a blueprint?): name the .rrd of a recording")
+    stream = rr.RecordingStream(recordings[0].application_id, recording_id=recordings[0].recording_id)
+    stream.save(out)
+    stream.flush()
+    stream.disconnect()
     return out
 
 
@@ -313,11 +420,20 @@ def shot_name(path: Path) -> str:
     return f"{path.parent.name}-{path.stem}" if path.stem == "recording" else path.stem
 
 
-def views_of(path: Path, tabs_per_container: int, workdir: Path):
-    """(view name, extra files to serve) for the recording as it opens, then for the first
-    ``tabs_per_container`` tabs and the last tab of each Tabs container of its blueprint."""
+@dataclass
+class View:
+    name: str
+    extra: list[Path]  # served beside the recording (a tab variant of its blueprint)
+    layout: list[Path]  # served instead, for the same layout without data
+
+
+def views_of(path: Path, tabs_per_container: int, workdir: Path) -> list[View]:
+    """The recording as it opens, then the first ``tabs_per_container`` tabs and the last tab of
+    each Tabs container of its blueprint; each with the files that show its layout without data."""
     store, chunks, tabs = blueprint_tabs(path)
-    views = [("as it opens", [])]
+    without_data = write_without_data(path, workdir / f"{shot_name(path)}-without-data.rrd")
+    own = [write_blueprint(store, chunks, workdir / f"{shot_name(path)}-blueprint.rbl")] if store else []
+    views = [View("as it opens", [], [without_data, *own])]
     by_container: dict[str, list[Tab]] = {}
     for tab in tabs:
         by_container.setdefault(tab.container, []).append(tab)
@@ -325,8 +441,8 @@ def views_of(path: Path, tabs_per_container: int, workdir: Path):
         # The first tab is the one the recordings open on (their Tabs have active_tab 0 or none).
         chosen = sorted({*range(1, min(tabs_per_container, len(children))), len(children) - 1} - {0})
         for index in chosen:
-            out = write_tab_variant(store, chunks, children[index], workdir / f"{shot_name(path)}-{number}-{index}.rbl")
-            views.append((f"tab {children[index].name!r}", [out]))
+            out = write_blueprint(store, chunks, workdir / f"{shot_name(path)}-{number}-{index}.rbl", children[index])
+            views.append(View(f"tab {children[index].name!r}", [out], [without_data, out]))
     return views
 
 
@@ -343,7 +459,7 @@ def remove_previous_shots(out: Path) -> None:
         return
     try:
         previous = json.loads(index.read_text())
-        names = [previous["empty_viewer"]["png"], *(shot["png"] for shot in previous["shots"])]
+        names = [previous["empty_viewer"]["png"], *(shot[key] for shot in previous["shots"] for key in ("png", "layout_png") if key in shot)]
     except (ValueError, KeyError, TypeError):
         raise CheckError(f"{index} is not an index this script wrote (keys empty_viewer, shots): remove it or choose another --out") from None
     for name in names:
@@ -359,33 +475,51 @@ def fresh(workdir: Path, name: str) -> Path:
 
 
 def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_container: int, timeout_s: float, executable: str) -> list[Shot]:
-    """Screenshot every view of every recording into ``out``; the list of shots, blank ones flagged."""
+    """Screenshot every view of every recording, and the same layout without data, into ``out``;
+    the list of shots, the blank ones (docs/review.md's criterion) flagged with why."""
     out.mkdir(parents=True, exist_ok=True)
     remove_previous_shots(out)
     shots: list[Shot] = []
     with tempfile.TemporaryDirectory(prefix="review-check-") as tmp:
         workdir = Path(tmp)
         with xvfb(size, workdir) as display:
-            # a fresh browser (its own profile) for every view: in one window the sixth page
-            # opened showed its layout with no data ("Size 0 B") and still passed as not blank
-            with served([], workdir, "empty") as url, chromium(display, size, fresh(workdir, "empty"), executable) as tools:
-                png, settled = settled_screenshot(tools, url, timeout_s)
+
+            def screenshot(files: list[Path], name: str, ready):
+                """(PNG, seconds, bytes received) of ``files`` served, in a browser of its own: in
+                one window the sixth page opened showed its layout with no data ("Size 0 B")."""
+                with served(files, workdir, name) as url, chromium(display, size, fresh(workdir, name), executable) as tools:
+                    png, settled = settled_screenshot(tools, url, timeout_s, ready)
+                    return png, settled, tools.stream_bytes
+
+            png, settled, _ = screenshot([], "empty", lambda png, received: True)
             (out / "empty-viewer.png").write_bytes(png)
             _, _, empty_colours, empty = measure(png, None)
             print(f"empty viewer: {empty_colours} colours, settled in {settled:.0f} s", flush=True)
             for path in recordings:
-                for number, (view, extra) in enumerate(views_of(path, tabs_per_container, workdir)):
-                    name = f"{shot_name(path)}-{number}"
-                    with served([path, *extra], workdir, name) as url, chromium(display, size, fresh(workdir, name), executable) as tools:
-                        png, settled = settled_screenshot(tools, url, timeout_s, empty)
-                    name = f"{shot_name(path)}-{number}-{slug(view)}.png"
-                    (out / name).write_bytes(png)
-                    tiles, pixels, colours, _ = measure(png, empty)
-                    blank = tiles < MIN_CHANGED_TILES or colours < MIN_COLOURS
-                    shots.append(Shot(shown_path(path), view, name, round(tiles, 3), round(pixels, 4), colours, round(settled, 1), blank))
-                    print(f"{'BLANK' if blank else 'ok   '} {path} {view}: {tiles:.0%} of tiles ({pixels:.1%} of pixels) unlike the empty viewer, {colours} colours, settled in {settled:.0f} s -> {out / name}", flush=True)
+                for number, view in enumerate(views_of(path, tabs_per_container, workdir)):
+                    stem = f"{shot_name(path)}-{number}-{slug(view.name)}"
+                    # the same layout without data: ready once drawn (unlike the empty viewer) and its bytes are in
+                    layout_expected = sum(map(message_bytes, view.layout))
+                    png, layout_settled, received = screenshot(view.layout, f"{stem}-without-data", lambda png, received: received >= MIN_RECEIVED * layout_expected and measure(png, empty)[0] >= MIN_CHANGED_TILES)
+                    (out / f"{stem}-without-data.png").write_bytes(png)
+                    layout_tiles, _, _, layout = measure(png, empty)
+                    drawn = layout_tiles >= MIN_CHANGED_TILES
+                    print(f"       {path} {view.name} without data: {layout_tiles:.0%} of tiles unlike the empty viewer, {received:,} of {layout_expected:,} B received, settled in {layout_settled:.0f} s", flush=True)
+                    files = [path, *view.extra]
+                    expected = sum(map(message_bytes, files))
+                    reference = layout if drawn else None
+                    png, settled, received = screenshot(files, stem, lambda png, received: not judge(png, empty, reference, received, expected).blank)
+                    (out / f"{stem}.png").write_bytes(png)
+                    verdict = judge(png, empty, reference, received, expected)
+                    file_bytes = sum(f.stat().st_size for f in files)
+                    shots.append(Shot(shown_path(path), view.name, f"{stem}.png", f"{stem}-without-data.png", verdict.changed_tiles, verdict.changed_pixels, verdict.data_tiles, verdict.colours, received, expected, file_bytes, round(settled, 1), verdict.blank, verdict.failures))
+                    print(
+                        f"{'BLANK' if verdict.blank else 'ok   '} {path} {view.name}: {verdict.data_tiles:.0%} of tiles unlike the layout without data, {verdict.changed_tiles:.0%} unlike the empty viewer ({verdict.changed_pixels:.1%} of pixels), {verdict.colours} colours, {received:,} of {expected:,} B of messages received (files {file_bytes:,} B), settled in {settled:.0f} s -> {out / stem}.png"
+                        + "".join(f"\n      {failure}" for failure in verdict.failures),
+                        flush=True,
+                    )
     index = {
-        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
+        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "min_data_tiles": MIN_DATA_TILES, "min_received": MIN_RECEIVED, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
         "viewport": list(size),
         "empty_viewer": {"png": "empty-viewer.png", "colours": empty_colours},
         "shots": [asdict(s) for s in shots],
@@ -408,7 +542,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=REPO / "docs" / "review", help="where the PNGs and index.json go (default docs/review)")
     parser.add_argument("--size", type=parse_size, default=(1280, 800), help="the browser's viewport, WIDTHxHEIGHT (default 1280x800)")
     parser.add_argument("--tabs", type=int, default=2, help="how many of the first tabs of each Tabs container to screenshot, the one it opens on included; the last tab is shot too (default 2)")
-    parser.add_argument("--timeout", type=float, default=420.0, help="seconds to wait for a view to load and stop changing (default 420)")
+    parser.add_argument("--timeout", type=float, default=600.0, help="seconds to wait for a view to load, show its data and stop changing (default 600)")
     parser.add_argument("--chromium", default=CHROMIUM, help=f"the browser (default {CHROMIUM})")
     args = parser.parse_args(argv)
     # Killed (make's timeout, Ctrl-C in make): unwind, so that Xvfb, Chromium and the servers end too.

@@ -1,7 +1,8 @@
-"""scripts/review_check.py: the blueprint tabs it finds and rewrites, its not-blank measure and its
-errors on real recordings made here (no browser); and, marked ``browser``, the whole check in
-Chromium on one such recording (run with ``pytest -m browser tests/review_check``; `make test`
-skips it: it needs scripts/install-browser.sh)."""
+"""scripts/review_check.py: the blueprint tabs it finds and rewrites, the bytes it expects the
+viewer to receive, its not-blank criterion on screenshots the viewer drew (tests/review_check/data/)
+and its errors, on real recordings made here (no browser); and, marked ``browser``, the whole
+check in Chromium on one such recording and on the same layout without data (run with
+``pytest -m browser tests/review_check``; `make test` skips it: it needs scripts/install-browser.sh)."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+DATA = Path(__file__).resolve().parent / "data"
 spec = importlib.util.spec_from_file_location("review_check", REPO / "scripts" / "review_check.py")
 review_check = importlib.util.module_from_spec(spec)
 sys.modules["review_check"] = review_check
@@ -23,20 +25,36 @@ spec.loader.exec_module(review_check)
 TAB_NAMES = ["wave", "dots", "notes"]
 
 
+def tabbed_blueprint():
+    import rerun.blueprint as rrb
+
+    return rrb.Blueprint(rrb.Tabs(rrb.TimeSeriesView(origin="/wave", name=TAB_NAMES[0]), rrb.Spatial2DView(origin="/dots", name=TAB_NAMES[1]), rrb.TextDocumentView(origin="/notes", name=TAB_NAMES[2])))
+
+
 @pytest.fixture(scope="module")
 def tabbed_recording(tmp_path_factory) -> Path:
     """A recording whose blueprint holds three tabs of different kinds, each with data to show."""
     import rerun as rr
-    import rerun.blueprint as rrb
 
     path = tmp_path_factory.mktemp("review-check") / "tabbed.rrd"
     stream = rr.RecordingStream("review-check-test", recording_id="tabbed")
-    blueprint = rrb.Blueprint(rrb.Tabs(rrb.TimeSeriesView(origin="/wave", name=TAB_NAMES[0]), rrb.Spatial2DView(origin="/dots", name=TAB_NAMES[1]), rrb.TextDocumentView(origin="/notes", name=TAB_NAMES[2])))
-    stream.save(path, default_blueprint=blueprint)
+    stream.save(path, default_blueprint=tabbed_blueprint())
     t = np.arange(200) * 0.05
     stream.send_columns("/wave", indexes=[rr.TimeColumn("t", duration=t)], columns=rr.Scalars.columns(scalars=np.sin(t)))
     stream.log("/dots", rr.Points2D(np.random.default_rng(0).uniform(0, 10, (300, 2)), radii=0.15, colors=[230, 120, 30]), static=True)
     stream.log("/notes", rr.TextDocument("# Notes\n\nA text tab, so that every tab looks different.", media_type=rr.MediaType.MARKDOWN), static=True)
+    stream.flush()
+    return path
+
+
+@pytest.fixture(scope="module")
+def layout_only_recording(tmp_path_factory) -> Path:
+    """The tabbed recording's blueprint with none of its data: the case that passed as not blank."""
+    import rerun as rr
+
+    path = tmp_path_factory.mktemp("review-check") / "layout-only.rrd"
+    stream = rr.RecordingStream("review-check-test", recording_id="layout-only")
+    stream.save(path, default_blueprint=tabbed_blueprint())
     stream.flush()
     return path
 
@@ -52,7 +70,7 @@ def test_a_tab_variant_makes_that_tab_active_and_keeps_the_rest(tabbed_recording
     from rerun.chunk import RrdReader
 
     store, chunks, tabs = review_check.blueprint_tabs(tabbed_recording)
-    variant = review_check.write_tab_variant(store, chunks, tabs[2], tmp_path / "notes.rbl")
+    variant = review_check.write_blueprint(store, chunks, tmp_path / "notes.rbl", tabs[2])
     reader = RrdReader(variant)
     assert [s.kind for s in reader.blueprints()] == ["blueprint"] and not reader.recordings()
     active = [
@@ -88,6 +106,68 @@ def test_the_measure_counts_the_tiles_unlike_the_empty_viewer():
     assert review_check.measure(png(faint), empty_rgb)[:2] == (0.0, 0.0)
 
 
+def test_the_bytes_expected_are_those_of_the_messages_the_data_adds(tmp_path):
+    import rerun as rr
+    from rerun.chunk import RrdReader
+
+    path = tmp_path / "more.rrd"
+    stream = rr.RecordingStream("review-check-test", recording_id="more")
+    stream.save(path)
+    noise = np.random.default_rng(1).uniform(0, 1, 250_000)  # 2 MB of float64 that LZ4 cannot shrink much
+    stream.send_columns("/noise", indexes=[rr.TimeColumn("t", duration=np.arange(noise.size))], columns=rr.Scalars.columns(scalars=noise))
+    stream.flush()
+    stream.disconnect()
+    without = review_check.write_without_data(path, tmp_path / "without.rrd")
+    with_data, no_data = review_check.message_bytes(path), review_check.message_bytes(without)
+    assert 0 < no_data < 10_000 and with_data - no_data >= 0.8 * (noise.nbytes + 8 * noise.size)
+    # the footer (the chunk index) is in the file but not among the messages
+    assert with_data < path.stat().st_size - 12
+    assert [s.recording_id for s in RrdReader(without).recordings()] == ["more"]
+
+
+def test_a_truncated_or_foreign_file_is_named_with_its_fix(tabbed_recording, tmp_path):
+    data = tabbed_recording.read_bytes()
+    (tmp_path / "cut.rrd").write_bytes(data[: len(data) // 2])
+    with pytest.raises(review_check.CheckError, match="cut.rrd: its messages run past the end"):
+        review_check.message_bytes(tmp_path / "cut.rrd")
+    (tmp_path / "other.rrd").write_bytes(b"PK\x03\x04" + data[4:])
+    with pytest.raises(review_check.CheckError, match="other.rrd: not an .rrd of rerun-sdk 0.46"):
+        review_check.message_bytes(tmp_path / "other.rrd")
+
+
+def screenshot(name: str):
+    """(PNG bytes, RGB pixels) of a screenshot the viewer drew (scripts/review_check.py, 1280x800,
+    the demo's session recording as it opens): tests/review_check/data/README.md says which."""
+    png = (DATA / f"{name}.png").read_bytes()
+    return png, review_check.measure(png, None)[3]
+
+
+def test_the_layout_without_data_fails_though_it_is_unlike_the_empty_viewer():
+    _, empty = screenshot("empty-viewer")
+    png, layout = screenshot("session-without-data")
+    verdict = review_check.judge(png, empty, layout, received=1000, expected=1000)
+    assert verdict.changed_tiles >= review_check.MIN_CHANGED_TILES and verdict.colours >= review_check.MIN_COLOURS  # the old criterion passed it
+    assert verdict.blank and verdict.data_tiles == 0.0
+    assert [f for f in verdict.failures if "the data is not drawn" in f] == verdict.failures
+
+
+def test_the_screenshot_that_false_passed_fails_and_the_drawn_one_passes():
+    _, empty = screenshot("empty-viewer")
+    _, layout = screenshot("session-without-data")
+    scenes_only, _ = screenshot("session-scenes-without-plots")
+    partial = review_check.judge(scenes_only, empty, layout, received=1000, expected=1000)
+    assert partial.changed_tiles >= review_check.MIN_CHANGED_TILES and partial.colours >= review_check.MIN_COLOURS
+    assert partial.blank and partial.data_tiles < review_check.MIN_DATA_TILES / 2
+    drawn, _ = screenshot("session-drawn")
+    verdict = review_check.judge(drawn, empty, layout, received=1000, expected=1000)
+    assert not verdict.blank, verdict.failures
+    assert verdict.data_tiles >= 1.5 * review_check.MIN_DATA_TILES
+    starved = review_check.judge(drawn, empty, layout, received=980, expected=1000)
+    assert starved.blank and "received 980 of the 1,000 B" in starved.failures[0]
+    unreferenced = review_check.judge(drawn, empty, None, received=1000, expected=1000)
+    assert unreferenced.blank and "layout without data was not drawn" in unreferenced.failures[0]
+
+
 def test_a_missing_recording_is_named_with_its_fix(tmp_path, capsys):
     missing = tmp_path / "nowhere.rrd"
     assert review_check.main([str(missing), "--out", str(tmp_path / "shots")]) == 2
@@ -97,14 +177,30 @@ def test_a_missing_recording_is_named_with_its_fix(tmp_path, capsys):
 
 
 @pytest.mark.browser
-def test_every_view_of_a_recording_shows_something_in_chromium(tabbed_recording, tmp_path):
+def test_every_view_of_a_recording_shows_its_data_in_chromium(tabbed_recording, tmp_path):
     if not (shutil.which("chromium") and shutil.which("Xvfb")):
         pytest.skip("no Chromium or Xvfb: run scripts/install-browser.sh")
-    shots = review_check.check([tabbed_recording], tmp_path, (800, 500), tabs_per_container=3, timeout_s=90, executable=review_check.CHROMIUM)
+    shots = review_check.check([tabbed_recording], tmp_path, (800, 500), tabs_per_container=3, timeout_s=120, executable=review_check.CHROMIUM)
     assert [shot.view for shot in shots] == ["as it opens", f"tab {TAB_NAMES[1]!r}", f"tab {TAB_NAMES[2]!r}"]
     assert not [shot for shot in shots if shot.blank], shots
+    for shot in shots:
+        # every byte of the messages came, with no more than gRPC-web's framing on top
+        assert shot.expected_bytes <= shot.received_bytes <= 1.01 * shot.expected_bytes + 1000, shot
     pictures = [(tmp_path / shot.png).read_bytes() for shot in shots]
     assert len(set(pictures)) == 3, "the tab variants did not change what the viewer shows"
+
+
+@pytest.mark.browser
+def test_a_layout_without_its_data_is_blank_in_chromium(layout_only_recording, tmp_path):
+    if not (shutil.which("chromium") and shutil.which("Xvfb")):
+        pytest.skip("no Chromium or Xvfb: run scripts/install-browser.sh")
+    shots = review_check.check([layout_only_recording], tmp_path, (800, 500), tabs_per_container=1, timeout_s=90, executable=review_check.CHROMIUM)
+    assert [shot.view for shot in shots] == ["as it opens", f"tab {TAB_NAMES[2]!r}"]
+    for shot in shots:
+        assert shot.blank and shot.received_bytes >= shot.expected_bytes, shot
+        assert shot.data_tiles < review_check.MIN_DATA_TILES and any("the data is not drawn" in f for f in shot.failures), shot
+    # what the old criterion alone would have said of the layout (its frames and tab names)
+    assert any(shot.changed_tiles >= review_check.MIN_CHANGED_TILES and shot.colours >= review_check.MIN_COLOURS for shot in shots), shots
 
 
 def test_a_new_run_removes_the_shots_the_last_one_listed(tmp_path):
