@@ -73,6 +73,11 @@ MIN_COLOURS = 64
 # holds nothing): the layout's frames, titles and empty plots alone change 0 of those tiles.
 MIN_RECEIVED = 0.99
 MIN_DATA_TILES = 0.20
+# ... and drawn in most of the layout's views, not one: of the empty areas of the layout without
+# data (empty_areas), at least MIN_DRAWN_AREAS must each have MIN_AREA_SHARE of their tiles changed.
+MIN_AREA_TILES = 6
+MIN_AREA_SHARE = 0.10
+MIN_DRAWN_AREAS = 0.75
 # The web viewer reads a `rerun+http://.../proxy` URL with one gRPC-web call over fetch (seen in
 # Chromium's Network events: POST .../ReadMessages, application/grpc-web+proto).
 STREAM_PATH = "/rerun.sdk_comms.v1alpha1.MessageProxyService/ReadMessages"
@@ -89,6 +94,8 @@ class Verdict:
     changed_tiles: float  # unlike the empty viewer
     changed_pixels: float
     data_tiles: float  # unlike the same layout without data
+    areas: int  # the empty areas of that layout
+    drawn_areas: int  # of which the data changed MIN_AREA_SHARE of the tiles
     colours: int
     received_bytes: int
     expected_bytes: int
@@ -108,6 +115,8 @@ class Shot:
     changed_tiles: float
     changed_pixels: float
     data_tiles: float
+    areas: int
+    drawn_areas: int
     colours: int
     received_bytes: int
     expected_bytes: int
@@ -230,28 +239,83 @@ def chromium(display: str, size: tuple[int, int], workdir: Path, executable: str
             tools.close()
 
 
+def pixels(png: bytes):
+    """The RGB array (int16) of a PNG screenshot."""
+    import numpy as np
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+
+
+def tiles_of(values):
+    """``values`` (rows x columns [x channels]) cut into whole TILE x TILE tiles: (tile rows, tile
+    columns, TILE, TILE[, channels])."""
+    rows, columns = values.shape[0] // TILE, values.shape[1] // TILE
+    cut = values[: rows * TILE, : columns * TILE]
+    return cut.reshape(rows, TILE, columns, TILE, *values.shape[2:]).swapaxes(1, 2)
+
+
+def changed_tiles(rgb, reference):
+    """Per tile, whether it differs from ``reference``'s: 1 % or more of its pixels by more than
+    PIXEL_TOLERANCE; and the per-pixel map."""
+    import numpy as np
+
+    changed = np.abs(rgb - reference).sum(axis=2) > PIXEL_TOLERANCE
+    return tiles_of(changed).mean(axis=(2, 3)) >= TILE_SHARE, changed
+
+
 def measure(png: bytes, empty):
     """(share of tiles unlike the empty viewer's, share of pixels unlike it, distinct colours, the
     RGB array) of a PNG screenshot; ``empty`` None or of another size: both shares 1."""
     import numpy as np
-    from PIL import Image
 
-    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+    rgb = pixels(png)
     colours = len(np.unique(rgb.reshape(-1, 3) @ np.array([1 << 16, 1 << 8, 1]), axis=0))
     if empty is None or empty.shape != rgb.shape:
         return 1.0, 1.0, colours, rgb
-    changed = np.abs(rgb - empty).sum(axis=2) > PIXEL_TOLERANCE
-    rows, columns = changed.shape[0] // TILE, changed.shape[1] // TILE
-    tiles = changed[: rows * TILE, : columns * TILE].reshape(rows, TILE, columns, TILE).mean(axis=(1, 3))
-    return float((tiles >= TILE_SHARE).mean()), float(changed.mean()), colours, rgb
+    tiles, changed = changed_tiles(rgb, empty)
+    return float(tiles.mean()), float(changed.mean()), colours, rgb
+
+
+def empty_areas(layout) -> list:
+    """The empty areas of a layout drawn without data: each a list of (row, column) tiles, a
+    4-connected group of uniform tiles (every channel's spread within PIXEL_TOLERANCE / 3) at least
+    two tiles high and MIN_AREA_TILES in all. The panels' separators, titles and bars are not
+    uniform, so each empty view is one area or more; the strips between the top bar's items, one
+    tile high, are none."""
+    import numpy as np
+
+    spread = np.ptp(tiles_of(layout).reshape(*tiles_of(layout).shape[:2], -1, 3), axis=2).max(axis=2)
+    uniform = spread <= PIXEL_TOLERANCE // 3
+    seen = np.zeros_like(uniform)
+    areas = []
+    for start in zip(*np.nonzero(uniform)):
+        if seen[start]:
+            continue
+        seen[start] = True
+        area, todo = [], [start]
+        while todo:
+            row, column = todo.pop()
+            area.append((row, column))
+            for next_ in ((row + 1, column), (row - 1, column), (row, column + 1), (row, column - 1)):
+                if 0 <= next_[0] < uniform.shape[0] and 0 <= next_[1] < uniform.shape[1] and uniform[next_] and not seen[next_]:
+                    seen[next_] = True
+                    todo.append(next_)
+        if len(area) >= MIN_AREA_TILES and len({row for row, _ in area}) >= 2:
+            areas.append(sorted(area))
+    return areas
 
 
 def judge(png: bytes, empty, layout, received: int, expected: int) -> Verdict:
     """The criterion (docs/review.md) on one screenshot: ``empty`` the empty viewer's pixels,
     ``layout`` those of the same layout without data (None: not taken), ``received`` the bytes the
     page had on the stream when the screenshot was taken, ``expected`` the served files' messages."""
-    tiles, pixels, colours, _ = measure(png, empty)
-    data_tiles = measure(png, layout)[0] if layout is not None else 0.0
+    tiles, pixels, colours, rgb = measure(png, empty)
+    data_tiles, areas, drawn = 0.0, [], 0
+    if layout is not None and layout.shape == rgb.shape:
+        changed, _ = changed_tiles(rgb, layout)
+        data_tiles, areas = float(changed.mean()), empty_areas(layout)
+        drawn = sum(sum(changed[tile] for tile in area) >= MIN_AREA_SHARE * len(area) for area in areas)
     failures = []
     if received < MIN_RECEIVED * expected:
         failures.append(f"the page received {received:,} of the {expected:,} B of messages served (under {MIN_RECEIVED:.0%})")
@@ -261,9 +325,12 @@ def judge(png: bytes, empty, layout, received: int, expected: int) -> Verdict:
         failures.append(f"{colours} colours (under {MIN_COLOURS})")
     if layout is None:
         failures.append("the layout without data was not drawn (its screenshot is like the empty viewer's): nothing to compare with")
-    elif data_tiles < MIN_DATA_TILES:
-        failures.append(f"{data_tiles:.0%} of the tiles unlike the layout without data (under {MIN_DATA_TILES:.0%}): the data is not drawn")
-    return Verdict(round(tiles, 3), round(pixels, 4), round(data_tiles, 3), colours, received, expected, failures)
+    else:
+        if data_tiles < MIN_DATA_TILES:
+            failures.append(f"{data_tiles:.0%} of the tiles unlike the layout without data (under {MIN_DATA_TILES:.0%}): the data is not drawn")
+        if drawn < MIN_DRAWN_AREAS * len(areas) or not areas:
+            failures.append(f"the data drawn in {drawn} of the layout's {len(areas)} empty areas (under {MIN_DRAWN_AREAS:.0%}): views left empty")
+    return Verdict(round(tiles, 3), round(pixels, 4), round(data_tiles, 3), len(areas), int(drawn), colours, received, expected, failures)
 
 
 def settled_screenshot(tools: DevTools, url: str, timeout_s: float, ready, quiet_s: float = 30.0):
@@ -394,18 +461,26 @@ def write_blueprint(store, chunks, out: Path, tab: Tab | None = None) -> Path:
     return out
 
 
-def write_without_data(path: Path, out: Path) -> Path:
-    """An .rrd of the recording's application and recording ids that holds no data (only what
-    the SDK sends by itself: the store's info and properties): served beside the recording's
-    blueprint, the viewer draws that layout with every view empty."""
+def write_without_data(path: Path, store, chunks, out: Path) -> Path:
+    """An .rrd of the recording's application and recording ids that holds no data (only what the
+    SDK sends by itself: the store's info and properties) and, as its default blueprint, the
+    recording's blueprint (``store``, ``chunks``; None: none): the viewer draws that layout with
+    every view empty. The blueprint goes inside, as in the recording: served as a separate .rbl
+    beside it, the evaluation's once lost the race to the viewer's own default layout."""
     import rerun as rr
     import rerun.chunk as rrc
+    import rerun_bindings
 
     recordings = rrc.RrdReader(path).recordings()
     if not recordings:
         raise CheckError(f"{path}: holds no recording store (only a blueprint?): name the .rrd of a recording")
     stream = rr.RecordingStream(recordings[0].application_id, recording_id=recordings[0].recording_id)
-    stream.save(out)
+    blueprint = None
+    if store is not None:
+        blueprint_stream = rr.RecordingStream._from_native(rerun_bindings.new_blueprint(application_id=store.application_id, make_default=False, make_thread_default=False, default_enabled=True))
+        rr.send_chunks(chunks, recording=blueprint_stream)
+        blueprint = blueprint_stream.memory_recording().storage
+    rerun_bindings.save(path=str(out), default_blueprint=blueprint, recording=stream.to_native())
     stream.flush()
     stream.disconnect()
     return out
@@ -431,9 +506,8 @@ def views_of(path: Path, tabs_per_container: int, workdir: Path) -> list[View]:
     """The recording as it opens, then the first ``tabs_per_container`` tabs and the last tab of
     each Tabs container of its blueprint; each with the files that show its layout without data."""
     store, chunks, tabs = blueprint_tabs(path)
-    without_data = write_without_data(path, workdir / f"{shot_name(path)}-without-data.rrd")
-    own = [write_blueprint(store, chunks, workdir / f"{shot_name(path)}-blueprint.rbl")] if store else []
-    views = [View("as it opens", [], [without_data, *own])]
+    without_data = write_without_data(path, store, chunks, workdir / f"{shot_name(path)}-without-data.rrd")
+    views = [View("as it opens", [], [without_data])]
     by_container: dict[str, list[Tab]] = {}
     for tab in tabs:
         by_container.setdefault(tab.container, []).append(tab)
@@ -512,14 +586,14 @@ def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_con
                     (out / f"{stem}.png").write_bytes(png)
                     verdict = judge(png, empty, reference, received, expected)
                     file_bytes = sum(f.stat().st_size for f in files)
-                    shots.append(Shot(shown_path(path), view.name, f"{stem}.png", f"{stem}-without-data.png", verdict.changed_tiles, verdict.changed_pixels, verdict.data_tiles, verdict.colours, received, expected, file_bytes, round(settled, 1), verdict.blank, verdict.failures))
+                    shots.append(Shot(shown_path(path), view.name, f"{stem}.png", f"{stem}-without-data.png", verdict.changed_tiles, verdict.changed_pixels, verdict.data_tiles, verdict.areas, verdict.drawn_areas, verdict.colours, received, expected, file_bytes, round(settled, 1), verdict.blank, verdict.failures))
                     print(
-                        f"{'BLANK' if verdict.blank else 'ok   '} {path} {view.name}: {verdict.data_tiles:.0%} of tiles unlike the layout without data, {verdict.changed_tiles:.0%} unlike the empty viewer ({verdict.changed_pixels:.1%} of pixels), {verdict.colours} colours, {received:,} of {expected:,} B of messages received (files {file_bytes:,} B), settled in {settled:.0f} s -> {out / stem}.png"
+                        f"{'BLANK' if verdict.blank else 'ok   '} {path} {view.name}: {verdict.data_tiles:.0%} of tiles unlike the layout without data, drawn in {verdict.drawn_areas} of its {verdict.areas} empty areas, {verdict.changed_tiles:.0%} unlike the empty viewer ({verdict.changed_pixels:.1%} of pixels), {verdict.colours} colours, {received:,} of {expected:,} B of messages received (files {file_bytes:,} B), settled in {settled:.0f} s -> {out / stem}.png"
                         + "".join(f"\n      {failure}" for failure in verdict.failures),
                         flush=True,
                     )
     index = {
-        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "min_data_tiles": MIN_DATA_TILES, "min_received": MIN_RECEIVED, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
+        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "min_data_tiles": MIN_DATA_TILES, "min_area_tiles": MIN_AREA_TILES, "min_area_share": MIN_AREA_SHARE, "min_drawn_areas": MIN_DRAWN_AREAS, "min_received": MIN_RECEIVED, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
         "viewport": list(size),
         "empty_viewer": {"png": "empty-viewer.png", "colours": empty_colours},
         "shots": [asdict(s) for s in shots],

@@ -42,7 +42,9 @@ def tabbed_recording(tmp_path_factory) -> Path:
     t = np.arange(200) * 0.05
     stream.send_columns("/wave", indexes=[rr.TimeColumn("t", duration=t)], columns=rr.Scalars.columns(scalars=np.sin(t)))
     stream.log("/dots", rr.Points2D(np.random.default_rng(0).uniform(0, 10, (300, 2)), radii=0.15, colors=[230, 120, 30]), static=True)
-    stream.log("/notes", rr.TextDocument("# Notes\n\nA text tab, so that every tab looks different.", media_type=rr.MediaType.MARKDOWN), static=True)
+    # a text tab, so that every tab looks different; long enough to fill its view, as a report does
+    notes = "# Notes\n\n" + "\n\n".join(f"{n}. A line of the notes, drawn across the text view's width so that it reads as a document." for n in range(1, 16))
+    stream.log("/notes", rr.TextDocument(notes, media_type=rr.MediaType.MARKDOWN), static=True)
     stream.flush()
     return path
 
@@ -117,12 +119,26 @@ def test_the_bytes_expected_are_those_of_the_messages_the_data_adds(tmp_path):
     stream.send_columns("/noise", indexes=[rr.TimeColumn("t", duration=np.arange(noise.size))], columns=rr.Scalars.columns(scalars=noise))
     stream.flush()
     stream.disconnect()
-    without = review_check.write_without_data(path, tmp_path / "without.rrd")
+    without = review_check.write_without_data(path, None, [], tmp_path / "without.rrd")
     with_data, no_data = review_check.message_bytes(path), review_check.message_bytes(without)
     assert 0 < no_data < 10_000 and with_data - no_data >= 0.8 * (noise.nbytes + 8 * noise.size)
     # the footer (the chunk index) is in the file but not among the messages
     assert with_data < path.stat().st_size - 12
     assert [s.recording_id for s in RrdReader(without).recordings()] == ["more"]
+
+
+def test_the_layout_without_data_keeps_the_blueprint_and_the_ids_and_drops_the_data(tabbed_recording, tmp_path):
+    from rerun.chunk import RrdReader
+
+    store, chunks, tabs = review_check.blueprint_tabs(tabbed_recording)
+    without = review_check.write_without_data(tabbed_recording, store, chunks, tmp_path / "without.rrd")
+    reader = RrdReader(without)
+    assert [(s.application_id, s.recording_id) for s in reader.recordings()] == [("review-check-test", "tabbed")]
+    _, _, again = review_check.blueprint_tabs(without)
+    assert [(t.container, t.child, t.name) for t in again] == [(t.container, t.child, t.name) for t in tabs]
+    entities = {chunk.entity_path for chunk in reader.stream(store=reader.recordings()[0]).to_chunks()}
+    assert entities and not entities & {"/wave", "/dots", "/notes"}
+    assert review_check.message_bytes(without) < review_check.message_bytes(tabbed_recording)
 
 
 def test_a_truncated_or_foreign_file_is_named_with_its_fix(tabbed_recording, tmp_path):
@@ -147,8 +163,8 @@ def test_the_layout_without_data_fails_though_it_is_unlike_the_empty_viewer():
     png, layout = screenshot("session-without-data")
     verdict = review_check.judge(png, empty, layout, received=1000, expected=1000)
     assert verdict.changed_tiles >= review_check.MIN_CHANGED_TILES and verdict.colours >= review_check.MIN_COLOURS  # the old criterion passed it
-    assert verdict.blank and verdict.data_tiles == 0.0
-    assert [f for f in verdict.failures if "the data is not drawn" in f] == verdict.failures
+    assert verdict.blank and verdict.data_tiles == 0.0 and verdict.drawn_areas == 0 and verdict.areas >= 10
+    assert len(verdict.failures) == 2 and "the data is not drawn" in verdict.failures[0] and "views left empty" in verdict.failures[1]
 
 
 def test_the_screenshot_that_false_passed_fails_and_the_drawn_one_passes():
@@ -158,14 +174,28 @@ def test_the_screenshot_that_false_passed_fails_and_the_drawn_one_passes():
     partial = review_check.judge(scenes_only, empty, layout, received=1000, expected=1000)
     assert partial.changed_tiles >= review_check.MIN_CHANGED_TILES and partial.colours >= review_check.MIN_COLOURS
     assert partial.blank and partial.data_tiles < review_check.MIN_DATA_TILES / 2
+    assert partial.drawn_areas == 2  # the two scenes, not the eight plots
     drawn, _ = screenshot("session-drawn")
     verdict = review_check.judge(drawn, empty, layout, received=1000, expected=1000)
     assert not verdict.blank, verdict.failures
-    assert verdict.data_tiles >= 1.5 * review_check.MIN_DATA_TILES
+    assert verdict.data_tiles >= 1.5 * review_check.MIN_DATA_TILES and verdict.drawn_areas >= verdict.areas - 1
     starved = review_check.judge(drawn, empty, layout, received=980, expected=1000)
     assert starved.blank and "received 980 of the 1,000 B" in starved.failures[0]
     unreferenced = review_check.judge(drawn, empty, None, received=1000, expected=1000)
     assert unreferenced.blank and "layout without data was not drawn" in unreferenced.failures[0]
+
+
+def test_scenes_drawn_over_empty_plots_fail_even_where_they_fill_half_the_screen():
+    """The evaluation as it opens with its scenes (heat map, road, paths) drawn and its six plots
+    empty: 54 % of the tiles unlike the empty viewer, and its large scenes alone may change more
+    of the tiles than MIN_DATA_TILES in another layout; the empty areas catch the empty plots."""
+    _, empty = screenshot("empty-viewer")
+    _, layout = screenshot("paper-without-data")
+    scenes_only, _ = screenshot("paper-scenes-without-plots")
+    verdict = review_check.judge(scenes_only, empty, layout, received=1000, expected=1000)
+    assert verdict.changed_tiles >= 2 * review_check.MIN_CHANGED_TILES
+    assert verdict.blank and verdict.drawn_areas == 2 and verdict.drawn_areas < review_check.MIN_DRAWN_AREAS * verdict.areas
+    assert any("views left empty" in f for f in verdict.failures)
 
 
 def test_a_missing_recording_is_named_with_its_fix(tmp_path, capsys):
