@@ -76,6 +76,10 @@ MIN_DATA_TILES = 0.20
 # ... and drawn in most of the layout's views, not one: of the empty areas of the layout without
 # data (empty_areas), at least MIN_DRAWN_AREAS must each have MIN_AREA_SHARE of their tiles changed.
 MIN_AREA_TILES = 6
+# The layout without data is taken once its bytes are in and it is not the welcome screen: at
+# least MIN_LAYOUT_TILES unlike the empty viewer (the evaluation's report tab, one empty text
+# view, measures 24 %; the welcome screen 0 %).
+MIN_LAYOUT_TILES = 0.05
 MIN_AREA_SHARE = 0.10
 MIN_DRAWN_AREAS = 0.75
 # The web viewer reads a `rerun+http://.../proxy` URL with one gRPC-web call over fetch (seen in
@@ -574,10 +578,10 @@ def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_con
                     stem = f"{shot_name(path)}-{number}-{slug(view.name)}"
                     # the same layout without data: ready once drawn (unlike the empty viewer) and its bytes are in
                     layout_expected = sum(map(message_bytes, view.layout))
-                    png, layout_settled, received = screenshot(view.layout, f"{stem}-without-data", lambda png, received: received >= MIN_RECEIVED * layout_expected and measure(png, empty)[0] >= MIN_CHANGED_TILES)
+                    png, layout_settled, received = screenshot(view.layout, f"{stem}-without-data", lambda png, received: received >= MIN_RECEIVED * layout_expected and measure(png, empty)[0] >= MIN_LAYOUT_TILES)
                     (out / f"{stem}-without-data.png").write_bytes(png)
                     layout_tiles, _, _, layout = measure(png, empty)
-                    drawn = layout_tiles >= MIN_CHANGED_TILES
+                    drawn = layout_tiles >= MIN_LAYOUT_TILES
                     print(f"       {path} {view.name} without data: {layout_tiles:.0%} of tiles unlike the empty viewer, {received:,} of {layout_expected:,} B received, settled in {layout_settled:.0f} s", flush=True)
                     files = [path, *view.extra]
                     expected = sum(map(message_bytes, files))
@@ -593,7 +597,7 @@ def check(recordings: list[Path], out: Path, size: tuple[int, int], tabs_per_con
                         flush=True,
                     )
     index = {
-        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "min_data_tiles": MIN_DATA_TILES, "min_area_tiles": MIN_AREA_TILES, "min_area_share": MIN_AREA_SHARE, "min_drawn_areas": MIN_DRAWN_AREAS, "min_received": MIN_RECEIVED, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
+        "criterion": {"min_changed_tiles": MIN_CHANGED_TILES, "min_data_tiles": MIN_DATA_TILES, "min_area_tiles": MIN_AREA_TILES, "min_area_share": MIN_AREA_SHARE, "min_layout_tiles": MIN_LAYOUT_TILES, "min_drawn_areas": MIN_DRAWN_AREAS, "min_received": MIN_RECEIVED, "tile_px": TILE, "tile_share": TILE_SHARE, "pixel_tolerance": PIXEL_TOLERANCE, "min_colours": MIN_COLOURS},
         "viewport": list(size),
         "empty_viewer": {"png": "empty-viewer.png", "colours": empty_colours},
         "shots": [asdict(s) for s in shots],
