@@ -72,7 +72,8 @@ bench: $(STAMP)
 
 # issue 19's browser check (docs/review.md): each recording served with `rerun --serve-web`, opened in
 # Debian's Chromium on an Xvfb screen (scripts/install-browser.sh installs both), its views
-# screenshotted into REVIEW_OUT (default docs/review/) and checked not blank. RECORDINGS= names other
+# screenshotted into REVIEW_OUT (default docs/review/) beside the same layouts without data, and
+# checked that the data arrived and is drawn (docs/review.md). RECORDINGS= names other
 # .rrd files (default: the three `make demo` writes). Not part of `make test`: it needs the browser.
 RECORDINGS ?=
 REVIEW_OUT ?= docs/review

@@ -81,7 +81,9 @@ MIN_AREA_TILES = 6
 # view, measures 24 %; the welcome screen 0 %).
 MIN_LAYOUT_TILES = 0.05
 MIN_AREA_SHARE = 0.10
-MIN_DRAWN_AREAS = 0.75
+MIN_DRAWN_AREAS = 0.5  # measured: 2 of 12 and 2 of 9 for scenes over empty plots; 4 of 8 for the
+# classifier drawn in full (the empty parts of its open side panels and of its time panel, which
+# has no timeline to show, stay empty); 11 of 12 for the session, 9 of 9 for the evaluation
 # The web viewer reads a `rerun+http://.../proxy` URL with one gRPC-web call over fetch (seen in
 # Chromium's Network events: POST .../ReadMessages, application/grpc-web+proto).
 STREAM_PATH = "/rerun.sdk_comms.v1alpha1.MessageProxyService/ReadMessages"
@@ -642,7 +644,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"review-check: {error}", file=sys.stderr)
         return 2
     blank = [s for s in shots if s.blank]
-    print(f"review-check: {len(shots) - len(blank)} of {len(shots)} views show something (criterion: docs/review.md)")
+    print(f"review-check: {len(shots) - len(blank)} of {len(shots)} views show their data (criterion: docs/review.md)")
     return 1 if blank else 0
 
 
