@@ -53,6 +53,9 @@ UNLABELLED_RGB = (128, 128, 128)
 #: The obstacle's near face, and the two last points to steer (scene and plot markers).
 OBSTACLE_RGB = (90, 90, 90)
 LAST_POINT_RGB = {"psychological": (148, 103, 189), "physical": (23, 190, 207)}
+#: Signals whose plots carry no last-point markers: the markers sit at 0, and the speed lies far
+#: from it (a 10 km/h tab's vx plot was squashed into a line along its top).
+UNMARKED = frozenset({"vx_mps"})
 
 
 @dataclass(frozen=True)
@@ -333,7 +336,7 @@ def session_blueprint(groups: list[Group]):
                 contents = [f"{root}/runs/{r}/{part}" for r in group.runs for part in ("path", "obstacle", *(("position",) if not root else ()))] + ([f"{root}/groups/{group.key}/last_points"] if group.last_points_m else [])
                 scenes.append(rrb.Spatial3DView(origin="/", contents=contents, name=title, eye_controls=framed_eye(group.low, group.high, scale), line_grid=False))
         markers = [f"/groups/{group.key}/markers/{point}" for point in group.last_points_m]
-        plots = rrb.Grid(*[series_view(f"{column}, {group.name}, {key}", [f"/runs/{r}/signals/{column}" for r in group.runs] + markers) for column in group.columns], grid_columns=3)
+        plots = rrb.Grid(*[series_view(f"{column}, {group.name}, {key}", [f"/runs/{r}/signals/{column}" for r in group.runs] + ([] if column in UNMARKED else markers)) for column in group.columns], grid_columns=3)
         body = [rrb.Horizontal(*scenes), plots] if scenes else [plots]
         tabs.append(rrb.Vertical(*body, row_shares=[2, 3][: len(body)], name=f"{group.name} ({len(group.runs)} runs)"))
     tabs.append(rrb.TextDocumentView(origin="/session", name="session and runs"))

@@ -177,7 +177,8 @@ def test_the_blueprint_has_a_tab_per_test_and_speed_overlaying_its_runs_by_label
         assert [str(v.name) for v in series] == [f"{c}, {group}, colour = label: green good, amber normal, red poor" for c in SIGNALS]
         for view, column in zip(series, SIGNALS):
             key = f"obstacle_avoidance_{speed}_km_h"
-            assert list(view.contents) == [f"/runs/{r}/signals/{column}" for r in runs] + [f"/groups/{key}/markers/psychological", f"/groups/{key}/markers/physical"]
+            markers = [] if column == "vx_mps" else [f"/groups/{key}/markers/psychological", f"/groups/{key}/markers/physical"]
+            assert list(view.contents) == [f"/runs/{r}/signals/{column}" for r in runs] + markers
             assert view.properties["PlotLegend"].visible.as_arrow_array().to_pylist() == [False]
             assert view.properties["TimeAxis"].view_range.as_arrow_array().to_pylist() == [{"start": None, "end": None}]
     other = session_blueprint(session_groups(read_session(store, OTHER)))
