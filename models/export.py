@@ -137,10 +137,15 @@ class ConfidenceModel:
         scores, _, _ = self.evaluate(X)
         return np.asarray(self.classes)[np.argmin(scores, axis=1)]
 
+    def _excesses(self, X) -> np.ndarray:
+        """Per row of ``X``: its excess outside the training domain and its excess when merely
+        gentler (:func:`models.domain.gentler_excess`), as a 2 x n array."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        return np.array(self.domain_function.map(len(X))(X.T)).reshape(2, -1) if len(X) else np.zeros((2, 0))
+
     def domain_excess(self, X) -> np.ndarray:
         """How far each row of ``X`` lies outside the training domain (:mod:`models.domain`), 0 inside."""
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        return np.array(self.domain_function.map(len(X))(X.T)).reshape(2, -1)[0] if len(X) else np.zeros(0)
+        return self._excesses(X)[0]
 
     def in_domain(self, X) -> np.ndarray:
         return self.domain_excess(X) <= 0
@@ -153,7 +158,7 @@ class ConfidenceModel:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if not len(X):
             return np.zeros(0, dtype=str)
-        excess = np.array(self.domain_function.map(len(X))(X.T)).reshape(2, -1)
+        excess = self._excesses(X)
         outside = excess[0] > 0
         categories = self.predict(X).astype(object)
         categories[outside] = np.where(excess[1, outside] > 0, OUT_OF_DOMAIN, GENTLER_THAN_DOMAIN)

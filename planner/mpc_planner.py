@@ -103,7 +103,9 @@ MOVING_ROWS = 5
 TIGHTENING = 1e-3
 
 
-
+def _resampled(rows: np.ndarray, times_s: np.ndarray, at_s: np.ndarray) -> np.ndarray:
+    """Each row of ``rows`` (given at ``times_s``) at the times ``at_s``, held beyond the ends."""
+    return np.array([np.interp(at_s, times_s, row) for row in rows])
 
 
 @dataclass
@@ -507,9 +509,9 @@ class PathPlanner:
         """The warm start: a solution moved on by ``shift_s`` (default one replanning period), its end held (x at speed)."""
         shift = self.settings.replan_period_s if shift_s is None else shift_s
         t_states, t_inputs = self.times_s, self.times_s[:-1]
-        X_next = np.array([np.interp(t_states + shift, t_states, row) for row in X])
+        X_next = _resampled(X, t_states, t_states + shift)
         X_next[0] += self.speed_mps * np.maximum(t_states + shift - t_states[-1], 0.0)
-        U_next = np.array([np.interp(t_inputs + shift, t_inputs, row) for row in U])
+        U_next = _resampled(U, t_inputs, t_inputs + shift)
         return X_next, U_next
 
     def _warm_start(self, time_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
@@ -525,7 +527,7 @@ class PathPlanner:
         elapsed = time_s - self._solved_at_s
         shift = elapsed if elapsed > 0 else self.settings.replan_period_s
         X_next, U_next = self._shifted(X, U, shift)
-        S_next = np.array([np.interp(self.times_s + shift, self.times_s, row) for row in S])
+        S_next = _resampled(S, self.times_s, self.times_s + shift)
         return X_next, U_next, S_next
 
     def continue_from(self, other: PathPlanner) -> None:
@@ -540,10 +542,10 @@ class PathPlanner:
             return
         X, U, S = other._solution
         t, beyond = other.times_s, np.maximum(self.times_s - other.times_s[-1], 0.0)
-        X_here = np.array([np.interp(self.times_s, t, row) for row in X])
+        X_here = _resampled(X, t, self.times_s)
         X_here[0] += self.speed_mps * beyond
-        U_here = np.array([np.interp(self.times_s[:-1], t[:-1], row) for row in U])
-        self._solution = (X_here, U_here, np.array([np.interp(self.times_s, t, row) for row in S]))
+        U_here = _resampled(U, t[:-1], self.times_s[:-1])
+        self._solution = (X_here, U_here, _resampled(S, t, self.times_s))
         self._solved_at_s = other._solved_at_s
 
     def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None, time_s: float = 0.0) -> Plan:

@@ -462,8 +462,7 @@ class Scenario:
         the variations move obstacles in and the review draws fields in. Sampled from the road's
         exact reference curve where it was built from one (its curvature as designed, offset to the
         lane: ``kappa / (1 - d kappa)``); else fitted through the lane's polyline
-        (:meth:`ReferencePath.road_line`, whose curvature ripples by up to 1.5 % on a 30 m arc
-        given every 2 m)."""
+        (:meth:`ReferencePath.road_line`, which overshot the bundled 30 m arc's curvature by 3 %)."""
         reference = self.road.reference
         if reference is None:
             return ReferencePath.road_line(self.ego_lane.centre_xy_m)

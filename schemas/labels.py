@@ -8,8 +8,9 @@ from __future__ import annotations
 
 LABELS = ("good", "normal", "poor")
 #: A point of a path outside the classifier's training domain only because its manoeuvre so far
-#: is gentler than every training run in some lateral index: the classifier cannot rate it, but
-#: raising those indices to the gentlest training values would bring it inside. It gets no label.
+#: is gentler than the training runs in some lateral index: the classifier cannot rate it, but
+#: raising those indices to the typical training run's at its speed would bring it inside
+#: (:func:`models.domain.gentler_excess`). It gets no label.
 GENTLER_THAN_DOMAIN = "gentler_than_domain"
 #: A point of a path outside the training domain otherwise (harsher than every training run in
 #: some index, at a speed outside the training range, or an unseen mix): it gets no label.

@@ -393,7 +393,7 @@ def report_markdown(result: SuiteResult, figure_paths: dict[str, str], provenanc
             "",
             _markdown(table3),
             "",
-            "Points of every variation's path by the champion's label, each judged on the manoeuvre up to it as the training runs were; outside the training domain a point gets no label: `gentler_than_domain` counts the points whose manoeuvre so far is gentler than every training run in some lateral index and would lie inside if those indices were raised to the gentlest training values, `out_of_domain` the rest (harsher, at an untrained speed, or an unseen mix). The champion is the model planner B optimised: not a judge of B.",
+            "Points of every variation's path by the champion's label, each judged on the manoeuvre up to it as the training runs were; outside the training domain a point gets no label: `gentler_than_domain` counts the points whose manoeuvre so far is gentler than the training runs in some lateral index and would lie inside if those indices were raised to the typical training run's at that speed, `out_of_domain` the rest (harsher, at an untrained speed, or an unseen mix). The champion is the model planner B optimised: not a judge of B.",
             "",
             _markdown(result.tables["table3_points"]),
             "",
