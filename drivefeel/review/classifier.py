@@ -190,7 +190,9 @@ def classifier_markdown(data: ClassifierData, grid: Plane, held: np.ndarray, cen
 
 def classifier_blueprint(grid: Plane, scale: tuple[float, float]):
     """Two views from above on the scaled plane (the regions; the cost), both with the runs and the
-    centres, beside the info document. The views' origin is the root, so the scale at ``/classifier`` applies."""
+    centres, beside the info document. The views' origin is the root, so the scale at ``/classifier`` applies.
+    The side panels and the time panel start collapsed: the plane has no time, and the panels took
+    two fifths of a 1280 px window from it."""
     import rerun.blueprint as rrb
 
     sx, sy = scale
@@ -207,7 +209,10 @@ def classifier_blueprint(grid: Plane, scale: tuple[float, float]):
             view("cost", "confidence cost (0 at ease, 1 uneasy)"),
             rrb.TextDocumentView(origin="/classifier/info", name="classifier"),
             column_shares=[2, 2, 1],
-        )
+        ),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed"),
     )
 
 

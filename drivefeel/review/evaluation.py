@@ -620,7 +620,7 @@ def log_run(stream, name: str, run: Run, evaluation: Evaluation, rgb: tuple[int,
         if run.scenario.moving:
             stream.send_columns(f"{at}/scene/moving", indexes=index_columns(t_log, past_cm(t_log)), columns=rr.Boxes3D.columns(centers=moving_centres, half_sizes=moving_halves, quaternions=moving_yaws, colors=_rgb_column(MOVING_RGB, len(moving_centres)), fill_mode=[rr.components.FillMode.Solid] * len(moving_centres)).partition(lengths))
         if last_points:
-            stream.log(f"{at}/last_points", rr.Points3D([(x, y, 0.0) for x, y in last_points.values()], colors=[LAST_POINT_RGB[p] for p in last_points], labels=[f"{name}: {p} last point to steer" for p in last_points], radii=rr.components.Radius.ui_points(7.0)), static=True)
+            stream.log(f"{at}/last_points", rr.Points3D([(x, y, 0.0) for x, y in last_points.values()], colors=[LAST_POINT_RGB[p] for p in last_points], labels=[f"{name}: {p} last point to steer" for p in last_points], show_labels=False, radii=rr.components.Radius.ui_points(7.0)), static=True)
         stream.log(f"{at}/path", rr.LineStrips3D([path], colors=[rgb]), static=True)
         rows = np.arange(len(log)) if not scene else np.flatnonzero(log["plan_solve_s"].notna().to_numpy())  # the stretched copy at the planner's rate
         stream.send_columns(

@@ -385,7 +385,7 @@ def log_session(stream, data: SessionData, groups: list[Group]) -> None:
         obstacle_x = _obstacle_x_m(data.meta.set_index(data.meta["run_id"].astype(str)).loc[group.runs[0]])
         names = [f"{point} last point to steer, {metres:.2f} m before the obstacle" for point, metres in group.last_points_m.items()]
         for scene in ("", LATERAL_ROOT):
-            stream.log(f"{scene}/groups/{group.key}/last_points", rr.Points3D([[obstacle_x - d, 0.0, 0.0] for d in group.last_points_m.values()], colors=[LAST_POINT_RGB[p] for p in group.last_points_m], labels=names, radii=rr.components.Radius.ui_points(8.0)), static=True)
+            stream.log(f"{scene}/groups/{group.key}/last_points", rr.Points3D([[obstacle_x - d, 0.0, 0.0] for d in group.last_points_m.values()], colors=[LAST_POINT_RGB[p] for p in group.last_points_m], labels=names, show_labels=False, radii=rr.components.Radius.ui_points(8.0)), static=True)
         for (point, metres), name in zip(group.last_points_m.items(), names):
             entity = f"/groups/{group.key}/markers/{point}"
             marker_style(stream, entity, name, LAST_POINT_RGB[point])
