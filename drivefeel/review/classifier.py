@@ -36,7 +36,10 @@ if TYPE_CHECKING:
 
 #: How far the grid reaches beyond the data, as a share of the data's range on each axis.
 MARGIN = 0.1
-#: The cost heat map sits this far below the regions, so the two never fight for the same pixels.
+#: The two heat maps sit beneath the points (z = 0), each at its own height, so they never fight
+#: for the same pixels: a point is drawn as a disc facing the camera, and the half of it below a
+#: mesh at its own height was hidden (the training runs showed as half discs over the regions).
+REGIONS_Z = -0.02
 COST_Z = -0.01
 
 
@@ -246,7 +249,7 @@ def log_classifier(stream, data: ClassifierData, grid: Plane, held: np.ndarray) 
     predicted = data.model.predict(grid.X)
     _, _, cost = data.model.evaluate(grid.X)
     regions_rgb = np.array([LABEL_RGB[c] for c in predicted], np.uint8).reshape(*shape, 3)
-    stream.log("/classifier/regions", grid_mesh(grid.x, grid.y, regions_rgb), static=True)
+    stream.log("/classifier/regions", grid_mesh(grid.x, grid.y, regions_rgb, z=REGIONS_Z), static=True)
     stream.log("/classifier/cost", grid_mesh(grid.x, grid.y, colormap_rgb(cost.reshape(shape), 0.0, 1.0), z=COST_Z), static=True)
 
 

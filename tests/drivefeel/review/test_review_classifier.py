@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from drivefeel.review.classifier import classifier_blueprint, plane, record_classifier
+from drivefeel.review.classifier import REGIONS_Z, classifier_blueprint, plane, record_classifier
 from drivefeel.review.recording import LABEL_RGB, ReviewError, colormap_rgb
 from models import export
 from models.classifiers import CLASSIFIERS
@@ -108,7 +108,7 @@ def test_the_regions_are_the_models_predictions_and_the_cost_its_cost_on_the_gri
     X = plane_rows(doc, xx, yy, X_INDEX, Y_INDEX)
     assert np.allclose(doc["parameters"]["mean"], table[list(INDEX_COLUMNS)].mean(), rtol=1e-12, atol=0)  # the training data's mean
     [vertices] = rrd.column(static, "/classifier/regions", "Mesh3D:vertex_positions")
-    assert np.allclose(vertices, np.column_stack([xx.ravel(), yy.ravel(), np.zeros(xx.size)]), rtol=1e-6, atol=1e-6)
+    assert np.allclose(vertices, np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, REGIONS_Z)]), rtol=1e-6, atol=1e-6)
     predicted = model.predict(X)
     assert len(set(predicted)) >= 2  # the plane crosses a border: the colours say something
     assert rrd.column(static, "/classifier/regions", "Mesh3D:vertex_colors") == [rrd.packed([LABEL_RGB[c] for c in predicted])]
@@ -171,7 +171,7 @@ def test_a_template_model_shows_the_class_means_and_other_indices_their_plane(ru
     assert f"**not** the export's data_sha256 `{'0' * 64}`" in text
     xx, yy = expected_grid(table, "vx_mps", "yaw_rate_radps", 30)
     [vertices] = rrd.column(static, "/classifier/regions", "Mesh3D:vertex_positions")
-    assert np.allclose(vertices, np.column_stack([xx.ravel(), yy.ravel(), np.zeros(xx.size)]), rtol=1e-6, atol=1e-6)
+    assert np.allclose(vertices, np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, REGIONS_Z)]), rtol=1e-6, atol=1e-6)
     predicted = export.load(model).predict(plane_rows(json.loads(model.read_text()), xx, yy, "vx_mps", "yaw_rate_radps"))
     assert rrd.column(static, "/classifier/regions", "Mesh3D:vertex_colors") == [rrd.packed([LABEL_RGB[c] for c in predicted])]
 
