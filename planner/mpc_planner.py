@@ -94,10 +94,30 @@ from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance", "comfort")
 #: The status of a plan that IPOPT solved after fatrop failed (:meth:`PathPlanner.plan`).
 RESCUED = "rescued by ipopt"
+#: In the status of a plan solved a second time, insisting on the heavy constraints (:data:`HEAVY_INSISTS`).
+COMFORT_YIELDED = "comfort yielded"
 #: The lateral indices whose peaks over the manoeuvre the confidence term reads (an epigraph).
 PEAK_INDICES = LATERAL_INDICES
 #: The parameters of each moving obstacle at each predicted point (:meth:`PathPlanner._moving_rows`).
 MOVING_ROWS = 5
+#: The goal's parameters at each predicted point (:meth:`PathPlanner._goal_rows`): whether the
+#: point is the goal's deadline point, and the goal region's band of offsets there (low, high).
+GOAL_ROWS = 3
+#: Stations along the frame this far apart carry the goal region's band of offsets.
+GOAL_STATION_STEP_M = 0.5
+#: A plan that gave up more than this of a heavy soft constraint (the vehicle's limits, the road
+#: edges, the keep-outs, the last point to steer, the goal; in their units: m/s^2, m, rad) while
+#: it used comfort's slack is solved again with the heavy slacks' penalty times :data:`HEAVY_INSISTS`.
+HEAVY_SLACK_TOLERANCE = 1e-3
+#: The heavy penalty's factor in that second solve: the heavy constraints held as near hard, while
+#: comfort keeps its weight against tracking and the fields, so the plan stays as gentle as they
+#: allow. The heavy slacks' weight (1e3) is 10 times comfort's (1e2), not enough where the comfort
+#: slacks a safe path needs are spread over many stages and a keep-out's over a few: ZAM_Over-1_1's
+#: first plan gave up 1.13 m of the obstacle's keep-out at no vehicle slack and ran into it, so the
+#: loop braked (the same solve with heavy weights of 1e4 gave up 0.62 m, with 1e5 none, within the
+#: vehicle's limits). Cutting comfort's penalty instead (to 1 %) kept the keep-outs too but let
+#: the plans swerve at will: a lateral jerk of 34 m/s^3 on ZAM_Over-1_1.
+HEAVY_INSISTS = 1e2
 #: The epigraph's tightening: this much confidence cost per peak the size of the model's
 #: ``peak_scale`` (the training domain's largest), a thousandth of the class costs' range.
 TIGHTENING = 1e-3
@@ -123,6 +143,7 @@ class Plan:
     cost: float
     comfort_excess_mps2: float = 0.0
     peaks: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    comfort_yielded: bool = False  # solved again with the heavy constraints insisted on (see HEAVY_INSISTS)
 
 
 class PathPlanner:
@@ -167,6 +188,8 @@ class PathPlanner:
         self.side = float(self.obstacle_sides[first]) if first is not None else 1.0
         heavy, comfort = max(settings.slack_weight, 1.0), max(settings.comfort.slack_weight, 1.0)
         self._slack_scale = np.array([heavy, heavy, heavy, comfort])  # per SLACK_GROUPS (see _build)
+        self._goal_band = self._goal_in_frame()
+        self._confidence, self._twin = confidence, None
         self._build(confidence)
         self._solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # the last success's states, inputs and slacks
         self._solved_at_s = 0.0  # and the scenario time it planned from
@@ -179,6 +202,49 @@ class PathPlanner:
         s, d = self.frame.to_frenet(xy[:, 0], xy[:, 1])
         order = np.argsort(s)
         return s[order], d[order]
+
+    def _goal_in_frame(self) -> tuple[float, float, np.ndarray, np.ndarray, np.ndarray] | None:
+        """A goal with a time window as ``(t0, t1, s, low, high)``: the goal region's band of
+        offsets ``low..high`` across the road at stations ``s`` every :data:`GOAL_STATION_STEP_M`
+        along the frame (NaN where the region is not beside the frame's line); None without such
+        a goal. The region is read as the goal reads it: the car's centre inside it."""
+        goal = self.scenario.goal
+        if goal is None or goal.time_s is None:
+            return None
+        outlines = []
+        for points in goal.outline_xy_m:
+            ring = shapely.LineString([*points, points[0]])
+            xy = shapely.get_coordinates(shapely.line_interpolate_point(ring, np.linspace(0.0, ring.length, max(8, int(ring.length / 0.25) + 1))))
+            outlines.append(shapely.Polygon(np.column_stack(self.frame.to_frenet(xy[:, 0], xy[:, 1]))).buffer(0))
+        region = shapely.union_all(outlines)
+        s_low, _, s_high, _ = region.bounds
+        stations = np.arange(s_low, s_high + GOAL_STATION_STEP_M, GOAL_STATION_STEP_M)
+        low, high = np.full(stations.size, np.nan), np.full(stations.size, np.nan)
+        for i, station in enumerate(stations):
+            cut = region.intersection(shapely.LineString([(station, -1e3), (station, 1e3)]))
+            if not cut.is_empty:
+                _, low[i], _, high[i] = cut.bounds
+        return goal.time_s[0], goal.time_s[1], stations, low, high
+
+    def _goal_rows(self, predicted_x_m: np.ndarray, time_s: float) -> np.ndarray:
+        """Per predicted point (:data:`GOAL_ROWS` rows, points as columns): 1 at the goal's
+        deadline point, the last one in the goal's time window whose position along the road lies
+        beside the goal region, and the region's band of offsets there; all 0 where no point is
+        both (without a goal, before the region is in reach). One point, not every point beside the
+        region: CommonRoad's goal is reached at one time step, and a band on every point beside
+        the region asked for the return by its near end instead of its far one."""
+        if self._goal_band is None:
+            return np.zeros((0, predicted_x_m.size))
+        rows = np.zeros((GOAL_ROWS, predicted_x_m.size))
+        t0, t1, stations, low, high = self._goal_band
+        lo = np.interp(predicted_x_m, stations, low, left=np.nan, right=np.nan)
+        hi = np.interp(predicted_x_m, stations, high, left=np.nan, right=np.nan)
+        t = time_s + self.times_s
+        candidates = np.flatnonzero((t >= t0) & (t <= t1) & np.isfinite(lo) & np.isfinite(hi))
+        if len(candidates):
+            k = candidates[-1]
+            rows[:, k] = 1.0, lo[k], hi[k]
+        return rows
 
     def edges_at(self, s_m) -> tuple[np.ndarray, np.ndarray]:
         """The road's right and left edges as offsets from the frame's line at arc lengths ``s_m``."""
@@ -285,6 +351,8 @@ class PathPlanner:
         n_moving = len(self.moving)
         moving_k = casadi.SX.sym("moving", MOVING_ROWS * n_moving)
         moving_boxes = [self._moving_box(o, moving_k[MOVING_ROWS * i], moving_k[MOVING_ROWS * i + 1]) for i, o in enumerate(self.moving)]
+        n_goal = GOAL_ROWS if self._goal_band is not None else 0
+        goal_k = casadi.SX.sym("goal", n_goal)  # the deadline point's mask, and the goal region's band there
         indices, sideslip = out(xk[:6], uk, self.speed_mps)
         px, py, psi = xk[0], xk[1], xk[2]  # s, d and the heading error (planner.prediction.ROAD_STATES)
         psi_steady, steer_steady = self._heading_per_curvature * kappa_k, self._steer_per_curvature * kappa_k
@@ -311,6 +379,10 @@ class PathPlanner:
             g += [py + v.width_m / 2 + corner - sk[1] - (left_k - s.fields.edge_margin_m), py - v.width_m / 2 - corner + sk[1] - (right_k + s.fields.edge_margin_m)]
             lbg += [-casadi.inf, 0.0]
             ubg += [0.0, casadi.inf]
+        if n_goal:  # at the goal's deadline point the centre is inside the goal region's band, in the road-edge group (metres across the road, heavy)
+            g += [goal_k[0] * (py - goal_k[2]) - sk[1], goal_k[0] * (goal_k[1] - py) - sk[1]]
+            lbg += [-casadi.inf] * 2
+            ubg += [0.0] * 2
         for i, o in enumerate(self.obstacles):
             g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
         for i, box in enumerate(moving_boxes):
@@ -325,7 +397,7 @@ class PathPlanner:
             lbg += [0.0] * (2 * n_peaks)
             ubg += [casadi.inf] * (2 * n_peaks)
         cost = weight_k * (w.Q * j_track + j_scene) + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, moving_k], [cost, casadi.vertcat(*g)])
+        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, moving_k, goal_k], [cost, casadi.vertcat(*g)])
         if n_peaks:
             # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
             # R weighs it on the scale of the other terms, which are sums over the points
@@ -341,7 +413,7 @@ class PathPlanner:
         width = n_x + 1 + n_slack
         n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + MOVING_ROWS * n_moving * (n + 1))
+        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + (MOVING_ROWS * n_moving + n_goal) * (n + 1))
         x0, past = p[:6], p[6 : 6 + n_peaks]
         rest = p[6 + n_peaks :]
         onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
@@ -349,7 +421,10 @@ class PathPlanner:
         step_curvature = rest[5 * n + 5 : 6 * n + 5]  # each step's mean curvature: the road's turn over it by its length
         beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
         visible = rest[6 * n + 5 + n_obstacles * (n + 1) : 6 * n + 5 + n_obstacles * (n + 2)]
-        moving = casadi.reshape(rest[6 * n + 5 + n_obstacles * (n + 2) :], MOVING_ROWS * n_moving, n + 1)
+        moving_start = 6 * n + 5 + n_obstacles * (n + 2)
+        moving = casadi.reshape(rest[moving_start : moving_start + MOVING_ROWS * n_moving * (n + 1)], MOVING_ROWS * n_moving, n + 1)
+        goal_start = moving_start + MOVING_ROWS * n_moving * (n + 1)
+        goal = casadi.reshape(rest[goal_start : goal_start + n_goal * (n + 1)], n_goal, n + 1)
         self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
         self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
         self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
@@ -376,7 +451,7 @@ class PathPlanner:
             # which fatrop's stage structure cannot hold: with a confidence model it hit its
             # iteration limit on the first solve.
             weight = float(stage_weights[min(k, n - 1)])
-            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight, right_edge[k], left_edge[k], curvature[k], moving[:, k])
+            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight, right_edge[k], left_edge[k], curvature[k], moving[:, k], goal[:, k])
             objective += cost_k
             constraints.append(g_k)
             lower += lbg
@@ -588,7 +663,7 @@ class PathPlanner:
         heading = self.frame.heading_at(predicted_x)
         step_curvature = np.diff(heading) / np.maximum(np.diff(predicted_x), 1e-9)
         road = [right, left, self.frame.curvature_at(predicted_x), step_curvature]
-        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F")])
+        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F"), self._goal_rows(predicted_x, time_s).ravel(order="F")])
         arguments = {"x0": z0, "p": p, "lbx": self._lbx, "ubx": self._ubx, "lbg": self._lbg, "ubg": self._ubg}
         if self._multipliers is not None:
             arguments["lam_g0"] = self._multipliers
@@ -603,6 +678,19 @@ class PathPlanner:
             rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
             if rescued is not None and self._succeeded(rescued, rescue_stats):
                 result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"
+        iterations = int(stats.get("iter_count", 0))
+        yielded = False
+        if result is not None and self._succeeded(result, stats) and self._comfort_held_safety_back(np.array(result["x"]).ravel()):
+            insistent = self._insistent_twin()
+            z_first = z0.copy()
+            z_first[self._slack_index] *= (insistent._slack_scale / self._slack_scale)[:, None]
+            retry, retry_stats, retry_status = self._solve(insistent._solver, {k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
+            iterations += int(retry_stats.get("iter_count", 0))
+            if retry is not None and self._succeeded(retry, retry_stats):
+                z_retry = np.array(retry["x"]).ravel()
+                z_retry[self._slack_index] *= (self._slack_scale / insistent._slack_scale)[:, None]
+                result = {"x": z_retry, "f": retry["f"], "lam_g": retry["lam_g"]}
+                stats, status, yielded = retry_stats, f"{retry_status} ({COMFORT_YIELDED})", True
         elapsed = time.perf_counter() - start
         if result is None:
             return Plan(self.from_frame(X[:6]), U.ravel(), False, status, 0, elapsed, float("nan"))
@@ -614,7 +702,23 @@ class PathPlanner:
             self._multipliers = np.array(result["lam_g"]).ravel()
         group = SLACK_GROUPS.index("comfort")
         comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
-        return Plan(self.from_frame(X[:6]), U.ravel(), success, status, int(stats.get("iter_count", 0)), elapsed, float(result["f"]), comfort, X[6:, -1].copy())
+        return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), yielded)
+
+    def _insistent_twin(self) -> PathPlanner:
+        """This planner with the heavy slacks' weight times :data:`HEAVY_INSISTS` (the slacks'
+        scaling too, so fatrop's duals start near theirs: with the weight alone raised, its solves
+        hit the iteration limit), built at the first plan that needs it."""
+        if self._twin is None:
+            insistent = dataclasses.replace(self.settings, slack_weight=self.settings.slack_weight * HEAVY_INSISTS)
+            self._twin = PathPlanner(self.scenario, self.vehicle, self._confidence, insistent)
+        return self._twin
+
+    def _comfort_held_safety_back(self, z: np.ndarray) -> bool:
+        """Whether a solution gave up a heavy soft constraint (:data:`HEAVY_SLACK_TOLERANCE`) while using comfort's slack."""
+        slacks = z[self._slack_index] / self._slack_scale[:, None]
+        comfort = SLACK_GROUPS.index("comfort")
+        heavy = np.delete(slacks, comfort, axis=0)
+        return bool(heavy.max() > HEAVY_SLACK_TOLERANCE and slacks[comfort].max() > HEAVY_SLACK_TOLERANCE)
 
     @staticmethod
     def _solve(solver, arguments: dict):

@@ -55,19 +55,33 @@ def test_from_rest_the_car_speeds_up_comfortably_avoids_and_reaches_the_goal_in_
     assert s["min_clearance_m"] > 0.5 and abs(s["final_lateral_offset_m"]) < 0.3
 
 
-@pytest.mark.skipif(not COMMONROAD.is_dir(), reason=f"the shared CommonRoad scenarios are not at {COMMONROAD}")
 def test_where_no_swerve_clears_at_speed_the_car_brakes_while_it_swerves_and_passes():
-    """ZAM_Over-1_1: a 6 m x 3.5 m obstacle 27 m ahead at 20 m/s blocks the ego's lane; at that speed
-    no plan keeps the planner's margins (the first plans run into it), and stopping needs more than
-    the tyres give. Braking at the most while following the best plan, the loop replans at the
-    lower speed until a plan is safe."""
-    result = run_closed_loop(resolve_scenario(str(COMMONROAD / "ZAM_Over-1_1.xml")), CAR, settings=FAST)
+    """A 4 m x 1.8 m obstacle 18 m ahead of the car's front at 20 m/s blocks its lane: no plan
+    keeps the planner's margins there within the vehicle's limits (the first plans run into it),
+    and stopping needs more than the tyres give. Braking at the most while following the best
+    plan, the loop replans at the lower speed until a plan is safe."""
+    obstacle = StaticObstacle(22.0, 0.0, 4.0, 1.8, name="obstacle")
+    result = run_closed_loop(Scenario("late", ROAD, EgoStart(0, 0.0, 0.0, 20.0), 6.0, (obstacle,)), CAR, settings=FAST)
     s, log = result.summary, result.log
     assert not s["collision"] and not s["left_road"], s
     assert log["mode"].iloc[0] == SWERVE_AND_BRAKE and (result.fallbacks["fallback"] == SWERVE_AND_BRAKE).all()
     braked = log["vx_mps"].min()
     assert braked < 19.0  # it did brake
     assert log["mode"].iloc[-1] == "plan" and log["vx_mps"].iloc[-1] > braked  # and sped up again after a safe plan
+
+
+@pytest.mark.skipif(not COMMONROAD.is_dir(), reason=f"the shared CommonRoad scenarios are not at {COMMONROAD}")
+def test_zam_over_reaches_its_goal_at_speed_without_a_fallback():
+    """ZAM_Over-1_1: a 6 m x 3.5 m obstacle 27 m ahead at 20 m/s blocks the ego's lane and the goal
+    is back in the lane within 3 s. The planner's first solves gave up the keep-out for comfort
+    and the loop braked, to 17 m/s, and ran out of time 2.4 m off the lane; with the second solve
+    that insists on the heavy constraints, and the goal's deadline, it keeps its speed and arrives.
+    Not comfortably: no path reaches the goal within nuPlan's lateral jerk (docs/planner.md)."""
+    result = run_closed_loop(resolve_scenario(str(COMMONROAD / "ZAM_Over-1_1.xml")), CAR, settings=FAST)
+    s, log = result.summary, result.log
+    assert s["outcome"] == "goal_reached" and not s["collision"] and not s["left_road"] and s["fallbacks"] == 0, s
+    assert log["vx_mps"].min() > 19.0
+    assert s["plans_comfort_yielded"] > 0 and s["plans_beyond_comfort"] > 0
 
 
 def test_the_planner_sees_a_faster_car_coming_up_in_the_next_lane():

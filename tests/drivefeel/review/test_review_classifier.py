@@ -9,7 +9,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from drivefeel.review.classifier import REGIONS_Z, classifier_blueprint, plane, record_classifier
+from drivefeel.review.classifier import (
+    REGIONS_Z,
+    classifier_blueprint,
+    plane,
+    record_classifier,
+)
 from drivefeel.review.recording import LABEL_RGB, ReviewError, colormap_rgb
 from models import export
 from models.classifiers import CLASSIFIERS
