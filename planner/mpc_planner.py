@@ -95,7 +95,7 @@ SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance", "comfort")
 #: The status of a plan that IPOPT solved after fatrop failed (:meth:`PathPlanner.plan`).
 RESCUED = "rescued by ipopt"
 #: In the status of a plan solved a second time, insisting on the heavy constraints (:data:`HEAVY_INSISTS`).
-COMFORT_YIELDED = "comfort yielded"
+SAFETY_INSISTED = "safety insisted"
 #: The lateral indices whose peaks over the manoeuvre the confidence term reads (an epigraph).
 PEAK_INDICES = LATERAL_INDICES
 #: The parameters of each moving obstacle at each predicted point (:meth:`PathPlanner._moving_rows`).
@@ -106,13 +106,14 @@ GOAL_ROWS = 3
 #: Stations along the frame this far apart carry the goal region's band of offsets.
 GOAL_STATION_STEP_M = 0.5
 #: A plan that gave up more than this of a heavy soft constraint (the vehicle's limits, the road
-#: edges, the keep-outs, the last point to steer, the goal; in their units: m/s^2, m, rad) while
-#: it used comfort's slack is solved again with the heavy slacks' penalty times :data:`HEAVY_INSISTS`.
+#: edges, the keep-outs, the last point to steer, the goal; in their units: m/s^2, m, rad) is
+#: solved again with the heavy slacks' penalty times :data:`HEAVY_INSISTS`.
 HEAVY_SLACK_TOLERANCE = 1e-3
 #: The heavy penalty's factor in that second solve: the heavy constraints held as near hard, while
-#: comfort keeps its weight against tracking and the fields, so the plan stays as gentle as they
-#: allow. The heavy slacks' weight (1e3) is 10 times comfort's (1e2), not enough where the comfort
-#: slacks a safe path needs are spread over many stages and a keep-out's over a few: ZAM_Over-1_1's
+#: comfort and the confidence term keep their weights against tracking and the fields, so the plan
+#: stays as gentle as they allow. The heavy slacks' weight (1e3) is 10 times comfort's (1e2), not
+#: enough where the comfort slacks a safe path needs are spread over many stages and a keep-out's
+#: over a few (or where the confidence term weighs against it, with a model): ZAM_Over-1_1's
 #: first plan gave up 1.13 m of the obstacle's keep-out at no vehicle slack and ran into it, so the
 #: loop braked (the same solve with heavy weights of 1e4 gave up 0.62 m, with 1e5 none, within the
 #: vehicle's limits). Cutting comfort's penalty instead (to 1 %) kept the keep-outs too but let
@@ -143,7 +144,7 @@ class Plan:
     cost: float
     comfort_excess_mps2: float = 0.0
     peaks: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    comfort_yielded: bool = False  # solved again with the heavy constraints insisted on (see HEAVY_INSISTS)
+    safety_insisted: bool = False  # solved again with the heavy constraints insisted on (see HEAVY_INSISTS)
 
 
 class PathPlanner:
@@ -668,29 +669,25 @@ class PathPlanner:
         if self._multipliers is not None:
             arguments["lam_g0"] = self._multipliers
         start = time.perf_counter()
-        result, stats, status = self._solve(self._solver, arguments)
-        if self.settings.solver == "fatrop" and (result is None or not self._succeeded(result, stats)):
-            # fatrop's Riccati steps drop what couples stages and can stall where IPOPT's full
-            # factorisation converges (a 60 km/h slalom: fatrop hit its iteration limit, the loop
-            # braked into the second obstacle; IPOPT planned it, clearance 1.26 m)
-            if self._rescue is None:
-                self._rescue = casadi.nlpsol("planner_rescue", "ipopt", self._nlp, {**self._solver_options("ipopt"), "expand": True})
-            rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
-            if rescued is not None and self._succeeded(rescued, rescue_stats):
-                result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"
+        result, stats, status = self._solve_rescued(arguments)
         iterations = int(stats.get("iter_count", 0))
-        yielded = False
-        if result is not None and self._succeeded(result, stats) and self._comfort_held_safety_back(np.array(result["x"]).ravel()):
+        insisted = False
+        if result is not None and self._succeeded(result, stats) and self._gave_up_safety(np.array(result["x"]).ravel()):
             insistent = self._insistent_twin()
             z_first = z0.copy()
             z_first[self._slack_index] *= (insistent._slack_scale / self._slack_scale)[:, None]
-            retry, retry_stats, retry_status = self._solve(insistent._solver, {k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
+            retry, retry_stats, retry_status = insistent._solve_rescued({k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
             iterations += int(retry_stats.get("iter_count", 0))
-            if retry is not None and self._succeeded(retry, retry_stats):
-                z_retry = np.array(retry["x"]).ravel()
+            z_retry = None if retry is None else np.array(retry["x"]).ravel()
+            if z_retry is not None:
                 z_retry[self._slack_index] *= (self._slack_scale / insistent._slack_scale)[:, None]
+            # taken only where it keeps every heavy constraint: one that still gives some up is no
+            # safer for it (18 m ahead of an obstacle at 20 m/s such plans kept clear of it on paper,
+            # so the loop, which checks the footprints, took them, and the car hit it at speed;
+            # the first plan, refused, had braked it to 13 m/s first)
+            if z_retry is not None and self._succeeded(retry, retry_stats) and not self._gave_up_safety(z_retry):
                 result = {"x": z_retry, "f": retry["f"], "lam_g": retry["lam_g"]}
-                stats, status, yielded = retry_stats, f"{retry_status} ({COMFORT_YIELDED})", True
+                stats, status, insisted = retry_stats, f"{retry_status} ({SAFETY_INSISTED})", True
         elapsed = time.perf_counter() - start
         if result is None:
             return Plan(self.from_frame(X[:6]), U.ravel(), False, status, 0, elapsed, float("nan"))
@@ -702,7 +699,7 @@ class PathPlanner:
             self._multipliers = np.array(result["lam_g"]).ravel()
         group = SLACK_GROUPS.index("comfort")
         comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
-        return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), yielded)
+        return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), insisted)
 
     def _insistent_twin(self) -> PathPlanner:
         """This planner with the heavy slacks' weight times :data:`HEAVY_INSISTS` (the slacks'
@@ -713,12 +710,25 @@ class PathPlanner:
             self._twin = PathPlanner(self.scenario, self.vehicle, self._confidence, insistent)
         return self._twin
 
-    def _comfort_held_safety_back(self, z: np.ndarray) -> bool:
-        """Whether a solution gave up a heavy soft constraint (:data:`HEAVY_SLACK_TOLERANCE`) while using comfort's slack."""
-        slacks = z[self._slack_index] / self._slack_scale[:, None]
-        comfort = SLACK_GROUPS.index("comfort")
-        heavy = np.delete(slacks, comfort, axis=0)
-        return bool(heavy.max() > HEAVY_SLACK_TOLERANCE and slacks[comfort].max() > HEAVY_SLACK_TOLERANCE)
+    def _gave_up_safety(self, z: np.ndarray) -> bool:
+        """Whether a solution gave up more than :data:`HEAVY_SLACK_TOLERANCE` of a heavy soft constraint."""
+        heavy = np.delete(z[self._slack_index] / self._slack_scale[:, None], SLACK_GROUPS.index("comfort"), axis=0)
+        return bool(heavy.max() > HEAVY_SLACK_TOLERANCE)
+
+    def _solve_rescued(self, arguments: dict):
+        """``(result, stats, status)`` of the chosen solver, or of IPOPT where fatrop failed.
+
+        fatrop's Riccati steps drop what couples stages and can stall where IPOPT's full
+        factorisation converges (a 60 km/h slalom: fatrop hit its iteration limit, the loop braked
+        into the second obstacle; IPOPT planned it, clearance 1.26 m)."""
+        result, stats, status = self._solve(self._solver, arguments)
+        if self.settings.solver == "fatrop" and (result is None or not self._succeeded(result, stats)):
+            if self._rescue is None:
+                self._rescue = casadi.nlpsol("planner_rescue", "ipopt", self._nlp, {**self._solver_options("ipopt"), "expand": True})
+            rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
+            if rescued is not None and self._succeeded(rescued, rescue_stats):
+                result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"
+        return result, stats, status
 
     @staticmethod
     def _solve(solver, arguments: dict):

@@ -66,9 +66,9 @@ from foundation.catalog import LoopRunFolder
 from foundation.files import write_json, write_parquet
 from planner.commonroad import read_commonroad
 from planner.mpc_planner import (
-    COMFORT_YIELDED,
     PEAK_INDICES,
     RESCUED,
+    SAFETY_INSISTED,
     PathPlanner,
     Plan,
 )
@@ -694,7 +694,7 @@ def summarise(scenario: Scenario, vehicle: VehicleParams, log: pd.DataFrame, fal
         "planner_solves": int(len(solves)),
         "plans_stitched": int((log["plan_stitched"] == 1).sum()),
         "planner_rescues": int(log["plan_status"].astype(str).str.startswith(RESCUED).sum()),
-        "plans_comfort_yielded": int(log["plan_status"].astype(str).str.contains(COMFORT_YIELDED, regex=False).sum()),
+        "plans_safety_insisted": int(log["plan_status"].astype(str).str.contains(SAFETY_INSISTED, regex=False).sum()),
         "planner_solve_median_ms": float(np.median(solves)) if len(solves) else None,
         "planner_solve_p95_ms": float(np.percentile(solves, 95)) if len(solves) else None,
         "planner_solve_max_ms": float(solves.max()) if len(solves) else None,
@@ -790,7 +790,7 @@ def format_summary(summary: dict) -> str:
     back = summary["back_in_lane_s"]
     lines.append(f"  back in lane       {'never left it' if back == 0.0 else ('not by the end' if back is None else f'at {back:.2f} s')} (final offset {summary['final_lateral_offset_m']:+.2f} m)")
     lines.append(
-        f"  planner solves     {summary['planner_solves']} ({summary['planner_rescues']} rescued by IPOPT after fatrop failed; {summary['plans_comfort_yielded']} solved again with comfort yielding to safety), median {number(summary['planner_solve_median_ms'], ' ms')}, p95 {number(summary['planner_solve_p95_ms'], ' ms')}, max {number(summary['planner_solve_max_ms'], ' ms')}; tracker median {number(summary['tracker_solve_median_ms'], ' ms', 3)}"
+        f"  planner solves     {summary['planner_solves']} ({summary['planner_rescues']} rescued by IPOPT after fatrop failed; {summary['plans_safety_insisted']} solved again insisting on safety), median {number(summary['planner_solve_median_ms'], ' ms')}, p95 {number(summary['planner_solve_p95_ms'], ' ms')}, max {number(summary['planner_solve_max_ms'], ' ms')}; tracker median {number(summary['tracker_solve_median_ms'], ' ms', 3)}"
     )
     kinds = ", ".join(f"{count} {kind}" for kind, count in summary["fallbacks_by_kind"].items())
     lines.append(f"  fallbacks          {summary['fallbacks']}" + (f" ({kinds})" if kinds else ""))

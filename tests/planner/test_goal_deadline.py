@@ -10,8 +10,8 @@ import pytest
 from drivefeel.experiments.closedloop import _Safety
 from planner.commonroad import read_commonroad
 from planner.mpc_planner import (
-    COMFORT_YIELDED,
     HEAVY_SLACK_TOLERANCE,
+    SAFETY_INSISTED,
     SLACK_GROUPS,
     PathPlanner,
 )
@@ -72,7 +72,7 @@ def test_zam_over_the_first_plan_keeps_the_keep_out_and_meets_the_goal_at_its_de
     scenario = read_commonroad(OVER)
     planner = PathPlanner(scenario, CAR)
     plan = planner.plan(start(scenario), time_s=0.0)
-    assert plan.success and plan.comfort_yielded and COMFORT_YIELDED in plan.status
+    assert plan.success and plan.safety_insisted and SAFETY_INSISTED in plan.status
     assert _Safety(scenario, CAR).unsafe(plan.states, planner.times_s) == ""
     slacks = planner._solution[2] / planner._slack_scale[:, None]
     assert np.delete(slacks, SLACK_GROUPS.index("comfort"), axis=0).max() <= HEAVY_SLACK_TOLERANCE
@@ -90,4 +90,4 @@ def test_zam_over_the_first_plan_keeps_the_keep_out_and_meets_the_goal_at_its_de
 def test_a_plan_that_needs_no_more_than_comfort_is_solved_once():
     scenario = load_bundled("single_obstacle_30kmh")
     plan = PathPlanner(scenario, CAR).plan(start(scenario), time_s=0.0)
-    assert plan.success and not plan.comfort_yielded and COMFORT_YIELDED not in plan.status
+    assert plan.success and not plan.safety_insisted and SAFETY_INSISTED not in plan.status

@@ -81,7 +81,7 @@ def test_zam_over_reaches_its_goal_at_speed_without_a_fallback():
     s, log = result.summary, result.log
     assert s["outcome"] == "goal_reached" and not s["collision"] and not s["left_road"] and s["fallbacks"] == 0, s
     assert log["vx_mps"].min() > 19.0
-    assert s["plans_comfort_yielded"] > 0 and s["plans_beyond_comfort"] > 0
+    assert s["plans_safety_insisted"] > 0 and s["plans_beyond_comfort"] > 0
 
 
 def test_the_planner_sees_a_faster_car_coming_up_in_the_next_lane():
