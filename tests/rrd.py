@@ -54,6 +54,18 @@ def column(found: dict[str, pa.Table], entity: str, component: str) -> list:
     return found[entity].column(component).to_pylist()
 
 
+def heat_map(found: dict[str, pa.Table], entity: str) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+    """A heat map of :func:`drivefeel.review.recording.grid_mesh`: its grid's x and y (from the
+    rectangle's corners and the texture's size), its height z and its pixels (len(y), len(x), 3)."""
+    [corners] = column(found, entity, "Mesh3D:vertex_positions")
+    [[image]] = column(found, entity, "Mesh3D:albedo_texture_format")
+    [[pixels]] = column(found, entity, "Mesh3D:albedo_texture_buffer")
+    corners = np.asarray(corners, float)
+    (x0, y0, z), (x1, y1, _) = corners[0], corners[2]
+    width, height = image["width"], image["height"]
+    return np.linspace(x0, x1, width), np.linspace(y0, y1, height), float(z), np.asarray(pixels, np.uint8).reshape(height, width, 3)
+
+
 def scalars(found: dict[str, pa.Table], entity: str) -> tuple[np.ndarray, np.ndarray]:
     """A time series: its times (s) and values."""
     table = found[entity]

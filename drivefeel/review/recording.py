@@ -182,18 +182,28 @@ def colormap_rgb(values, vmin: float, vmax: float, name: str = "viridis") -> np.
 
 
 def grid_mesh(x: np.ndarray, y: np.ndarray, rgb: np.ndarray, z: float = 0.0):
-    """A flat heat map: ``rr.Mesh3D`` over the grid x by y (z constant), vertex ``rgb`` of shape (len(y), len(x), 3).
+    """A flat heat map over the evenly spaced grid x by y (z constant): ``rr.Mesh3D``, one rectangle
+    from (x[0], y[0]) to (x[-1], y[-1]) textured with the image ``rgb`` of shape (len(y), len(x), 3),
+    whose pixel (i, j) is at (x[j], y[i]) (row-major over y, as :func:`planner.fields.on_grid`
+    returns values; texture coordinates on the first and last pixels' centres).
 
-    Vertex (i, j) sits at (x[j], y[i]); row-major, as :func:`planner.fields.on_grid` returns values.
+    A textured rectangle rather than a mesh with a coloured vertex per grid node: the nodes'
+    positions, colours and triangles took 4.7 MB of the demo evaluation's 12.7 MB recording, its
+    heat maps; the image is 3 bytes a node.
     """
     import rerun as rr
 
-    xx, yy = np.meshgrid(np.asarray(x, float), np.asarray(y, float))
-    positions = np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, z)])
+    x, y = np.asarray(x, float), np.asarray(y, float)
     nx, ny = len(x), len(y)
-    corner = (np.arange(ny - 1)[:, None] * nx + np.arange(nx - 1)[None, :]).ravel()
-    triangles = np.concatenate([np.column_stack([corner, corner + 1, corner + nx + 1]), np.column_stack([corner, corner + nx + 1, corner + nx])])
-    return rr.Mesh3D(vertex_positions=positions, triangle_indices=triangles, vertex_colors=np.asarray(rgb, np.uint8).reshape(-1, 3))
+    u0, u1 = 0.5 / nx, 1.0 - 0.5 / nx
+    v0, v1 = 0.5 / ny, 1.0 - 0.5 / ny
+    corners = [(x[0], y[0], z), (x[-1], y[0], z), (x[-1], y[-1], z), (x[0], y[-1], z)]
+    return rr.Mesh3D(
+        vertex_positions=corners,
+        triangle_indices=[(0, 1, 2), (0, 2, 3)],
+        vertex_texcoords=[(u0, v0), (u1, v0), (u1, v1), (u0, v1)],
+        albedo_texture=np.ascontiguousarray(np.asarray(rgb, np.uint8).reshape(ny, nx, 3)),
+    )
 
 
 def top_down(centre_xy: tuple[float, float], height_m: float):

@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from drivefeel.review.classifier import (
+    COST_Z,
     REGIONS_Z,
     classifier_blueprint,
     plane,
@@ -112,17 +113,15 @@ def test_the_regions_are_the_models_predictions_and_the_cost_its_cost_on_the_gri
     xx, yy = expected_grid(table, X_INDEX, Y_INDEX, GRID)
     X = plane_rows(doc, xx, yy, X_INDEX, Y_INDEX)
     assert np.allclose(doc["parameters"]["mean"], table[list(INDEX_COLUMNS)].mean(), rtol=1e-12, atol=0)  # the training data's mean
-    [vertices] = rrd.column(static, "/classifier/regions", "Mesh3D:vertex_positions")
-    assert np.allclose(vertices, np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, REGIONS_Z)]), rtol=1e-6, atol=1e-6)
+    x, y, z, regions = rrd.heat_map(static, "/classifier/regions")
+    assert np.allclose(x, xx[0], rtol=1e-6, atol=1e-6) and np.allclose(y, yy[:, 0], rtol=1e-6, atol=1e-6) and z == pytest.approx(REGIONS_Z)
     predicted = model.predict(X)
     assert len(set(predicted)) >= 2  # the plane crosses a border: the colours say something
-    assert rrd.column(static, "/classifier/regions", "Mesh3D:vertex_colors") == [rrd.packed([LABEL_RGB[c] for c in predicted])]
-    [cost_vertices] = rrd.column(static, "/classifier/cost", "Mesh3D:vertex_positions")
-    assert np.allclose(np.asarray(cost_vertices)[:, :2], np.asarray(vertices)[:, :2]) and np.allclose(np.asarray(cost_vertices)[:, 2], -0.01)
+    assert np.array_equal(regions.reshape(-1, 3), np.array([LABEL_RGB[c] for c in predicted], np.uint8))
+    cost_x, cost_y, cost_z, cost_pixels = rrd.heat_map(static, "/classifier/cost")
+    assert np.allclose(cost_x, x) and np.allclose(cost_y, y) and cost_z == pytest.approx(COST_Z) and COST_Z > REGIONS_Z
     _, _, cost = model.evaluate(X)
-    assert rrd.column(static, "/classifier/cost", "Mesh3D:vertex_colors") == [rrd.packed(colormap_rgb(cost, 0.0, 1.0))]
-    [triangles] = rrd.column(static, "/classifier/regions", "Mesh3D:triangle_indices")
-    assert len(triangles) == 2 * (GRID - 1) ** 2
+    assert np.array_equal(cost_pixels.reshape(-1, 3), colormap_rgb(cost, 0.0, 1.0).reshape(-1, 3))
 
 
 def test_the_view_is_scaled_by_the_models_standardisation(static, model_path):
@@ -175,10 +174,10 @@ def test_a_template_model_shows_the_class_means_and_other_indices_their_plane(ru
     assert "the class means of the runs shown (a template model stores no centres)" in text
     assert f"**not** the export's data_sha256 `{'0' * 64}`" in text
     xx, yy = expected_grid(table, "vx_mps", "yaw_rate_radps", 30)
-    [vertices] = rrd.column(static, "/classifier/regions", "Mesh3D:vertex_positions")
-    assert np.allclose(vertices, np.column_stack([xx.ravel(), yy.ravel(), np.full(xx.size, REGIONS_Z)]), rtol=1e-6, atol=1e-6)
+    x, y, _, regions = rrd.heat_map(static, "/classifier/regions")
+    assert np.allclose(x, xx[0], rtol=1e-6, atol=1e-6) and np.allclose(y, yy[:, 0], rtol=1e-6, atol=1e-6)
     predicted = export.load(model).predict(plane_rows(json.loads(model.read_text()), xx, yy, "vx_mps", "yaw_rate_radps"))
-    assert rrd.column(static, "/classifier/regions", "Mesh3D:vertex_colors") == [rrd.packed([LABEL_RGB[c] for c in predicted])]
+    assert np.array_equal(regions.reshape(-1, 3), np.array([LABEL_RGB[c] for c in predicted], np.uint8))
 
 
 @pytest.mark.parametrize(

@@ -270,9 +270,8 @@ def test_the_field_is_the_planners_cost_field_on_a_log_colour_scale_under_the_ro
     top = max(entry["weights"]["S"] for entry in summary["scenarios"].values()) / settings.xi
     for run, entity in (("B", "/fields/single_obstacle_30kmh_S50_L10"), ("double_obstacle", "/fields/double_obstacle_30kmh_S20_L10")):
         scenario, log = scenario_of(summary, run), log_of(folder, run)
-        positions = np.array(rrd.column(static, entity, "Mesh3D:vertex_positions")[0])
-        x, y = np.unique(positions[:, 0]), np.unique(positions[:, 1])
-        assert len(positions) == len(x) * len(y) and np.all(positions[:, 2] == np.float32(-0.05))
+        x, y, z, pixels = rrd.heat_map(static, entity)
+        assert z == np.float32(-0.05)
         right, left = scenario.road.right_edge_xy_m[0][1], scenario.road.left_edge_xy_m[0][1]
         assert y[0] == pytest.approx(right) and y[-1] == pytest.approx(left)
         assert x[0] <= min(o.x_m - o.length_m for o in scenario.obstacles) - 20 and x[-1] >= max(o.x_m + o.length_m for o in scenario.obstacles) + 20  # the manoeuvre and more
@@ -280,8 +279,7 @@ def test_the_field_is_the_planners_cost_field_on_a_log_colour_scale_under_the_ro
         w = scenario.weights
         values = w.S * fields.on_grid(fields.obstacle_field(list(scenario.obstacles), CAR.length_m, CAR.width_m, settings), x, y) + w.L * fields.on_grid(fields.road_field(right, left, CAR.width_m, settings), x, y)
         assert values.max() > 100 * max(values.min(), 1e-9)  # a heat map with something to show
-        expected = rrd.packed(field_rgb(values, top))
-        assert rrd.column(static, entity, "Mesh3D:vertex_colors")[0] == expected
+        assert np.array_equal(pixels, field_rgb(values, top).reshape(pixels.shape))
 
 
 def test_the_same_folder_recorded_twice_gives_the_same_content(folder, recording, tmp_path):
