@@ -7,7 +7,8 @@ manoeuvres a second one, ``past_obstacle_cm`` (how far the car is past the obsta
 along the road, whole cm, negative before it: runs line up on it), and no wall-clock
 ``log_time``, so the same input gives the same content. Planes (paths, roads, fields, index
 spaces) are logged in 3D with z = 0 under ISO 8855 view coordinates (x forward, y left, z up)
-and shown from above, framed on the manoeuvre; heat maps are coloured meshes. A scene that may
+and shown from above, framed on the manoeuvre; heat maps are one rectangle textured with the map
+(:func:`drivefeel.review.recording.grid_mesh`). A scene that may
 be stretched across is logged a second time under ``/lateral_x5``, whose Transform3D scales y
 by 5: the views of it say "lateral ×5". Plots have no legend; their names say how runs are
 coloured (by label in sessions, by planner and run in evaluations).
@@ -32,7 +33,7 @@ Classifier recordings (:mod:`drivefeel.review.classifier`), recording id ``class
     /classifier/info                  TextDocument  model, training data, the plane's two indices and where it cuts the others
     /classifier/training/<label>      Points3D      training runs over the two indices, coloured by label
     /classifier/centres               Points3D      class centres, labelled
-    /classifier/regions               Mesh3D        the champion's decision regions (class colour per grid vertex)
+    /classifier/regions               Mesh3D        the champion's decision regions (class colour per grid node, a pixel each)
     /classifier/cost                  Mesh3D        the confidence cost as a heat map
 
 Evaluation recordings (:mod:`drivefeel.review.evaluation`), recording id ``evaluation:<name>``::
