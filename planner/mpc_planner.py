@@ -108,6 +108,38 @@ def _resampled(rows: np.ndarray, times_s: np.ndarray, at_s: np.ndarray) -> np.nd
     return np.array([np.interp(at_s, times_s, row) for row in rows])
 
 
+def _stage_derivatives(z, p, W, X_next, Q, stages, n_x: int) -> dict[str, casadi.Function]:
+    """The NLP's objective and its gradient, the constraint Jacobian and the Lagrangian's Hessian
+    (CasADi's ``nlp_f``, ``nlp_grad_f``, ``nlp_jac_g`` and ``nlp_hess_l``, same inputs and outputs)
+    assembled from each stage's own, which its SX functions give in closed form (``stages``: the
+    cost and its gradient, the Jacobian, the Hessian of each stage): stage k's constraints depend on
+    its variables ``W[k]`` and the next state ``X_next[k]`` (which follow in z), its Lagrangian is
+    quadratic in ``W[k]`` alone (the next state enters linearly). CasADi's AD of the MX graph
+    instead runs 15 forward directions (the Jacobian's colours) and 6 forward-over-adjoint ones
+    (the Hessian's) through every stage, and its objective evaluates the dynamics too."""
+    costs = [cost(W[k], Q[k]) for k, (cost, _, _) in enumerate(stages)]
+    lam_f = casadi.MX.sym("lam_f")
+    jacobians = [jac(W[k], X_next[k], Q[k]) for k, (_, jac, _) in enumerate(stages)]
+    sizes = [c.shape[0] for c, _ in jacobians]
+    lam_g = casadi.MX.sym("lam_g", sum(sizes))
+    rows = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    n_z, g, blocks, gradients, hessians = z.shape[0], [], [], [], []
+    for k, ((c, jacobian), (_, _, hess)) in enumerate(zip(jacobians, stages)):
+        start = k * W[0].shape[0]
+        blocks.append(casadi.horzcat(casadi.MX(c.shape[0], start), jacobian, casadi.MX(c.shape[0], n_z - start - jacobian.shape[1])))
+        g.append(c)
+        before = lam_g[rows[k - 1] : rows[k - 1] + n_x] if k else casadi.MX(0, 1)
+        gradient, hessian = hess(W[k], X_next[k], Q[k], lam_f, lam_g[rows[k] : rows[k + 1]], before)
+        gradients.append(gradient)
+        hessians.append(hessian)
+    return {
+        "nlp_f": casadi.Function("nlp_f", [z, p], [sum(f for f, _ in costs)], ["x", "p"], ["f"]),
+        "nlp_grad_f": casadi.Function("nlp_grad_f", [z, p], [casadi.vertcat(*[gradient for _, gradient in costs])], ["x", "p"], ["grad_f_x"]),
+        "nlp_jac_g": casadi.Function("nlp_jac_g", [z, p], [casadi.vertcat(*g), casadi.vertcat(*blocks)], ["x", "p"], ["g", "jac_g_x"]),
+        "nlp_hess_l": casadi.Function("nlp_hess_l", [z, p, lam_f, lam_g], [casadi.vertcat(*gradients), casadi.diagcat(*hessians)], ["x", "p", "lam_f", "lam_g"], ["grad_gamma_x", "hess_gamma_x_x"]),
+    }
+
+
 @dataclass
 class Plan:
     """One solve: the predicted states (N+1 x 6), inputs (N), outputs and the solver's report; the
@@ -245,10 +277,17 @@ class PathPlanner:
         The decision vector is ordered by stage, ``x_0, u_0, slack_0, x_1, ..., x_N, slack_N``,
         and the constraints too: ``x_{k+1} - F(x_k, u_k)`` first, then stage k's path constraints
         (stage 0's begin with ``x_0 = state``). fatrop needs that order to detect the OCP's
-        structure; the other solvers do not mind it. One SX function holds a stage's cost and path
-        constraints and the MX graph calls it N + 1 times, so the generated C stays small (the
-        flat SX graph took 87-144 s of gcc against 3-6 s); the interpreted solver expands the
-        graph back to SX, which CasADi's virtual machine runs 5-10 times faster than MX.
+        structure; the other solvers do not mind it. One SX function per kind of stage holds a
+        stage's cost and its block of constraints and the MX graph calls one per stage, so the
+        generated C stays small (the flat SX graph took 87-144 s of gcc against 3-6 s); the
+        interpreted solver expands the graph back to SX, which CasADi's virtual machine runs 5-10
+        times faster than MX. The compiled fatrop solver takes the constraint Jacobian and the
+        Lagrangian's Hessian from each stage's SX function in closed form
+        (:func:`_stage_derivatives`), not from CasADi's AD of the MX graph: on
+        single_obstacle_30kmh's receding-horizon run (callgrind, planner A) the Jacobian and the
+        Hessian took 0.50M instructions per fatrop iteration instead of 1.46M (5.26M to 4.42M in
+        all), the same values to rounding; the objective and its gradient come from the stages too
+        (the MX graph's evaluated the dynamics as well).
 
         With a confidence model, each stage's state also carries the manoeuvre's peaks of the four
         lateral indices (an epigraph): ``peak_{k+1} = peak_k``, ``|index_k| <= peak_k`` at every
@@ -353,36 +392,76 @@ class PathPlanner:
         self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
         self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
         self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
-        X = [z[self._x_index[:, k]] for k in range(n + 1)]
-        U = [z[int(self._u_index[0, k])] for k in range(n)]
-        S = [z[self._slack_index[:, k]] for k in range(n + 1)]
-        objective, constraints, lower, upper = 0, [], [], []
-        for k in range(n + 1):
-            if k < n:
-                following = steps[float(dts[k])](X[k][:6], U[k], step_curvature[k])
-                constraints.append(X[k + 1] - (casadi.vertcat(following, X[k][6:]) if n_peaks else following))
-                lower += [0.0] * n_x
-                upper += [0.0] * n_x
-            if k == 0:
-                constraints.append(X[0][:6] - x0)
-                lower += [0.0] * 6
-                upper += [0.0] * 6
-                if n_peaks:
-                    constraints.append(X[0][6:] - past)
-                    lower += [0.0] * n_peaks
-                    upper += [casadi.inf] * n_peaks
+
+        # one SX function per kind of stage (the first, a step of each length, the last): from the
+        # stage's variables w_k, the next state and the stage's parameters, its cost and its block
+        # of constraints: x_{k+1} - F(x_k, u_k) first (stage 0 then x_0 = state), then the path
+        # constraints. The MX graph calls one per stage; the compiled solver also takes their
+        # costs, Jacobians and Hessians from these functions (_stage_derivatives)
+        n_q = 2 + 2 * n_obstacles + 3 + MOVING_ROWS * n_moving  # onset, approach, beside, seen, edges, curvature, moving
+        blocks, lower, upper = {}, [], []
+
+        def block(k: int) -> tuple[casadi.Function, casadi.Function, casadi.Function]:
+            """Stage k's function, its Jacobian's and its Lagrangian's Hessian's (one of each per kind of stage)."""
+            last, first = k == n, k == 0
+            key = (first, last, None if last else float(dts[k]))
+            if key in blocks:
+                return blocks[key]
+            w = casadi.SX.sym("w", n_x + n_slack + (0 if last else 1))
+            x_next = casadi.SX.sym("x_next", 0 if last else n_x)
+            q = casadi.SX.sym("q", n_q + (0 if last else 1) + (6 + n_peaks if first else 0))
+            xk, uk, slack = w[:n_x], (casadi.SX(0) if last else w[n_x]), w[n_x + (0 if last else 1) :]
+            rows = []
+            if not last:
+                following = steps[float(dts[k])](xk[:6], uk, q[n_q])
+                rows.append(x_next - (casadi.vertcat(following, xk[6:]) if n_peaks else following))
+            if first:
+                rows.append(xk - q[n_q + 1 :])  # x_0 = state; with a model, peaks_0 - past >= 0
+            cuts = np.cumsum([1, 1, n_obstacles, n_obstacles, 1, 1, 1])
+            onset_q, approach_q, beside_q, seen_q, right_q, left_q, kappa_q, moving_q = casadi.vertsplit(q[:n_q], [0, *cuts.tolist(), n_q])
             # the last point has no input of its own: its steering rate (in J_track and in the
             # lateral jerk) is taken as zero. Reusing u_{N-1} there tied two stages together,
             # which fatrop's stage structure cannot hold: with a confidence model it hit its
             # iteration limit on the first solve.
-            weight = float(stage_weights[min(k, n - 1)])
-            cost_k, g_k = stage(X[k], U[k] if k < n else casadi.MX(0), S[k], onset_mask[k], approach[k], beside[:, k], visible, weight, right_edge[k], left_edge[k], curvature[k], moving[:, k])
+            cost_k, g_k = stage(xk, uk, slack, onset_q, approach_q, beside_q, seen_q, float(stage_weights[min(k, n - 1)]), right_q, left_q, kappa_q, moving_q)
+            if last and n_peaks:
+                cost_k += confidence_term(xk[6:])
+            rows.append(g_k)
+            c = casadi.vertcat(*rows)
+            name = f"planner_stage_{'first' if first else 'last' if last else f'step_{len(blocks)}'}"
+            lam_f, lam, lam_before = casadi.SX.sym("lam_f"), casadi.SX.sym("lam", c.shape[0]), casadi.SX.sym("lam_before", 0 if first else n_x)
+            lagrangian = lam_f * cost_k + casadi.dot(lam, c)
+            hessian, gradient = casadi.hessian(lagrangian, w)
+            if not first:  # the previous stage's x_k - F(x_{k-1}, u_{k-1}) is linear in x_k
+                gradient += casadi.vertcat(lam_before, casadi.SX(w.shape[0] - n_x, 1))
+            blocks[key] = (
+                casadi.Function(name, [w, x_next, q], [cost_k, c]),
+                casadi.Function(f"{name}_cost", [w, q], [cost_k, casadi.gradient(cost_k, w)]),
+                casadi.Function(f"{name}_jac", [w, x_next, q], [c, casadi.jacobian(c, casadi.vertcat(w, x_next))]),
+                casadi.Function(f"{name}_hess", [w, x_next, q, lam_f, lam, lam_before], [gradient, hessian]),
+            )
+            return blocks[key]
+
+        W = [z[k * width : (k + 1) * width] for k in range(n)] + [z[n * width :]]
+        X_next = [z[(k + 1) * width : (k + 1) * width + n_x] for k in range(n)] + [casadi.MX(0, 1)]
+        Q = []
+        for k in range(n + 1):
+            q = [onset_mask[k], approach[k], beside[:, k], visible, right_edge[k], left_edge[k], curvature[k], moving[:, k]]
+            Q.append(casadi.vertcat(*q, *([] if k == n else [step_curvature[k]]), *([x0, past] if k == 0 else [])))
+        objective, constraints = 0, []
+        for k in range(n + 1):
+            cost_k, c_k = block(k)[0](W[k], X_next[k], Q[k])
             objective += cost_k
-            constraints.append(g_k)
+            constraints.append(c_k)
+            if k < n:
+                lower += [0.0] * n_x
+                upper += [0.0] * n_x
+            if k == 0:
+                lower += [0.0] * (6 + n_peaks)
+                upper += [0.0] * 6 + [casadi.inf] * n_peaks
             lower += lbg
             upper += ubg
-        if n_peaks:
-            objective += confidence_term(X[n][6:])
+        self._derivatives = _stage_derivatives(z, p, W, X_next, Q, [block(k)[1:] for k in range(n + 1)], n_x)
         self._n_z = n_z
         self._lbg, self._ubg = np.array(lower, float), np.array(upper, float)
         lbx, ubx = np.full(n_z, -np.inf), np.full(n_z, np.inf)
@@ -422,8 +501,9 @@ class PathPlanner:
                     symbolic = casadi.nlpsol("planner", s.solver, nlp, options)
                     generator = casadi.CodeGenerator("planner_nlp")
                     generator.add(symbolic.oracle())
+                    own = self._derivatives if s.solver == "fatrop" else {}  # IPOPT's Hessian is another function (its upper triangle)
                     for name in symbolic.get_function():
-                        generator.add(symbolic.get_function(name))
+                        generator.add(own.get(name, symbolic.get_function(name)))
                     library = codegen.shared_library(generator.dump(), f"planner_{s.solver}", compiler, tuple(s.compile_flags))
                     solver = casadi.nlpsol("planner", s.solver, str(library.path), options)
                     how = f"compiled with {compiler} {' '.join(s.compile_flags)} in {library.compile_time_s:.1f} s" if library.compiled else "loaded from the cache"

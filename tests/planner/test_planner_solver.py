@@ -133,3 +133,26 @@ def test_a_solver_failure_is_reported_not_raised(solver):
 def test_an_unknown_solver_is_refused():
     with pytest.raises(ValueError, match="solver"):
         PlannerSettings(solver="sqpmethod")
+
+
+@pytest.mark.parametrize("name, with_model", [("single_obstacle_30kmh", False), ("single_obstacle_30kmh", True), ("overtaking_curve_50m_53kmh", False)])
+def test_the_stage_derivatives_are_casadis(name, with_model, fixture_champion):
+    """The compiled fatrop solver's objective, gradient, constraint Jacobian and Lagrangian Hessian,
+    assembled from each stage's own, equal CasADi's of the whole NLP (values and sparsity) at a
+    point off the optimum with multipliers of both signs: straight and curved, with a confidence
+    model and a moving obstacle."""
+    import casadi
+
+    planner = PathPlanner(load_bundled(name), CAR, fixture_champion if with_model else None, PlannerSettings())
+    symbolic = casadi.nlpsol("reference", "fatrop", planner._nlp, planner._solver_options())
+    rng = np.random.default_rng(1)
+    z = rng.normal(0.0, 0.3, planner._n_z)
+    p = rng.uniform(0.0, 1.0, planner._nlp["p"].shape[0])
+    lam = rng.normal(0.0, 1.0, planner._lbg.size)
+    arguments = {"nlp_f": (z, p), "nlp_grad_f": (z, p), "nlp_jac_g": (z, p), "nlp_hess_l": (z, p, 0.7, lam)}
+    for function, args in arguments.items():
+        ours, theirs = planner._derivatives[function], symbolic.get_function(function)
+        assert ours.name_in() == theirs.name_in() and ours.name_out() == theirs.name_out()
+        for mine, reference in zip(ours.call(list(args)), theirs.call(list(args))):
+            assert mine.sparsity() == reference.sparsity(), function
+            np.testing.assert_allclose(np.array(mine.nonzeros()), np.array(reference.nonzeros()), rtol=1e-9, atol=1e-9)
