@@ -350,12 +350,19 @@ class PathPlanner:
             g += [py + v.width_m / 2 + corner - sk[1] - (left_k - s.fields.edge_margin_m), py - v.width_m / 2 - corner + sk[1] - (right_k + s.fields.edge_margin_m)]
             lbg += [-casadi.inf, 0.0]
             ubg += [0.0, casadi.inf]
+        # a masked-out row (its mask 0) is left one unit clear instead of reading slack >= 0, the
+        # slack's own bound again: as such a duplicate it shared that bound's multiplier, scaled by
+        # the penalty weight (some 320 each), which fatrop, starting every multiplier of an
+        # inequality at one, took iterations to reach (a spike of the dual infeasibility to 4e2 in
+        # the third); the closed loops of the bundled scenarios took 5-17 % fewer iterations
+        # (planner A; B 10 % on single_obstacle_30kmh's receding-horizon run), paths within 3.4 mm
         for i, o in enumerate(self.obstacles):
-            g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2])
+            g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2] + (1 - beside_k[i]))
         for i, box in enumerate(moving_boxes):
-            g.append(moving_k[MOVING_ROWS * i + 3] * (moving_k[MOVING_ROWS * i + 4] * (py - box.y_m) - self._half_extents(box)[1]) + sk[2])
-        g.append(onset_k * (self.side * (xk[5] - steer_steady) - s.onset_steer_rad) + sk[2])
-        g.append(approach_k * (self.side * (psi - psi_steady) + s.approach_heading_tolerance_rad) + sk[2])
+            mask = moving_k[MOVING_ROWS * i + 3]
+            g.append(mask * (moving_k[MOVING_ROWS * i + 4] * (py - box.y_m) - self._half_extents(box)[1]) + sk[2] + (1 - mask))
+        g.append(onset_k * (self.side * (xk[5] - steer_steady) - s.onset_steer_rad) + sk[2] + (1 - onset_k))
+        g.append(approach_k * (self.side * (psi - psi_steady) + s.approach_heading_tolerance_rad) + sk[2] + (1 - approach_k))
         lbg += [0.0] * (n_obstacles + n_moving + 2)
         ubg += [casadi.inf] * (n_obstacles + n_moving + 2)
         if n_peaks:  # the epigraph of the manoeuvre's peaks
@@ -480,7 +487,11 @@ class PathPlanner:
         if (solver or s.solver) == "ipopt":
             return {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.tol": s.tolerance, "ipopt.warm_start_init_point": "yes"}
         equality = [bool(e) for e in self._lbg == self._ubg]  # fatrop's structure detection needs them tagged
-        return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": {"print_level": 0, "max_iter": s.max_iterations, "tol": s.tolerance, "mu_init": s.barrier_init}}
+        # without iterative refinement: it computed the KKT residual after every Riccati solve
+        # (8 % of an iteration's instructions) and refined 4 of the 972 solves of
+        # single_obstacle_30kmh's receding-horizon run, for the same iterations and paths to 1 um
+        fatrop = {"print_level": 0, "max_iter": s.max_iterations, "tol": s.tolerance, "mu_init": s.barrier_init, "linsol_it_ref": False}
+        return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": fatrop}
 
     def _create_solver(self, nlp: dict) -> tuple[casadi.Function, str, str, float]:
         """The solver, compiled if asked and possible, else interpreted: (solver, backend, reason, compile seconds).
