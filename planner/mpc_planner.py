@@ -476,6 +476,9 @@ class PathPlanner:
         lbx[self._u_index[0]], ubx[self._u_index[0]] = -v.max_steer_rate_radps, v.max_steer_rate_radps
         lbx[self._slack_index.ravel()] = 0.0
         self._lbx, self._ubx = lbx, ubx
+        # the bounds as CasADi matrices once: converting them from numpy at every call took 0.44 ms
+        # of a solve's wall time (x0 and p, which change, 0.17 ms)
+        self._bounds = {name: casadi.DM(bound) for name, bound in (("lbx", lbx), ("ubx", ubx), ("lbg", self._lbg), ("ubg", self._ubg))}
         nlp = {"x": z, "p": p, "f": objective, "g": casadi.vertcat(*constraints)}
         self._nlp = nlp
         self._rescue = None  # IPOPT on the same NLP, built at fatrop's first failure
@@ -680,8 +683,8 @@ class PathPlanner:
         step_curvature = np.diff(heading) / np.maximum(np.diff(predicted_x), 1e-9)
         road = [right, left, self.frame.curvature_at(predicted_x), step_curvature]
         p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F")])
-        arguments = {"x0": z0, "p": p, "lbx": self._lbx, "ubx": self._ubx, "lbg": self._lbg, "ubg": self._ubg}
-        if self._multipliers is not None:
+        arguments = {"x0": z0, "p": p, **self._bounds}
+        if self._multipliers is not None and self.settings.solver == "ipopt":  # fatrop takes no dual start
             arguments["lam_g0"] = self._multipliers
         start = time.perf_counter()
         result, stats, status = self._solve(self._solver, arguments)
