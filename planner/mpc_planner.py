@@ -490,10 +490,7 @@ class PathPlanner:
         if (solver or s.solver) == "ipopt":
             return {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": s.max_iterations, "ipopt.tol": s.tolerance, "ipopt.warm_start_init_point": "yes"}
         equality = [bool(e) for e in self._lbg == self._ubg]  # fatrop's structure detection needs them tagged
-        # without iterative refinement: it computed the KKT residual after every Riccati solve
-        # (8 % of an iteration's instructions) and refined 4 of the 972 solves of
-        # single_obstacle_30kmh's receding-horizon run, for the same iterations and paths to 1 um
-        fatrop = {"print_level": 0, "max_iter": s.max_iterations, "tol": s.tolerance, "mu_init": s.barrier_init, "linsol_it_ref": False}
+        fatrop = {"print_level": 0, "max_iter": s.max_iterations, "tol": s.tolerance, "mu_init": s.barrier_init}
         return {"print_time": False, "structure_detection": "auto", "equality": equality, "fatrop": fatrop}
 
     def _create_solver(self, nlp: dict) -> tuple[casadi.Function, str, str, float]:
