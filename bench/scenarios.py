@@ -16,7 +16,7 @@ interpreted / compiled is printed beside each row. Targets (issue 18, compiled):
 p95 <= 10 ms on every scenario, printed as pass/fail text; the exit code is 0 whatever they are.
 
 Planner A (no confidence model) by default; ``--planners A B`` adds B with the stand-in champion of
-``bench/planner.py`` (each compile of B's problem takes minutes of gcc). The compiled libraries go
+``bench/planner.py`` (each compile of B's problem takes some 30 s of gcc, 60-150 s before the planner supplied its own derivatives). The compiled libraries go
 to a temporary cache, so each compile is measured. Run it with ``.venv/bin/python bench/scenarios.py``
 (some 10 minutes for A on 2 cores).
 """

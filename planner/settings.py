@@ -196,11 +196,16 @@ class PlannerSettings:
         80 ms, and with DAQP it failed every solve (the exact Hessian is indefinite).
     compile : bool
         Generate C for the NLP's functions, compile it and load it from the cache
-        (:mod:`planner.codegen`). It costs about 4 s of gcc once per distinct problem (the
-        obstacles, road and weights are constants in the source, so every scenario and every
-        weight has its own library) and saves 0.5-1.5 ms per solve, so it pays after some 3000
-        solves, about 20 closed-loop runs of one scenario. Off by default, so that a test run or
-        a one-off evaluation does not wait for the compiler; the benchmark and repeated
+        (:mod:`planner.codegen`). It costs gcc once per distinct problem (the obstacles, road
+        and weights are constants in the source, so every scenario and every weight has its own
+        library): on single_obstacle_30kmh 4.5 s without a confidence model and 28 s with the
+        bench's stand-in (9.5 and 56 s while the library held CasADi's AD of the NLP instead of
+        the stages' own derivatives), and saves 6-9 ms per closed-loop solve against the
+        interpreted solver (``bench/scenarios.py``, single_obstacle_30kmh and
+        curve_30m_41kmh_obstacle, planner A, on a loaded 2-core machine), so it pays after some
+        750 solves without a model and 5000 with one (5 and 35 closed-loop runs of one
+        scenario). Off by default, so that a test run or a one-off evaluation does not wait for
+        the compiler; the benchmark and repeated
         evaluations turn it on. The cold first solve (4-9 ms) is below 50 ms either way; the
         compile is not part of it.
     compiler : str
