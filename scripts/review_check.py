@@ -81,9 +81,9 @@ MIN_AREA_TILES = 6
 # view, measures 24 %; the welcome screen 0 %).
 MIN_LAYOUT_TILES = 0.05
 MIN_AREA_SHARE = 0.10
-MIN_DRAWN_AREAS = 0.5  # measured: 2 of 12 and 2 of 9 for scenes over empty plots; 4 of 8 for the
-# classifier drawn in full (the empty parts of its open side panels and of its time panel, which
-# has no timeline to show, stay empty); 11 of 12 for the session, 9 of 9 for the evaluation
+MIN_DRAWN_AREAS = 0.5  # measured: 2 of 12 and 2 of 9 for scenes over empty plots (false passes of
+# the old criterion); drawn, 11 of 12 for the session, 9 of 9 for the evaluation, 3 of 3 for the
+# classifier (4 of 8 while its side panels opened open: their empty parts stayed empty)
 # The web viewer reads a `rerun+http://.../proxy` URL with one gRPC-web call over fetch (seen in
 # Chromium's Network events: POST .../ReadMessages, application/grpc-web+proto).
 STREAM_PATH = "/rerun.sdk_comms.v1alpha1.MessageProxyService/ReadMessages"
