@@ -83,7 +83,7 @@ MIN_LAYOUT_TILES = 0.05
 MIN_AREA_SHARE = 0.10
 MIN_DRAWN_AREAS = 0.5  # measured: 2 of 12 and 2 of 9 for scenes over empty plots (false passes of
 # the old criterion); drawn, 11 of 12 for the session, 9 of 9 for the evaluation, 3 of 3 for the
-# classifier (4 of 8 while its side panels opened open: their empty parts stayed empty)
+# classifier (4 of 8 while its side panels were open: their empty parts stay empty)
 # The web viewer reads a `rerun+http://.../proxy` URL with one gRPC-web call over fetch (seen in
 # Chromium's Network events: POST .../ReadMessages, application/grpc-web+proto).
 STREAM_PATH = "/rerun.sdk_comms.v1alpha1.MessageProxyService/ReadMessages"
