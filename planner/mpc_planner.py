@@ -762,9 +762,11 @@ class PathPlanner:
         start = time.perf_counter()
         result, stats, status = self._solve_rescued(arguments)
         iterations = int(stats.get("iter_count", 0))
-        insisted = False
+        insisted, building_s = False, 0.0
         if result is not None and self._succeeded(result, stats) and self._gave_up_safety(np.array(result["x"]).ravel()):
+            built = time.perf_counter()
             insistent = self._insistent_twin()
+            building_s = time.perf_counter() - built  # the twin's construction (and compile) once, not part of the solve
             z_first = z0.copy()
             z_first[self._slack_index] *= (insistent._slack_scale / self._slack_scale)[:, None]
             retry, retry_stats, retry_status = insistent._solve_rescued({k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
@@ -779,7 +781,7 @@ class PathPlanner:
             if z_retry is not None and self._succeeded(retry, retry_stats) and not self._gave_up_safety(z_retry):
                 result = {"x": z_retry, "f": retry["f"], "lam_g": retry["lam_g"]}
                 stats, status, insisted = retry_stats, f"{retry_status} ({SAFETY_INSISTED})", True
-        elapsed = time.perf_counter() - start
+        elapsed = time.perf_counter() - start - building_s
         if result is None:
             return Plan(self.from_frame(X[:6]), U.ravel(), False, status, 0, elapsed, float("nan"))
         z = np.array(result["x"]).ravel()
@@ -795,7 +797,9 @@ class PathPlanner:
     def _insistent_twin(self) -> PathPlanner:
         """This planner with the heavy slacks' weight times :data:`HEAVY_INSISTS` (the slacks'
         scaling too, so fatrop's duals start near theirs: with the weight alone raised, its solves
-        hit the iteration limit), built at the first plan that needs it."""
+        hit the iteration limit), built at the first plan that needs it; the plan's solve time leaves
+        its construction out (compiled, a second library: 3.3 s on the overtaking curve, which the
+        closed loop's solve times had counted as one solve)."""
         if self._twin is None:
             insistent = dataclasses.replace(self.settings, slack_weight=self.settings.slack_weight * HEAVY_INSISTS)
             self._twin = PathPlanner(self.scenario, self.vehicle, self._confidence, insistent)
