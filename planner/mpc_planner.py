@@ -228,11 +228,14 @@ class PathPlanner:
         self._solved_at_s = 0.0  # and the scenario time it planned from
         self._multipliers: np.ndarray | None = None
 
+    def _densified_in_frame(self, line, step_m: float, least: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(s, d)`` in the frame of points along the shapely ``line`` every ``step_m`` or so (at least ``least``)."""
+        xy = shapely.get_coordinates(shapely.line_interpolate_point(line, np.linspace(0.0, line.length, max(least, int(line.length / step_m) + 1))))
+        return self.frame.to_frenet(xy[:, 0], xy[:, 1])
+
     def _along_frame(self, points_xy_m) -> tuple[np.ndarray, np.ndarray]:
         """A road edge as offsets along the frame: ``(s, d)`` of its points, densified, by s."""
-        line = shapely.LineString(points_xy_m)
-        xy = shapely.get_coordinates(shapely.line_interpolate_point(line, np.linspace(0.0, line.length, max(2, int(line.length / 0.5) + 1))))
-        s, d = self.frame.to_frenet(xy[:, 0], xy[:, 1])
+        s, d = self._densified_in_frame(shapely.LineString(points_xy_m), 0.5, 2)
         order = np.argsort(s)
         return s[order], d[order]
 
@@ -246,9 +249,7 @@ class PathPlanner:
             return None
         outlines = []
         for points in goal.outline_xy_m:
-            ring = shapely.LineString([*points, points[0]])
-            xy = shapely.get_coordinates(shapely.line_interpolate_point(ring, np.linspace(0.0, ring.length, max(8, int(ring.length / 0.25) + 1))))
-            outlines.append(shapely.Polygon(np.column_stack(self.frame.to_frenet(xy[:, 0], xy[:, 1]))).buffer(0))
+            outlines.append(shapely.Polygon(np.column_stack(self._densified_in_frame(shapely.LineString([*points, points[0]]), 0.25, 8))).buffer(0))
         region = shapely.union_all(outlines)
         s_low, _, s_high, _ = region.bounds
         stations = np.arange(s_low, s_high + GOAL_STATION_STEP_M, GOAL_STATION_STEP_M)
