@@ -222,7 +222,7 @@ class PathPlanner:
         heavy, comfort = max(settings.slack_weight, 1.0), max(settings.comfort.slack_weight, 1.0)
         self._slack_scale = np.array([heavy, heavy, heavy, comfort])  # per SLACK_GROUPS (see _build)
         self._goal_band = self._goal_in_frame()
-        self._confidence, self._twin = confidence, None
+        self._confidence, self._twin, self._built_s = confidence, None, 0.0
         self._build(confidence)
         self._solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # the last success's states, inputs and slacks
         self._solved_at_s = 0.0  # and the scenario time it planned from
@@ -760,14 +760,12 @@ class PathPlanner:
         arguments = {"x0": z0, "p": p, **self._bounds}
         if self._multipliers is not None and self.settings.solver == "ipopt":  # fatrop takes no dual start
             arguments["lam_g0"] = self._multipliers
-        start = time.perf_counter()
+        start, built_before = time.perf_counter(), self._construction_s()
         result, stats, status = self._solve_rescued(arguments)
         iterations = int(stats.get("iter_count", 0))
-        insisted, building_s = False, 0.0
+        insisted = False
         if result is not None and self._succeeded(result, stats) and self._gave_up_safety(np.array(result["x"]).ravel()):
-            built = time.perf_counter()
             insistent = self._insistent_twin()
-            building_s = time.perf_counter() - built  # the twin's construction (and compile) once, not part of the solve
             z_first = z0.copy()
             z_first[self._slack_index] *= (insistent._slack_scale / self._slack_scale)[:, None]
             retry, retry_stats, retry_status = insistent._solve_rescued({k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
@@ -782,7 +780,7 @@ class PathPlanner:
             if z_retry is not None and self._succeeded(retry, retry_stats) and not self._gave_up_safety(z_retry):
                 result = {"x": z_retry, "f": retry["f"], "lam_g": retry["lam_g"]}
                 stats, status, insisted = retry_stats, f"{retry_status} ({SAFETY_INSISTED})", True
-        elapsed = time.perf_counter() - start - building_s
+        elapsed = time.perf_counter() - start - (self._construction_s() - built_before)  # one-off constructions are not the solve
         if result is None:
             return Plan(self.from_frame(X[:6]), U.ravel(), False, status, 0, elapsed, float("nan"))
         z = np.array(result["x"]).ravel()
@@ -796,15 +794,28 @@ class PathPlanner:
         return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), insisted)
 
     def _insistent_twin(self) -> PathPlanner:
-        """This planner with the heavy slacks' weight times :data:`HEAVY_INSISTS` (the slacks'
-        scaling too, so fatrop's duals start near theirs: with the weight alone raised, its solves
-        hit the iteration limit), built at the first plan that needs it; the plan's solve time leaves
-        its construction out (compiled, a second library: 3.3 s on the overtaking curve, which the
-        closed loop's solve times had counted as one solve)."""
+        """This planner with the heavy slacks' weight times :data:`HEAVY_INSISTS`, built at the
+        first plan that needs it (its construction is left out of the plan's solve time:
+        compiled, a second library, 3.3 s on the overtaking curve, which the closed loop's solve
+        times had counted as one solve).
+
+        The slacks' scaling grows with the weight, so fatrop's duals start near theirs (with the
+        weight alone raised, its solves hit the iteration limit), and so does the tolerance: the
+        twin's objective is :data:`HEAVY_INSISTS` times the planner's in the heavy terms, which
+        dominate it, and fatrop's dual infeasibility is in the objective's units, unscaled. With
+        the planner's 1e-4, 10 of ZAM_Over-1_1's twin solves hit the 200-iteration limit with the
+        dual infeasibility stuck at 0.006-0.8 (objectives 6e3-1.3e5) and went on to IPOPT."""
         if self._twin is None:
-            insistent = dataclasses.replace(self.settings, slack_weight=self.settings.slack_weight * HEAVY_INSISTS)
+            built = time.perf_counter()
+            s = self.settings
+            insistent = dataclasses.replace(s, slack_weight=s.slack_weight * HEAVY_INSISTS, tolerance=s.tolerance * HEAVY_INSISTS)
             self._twin = PathPlanner(self.scenario, self.vehicle, self._confidence, insistent)
+            self._built_s += time.perf_counter() - built
         return self._twin
+
+    def _construction_s(self) -> float:
+        """Seconds spent so far building solvers after this planner's own (the twin, IPOPT's rescues), its twin's included."""
+        return self._built_s + (self._twin._construction_s() if self._twin is not None else 0.0)
 
     def _gave_up_safety(self, z: np.ndarray) -> bool:
         """Whether a solution gave up more than :data:`HEAVY_SLACK_TOLERANCE` of a heavy soft constraint."""
@@ -820,7 +831,9 @@ class PathPlanner:
         result, stats, status = self._solve(self._solver, arguments)
         if self.settings.solver == "fatrop" and (result is None or not self._succeeded(result, stats)):
             if self._rescue is None:
+                built = time.perf_counter()
                 self._rescue = casadi.nlpsol("planner_rescue", "ipopt", self._nlp, {**self._solver_options("ipopt"), "expand": True})
+                self._built_s += time.perf_counter() - built
             rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
             if rescued is not None and self._succeeded(rescued, rescue_stats):
                 result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"

@@ -10,7 +10,9 @@ import pytest
 from drivefeel.experiments.closedloop import _Safety
 from planner.commonroad import read_commonroad
 from planner.mpc_planner import (
+    HEAVY_INSISTS,
     HEAVY_SLACK_TOLERANCE,
+    RESCUED,
     SAFETY_INSISTED,
     SLACK_GROUPS,
     PathPlanner,
@@ -68,11 +70,14 @@ def test_zam_over_the_first_plan_keeps_the_keep_out_and_meets_the_goal_at_its_de
     """ZAM_Over-1_1: the obstacle blocks the ego's lane 27 m ahead at 20 m/s, the goal is back in
     the lane 55-65 m further within 3 s. The first solve gave up 1.13 m of the keep-out for comfort
     and ran into the obstacle; the second, insisting on the heavy constraints, is safe, and its
-    point at the goal's deadline is inside the goal's band, where without the goal it is not."""
+    point at the goal's deadline is inside the goal's band, where without the goal it is not.
+    fatrop solves the second itself: at the planner's tolerance it hit its iteration limit there
+    and IPOPT took over."""
     scenario = read_commonroad(OVER)
     planner = PathPlanner(scenario, CAR)
     plan = planner.plan(start(scenario), time_s=0.0)
     assert plan.success and plan.safety_insisted and SAFETY_INSISTED in plan.status
+    assert RESCUED not in plan.status and planner._twin.settings.tolerance == planner.settings.tolerance * HEAVY_INSISTS
     assert _Safety(scenario, CAR).unsafe(plan.states, planner.times_s) == ""
     slacks = planner._solution[2] / planner._slack_scale[:, None]
     assert np.delete(slacks, SLACK_GROUPS.index("comfort"), axis=0).max() <= HEAVY_SLACK_TOLERANCE
