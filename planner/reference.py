@@ -5,23 +5,28 @@ the tracker, and the road's reference line (:meth:`ReferencePath.road_line`: the
 line as a smoothing cubic spline, so its curvature is continuous). A point's Frenet coordinates are
 ``(s, d)``: the arc length of its foot on the path and its offset along the path's left normal
 there (ISO 8855: left positive); :meth:`ReferencePath.to_frenet` and
-:meth:`ReferencePath.to_cartesian` go both ways, exactly inverse to each other where the foot is
-unique (closer to the path than its radius of curvature), except that the chords' normals leave
-wedges at each sample: a point 3.5 m off a 30 m arc sampled every 0.1 m comes back up to 7 mm
-along the path from where it was placed, and to 1e-5 m across it. Beyond its ends the path runs on along
-its end tangents, so a horizon that reaches past a road's end still has coordinates.
+:meth:`ReferencePath.to_cartesian` go both ways (:func:`vehicle.curves.feet_on` and
+:func:`vehicle.curves.pose_along`, the projection the road curves use too), inverse to each other
+to 1e-13 m where the foot is unique (closer to the path than its radius of curvature): 2000 points
+3.5 m and 10 m off a 30 m arc sampled every 0.1 m come back to where they were placed, and lie
+within 0.03 mm along and 0.04 mm across of their feet on the true arc (the chords' sag). Beyond
+its ends the path runs on along its end tangents, so a horizon that reaches past a road's end
+still has coordinates.
 
-Between samples the path is linear in ``s`` (chords); a road line is sampled every
-:data:`ROAD_LINE_STEP_M`, where a chord strays from a 30 m arc by 0.04 mm and its direction from
-the tangent by 1.7 mrad.
+Between samples the position is on the chords and the heading is interpolated; a road line is
+sampled every :data:`ROAD_LINE_STEP_M`, where a chord strays from a 30 m arc by 0.04 mm and its
+direction from the tangent by 1.7 mrad.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from vehicle.curves import feet_on, pose_along
 
 #: The road line's sample spacing: the chord of a 30 m radius arc strays 0.1^2 / (8 * 30) m from it,
 #: and its direction from the tangent's by at most 0.1 / (2 * 30) rad.
@@ -114,25 +119,13 @@ class ReferencePath:
         return float(self.s_m[-1])
 
     def to_frenet(self, x_m, y_m) -> tuple[np.ndarray, np.ndarray]:
-        """``(s, d)`` of points: the arc length of each one's foot on the path and its offset along the left normal.
-
-        The foot lies on one of the two chords at the path's nearest sample; past the first and
-        last samples it lies on those chords extended.
-        """
+        """``(s, d)`` of points: the arc length of each one's foot on the path and its offset along
+        the path's left normal there (:func:`vehicle.curves.feet_on`, from the nearest sample);
+        beyond the first and last samples the path runs on along its end tangents."""
         x, y = np.broadcast_arrays(np.asarray(x_m, float), np.asarray(y_m, float))
-        px, py = x.reshape(1, -1), y.reshape(1, -1)
-        last = self.s_m.size - 2
-        i = np.argmin((self.x_m[:, None] - px) ** 2 + (self.y_m[:, None] - py) ** 2, axis=0)
-        j = np.stack([np.maximum(i - 1, 0), np.minimum(i, last)])  # the chords before and after the nearest sample
-        x0, y0, s0 = self.x_m[j], self.y_m[j], self.s_m[j]
-        dx, dy = self.x_m[j + 1] - x0, self.y_m[j + 1] - y0
-        length = self.s_m[j + 1] - s0
-        t = ((px - x0) * dx + (py - y0) * dy) / length**2
-        t = np.minimum(np.maximum(t, np.where(j == 0, -np.inf, 0.0)), np.where(j == last, np.inf, 1.0))
-        ex, ey = px - x0 - t * dx, py - y0 - t * dy
-        k = np.argmin(ex**2 + ey**2, axis=0)[None, :]
-        s = np.take_along_axis(s0 + t * length, k, 0)
-        d = np.take_along_axis((dx * ey - dy * ex) / length, k, 0)
+        px, py = x.ravel(), y.ravel()
+        nearest = np.argmin((self.x_m[:, None] - px) ** 2 + (self.y_m[:, None] - py) ** 2, axis=0)
+        s, d = feet_on(self._samples, nearest, px, py)
         return s.reshape(x.shape), d.reshape(x.shape)
 
     def frenet(self, x_m: float, y_m: float, psi_rad: float) -> tuple[float, float, float]:
@@ -142,13 +135,15 @@ class ReferencePath:
         return float(s), float(d), math.remainder(psi_rad - float(self.heading_at(s)), 2 * math.pi)
 
     def to_cartesian(self, s_m, d_m) -> tuple[np.ndarray, np.ndarray]:
-        """``(x, y)`` of Frenet coordinates (the inverse of :meth:`to_frenet`)."""
+        """``(x, y)`` of Frenet coordinates (the inverse of :meth:`to_frenet`): ``d`` along the
+        left normal at ``s`` (:func:`vehicle.curves.pose_along`)."""
         s, d = np.broadcast_arrays(np.asarray(s_m, float), np.asarray(d_m, float))
-        j = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, self.s_m.size - 2)
-        length = self.s_m[j + 1] - self.s_m[j]
-        t = (s - self.s_m[j]) / length
-        dx, dy = self.x_m[j + 1] - self.x_m[j], self.y_m[j + 1] - self.y_m[j]
-        return self.x_m[j] + t * dx - d * dy / length, self.y_m[j] + t * dy + d * dx / length
+        x, y, psi = pose_along(self._samples, s)
+        return x - d * np.sin(psi), y + d * np.cos(psi)
+
+    @functools.cached_property
+    def _samples(self) -> dict[str, np.ndarray]:
+        return {"s_m": self.s_m, "x_m": self.x_m, "y_m": self.y_m, "psi_rad": self.psi_rad, "curvature_1pm": self.curvature_1pm}
 
     def heading_at(self, s_m) -> np.ndarray:
         """The tangent's heading at the arc lengths ``s_m`` (the end values beyond the ends)."""

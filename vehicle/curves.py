@@ -84,6 +84,44 @@ def integrate(curvature_1pm, step_m: float, x0_m: float = 0.0, y0_m: float = 0.0
     return x, y, heading
 
 
+def pose_along(samples: dict[str, np.ndarray], s_m) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(x, y, psi)`` of a sampled line (``s_m``, ``x_m``, ``y_m``, ``psi_rad``: arc length,
+    position, unwrapped heading) at the arc lengths ``s_m``: the position on the chords, the
+    heading interpolated between samples; beyond the first and last samples along their tangents."""
+    s = np.asarray(s_m, float)
+    inside = np.clip(s, samples["s_m"][0], samples["s_m"][-1])
+    beyond = s - inside
+    psi = np.interp(inside, samples["s_m"], samples["psi_rad"])
+    x = np.interp(inside, samples["s_m"], samples["x_m"]) + beyond * np.cos(psi)
+    y = np.interp(inside, samples["s_m"], samples["y_m"]) + beyond * np.sin(psi)
+    return x, y, psi
+
+
+def feet_on(samples: dict[str, np.ndarray], nearest: np.ndarray, x_m: np.ndarray, y_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(s, d)`` of the points ``(x_m, y_m)`` (1-D) on a sampled line (as :func:`pose_along`'s,
+    with ``curvature_1pm``): the arc length of each point's foot, where the line's normal
+    (:func:`pose_along`) passes through it, and its offset along that normal (ISO 8855: left
+    positive). The one projection onto a sampled line, for the curves of roads
+    (:meth:`Curve.stations`) and the planner's paths and frame (``planner.reference``), exactly
+    inverse to stepping ``d`` along the normal at ``s``.
+
+    From each point's nearest sample (``nearest``, an index per point, found by the caller), two
+    Newton steps along the line: the tangential distance over ``1 - d kappa``, the rate at which
+    the foot of a point ``d`` off the line moves with it. A tangent projection alone is off by
+    ``delta d kappa`` (4 mm at 5 m off a 30 m radius, a sample spacing of 5 cm); a chord
+    projection likewise, by the angle between a chord's normal and the tangent's."""
+    along = samples["s_m"][nearest]
+    for _ in range(2):
+        x, y, psi = pose_along(samples, along)
+        c, s = np.cos(psi), np.sin(psi)
+        tangential, offset = c * (x_m - x) + s * (y_m - y), c * (y_m - y) - s * (x_m - x)
+        inside = (along >= samples["s_m"][0]) & (along <= samples["s_m"][-1])
+        kappa = np.where(inside, np.interp(along, samples["s_m"], samples["curvature_1pm"]), 0.0)
+        along = along + tangential / np.maximum(1.0 - offset * kappa, 0.1)
+    x, y, psi = pose_along(samples, along)
+    return along, np.cos(psi) * (y_m - y) - np.sin(psi) * (x_m - x)
+
+
 @dataclass(frozen=True)
 class Curve:
     """A curve of pieces from a start pose, sampled every :data:`CURVE_STEP_M` or less.
@@ -132,19 +170,17 @@ class Curve:
         return cKDTree(np.column_stack([self.samples["x_m"], self.samples["y_m"]]))
 
     def stations(self, x_m, y_m) -> tuple[np.ndarray, np.ndarray]:
-        """Arc length along the curve and signed offset from it (left positive) of points: from
-        the nearest sample, along and across its tangent (exact to ``h^2 kappa / 8``, 0.02 mm on a
-        15 m radius). Points before the start or past the end get s clamped to the curve and the
-        offset square to its first or last tangent; points nearer another stretch of the curve than
-        their own (a road that comes back beside itself closer than the offset) are placed on the
-        nearer stretch."""
+        """Arc length along the curve and signed offset from it (left positive) of points: their
+        feet on the sampled curve (:func:`feet_on`; its chords stray from the curve by
+        ``h^2 kappa / 8``, 0.02 mm on a 15 m radius). Points before the start or past the end get s
+        clamped to the curve and the offset square to its first or last tangent; points nearer
+        another stretch of the curve than their own (a road that comes back beside itself closer
+        than the offset) are placed on the nearer stretch."""
         x, y = np.broadcast_arrays(np.asarray(x_m, float), np.asarray(y_m, float))
         p = self.samples
         _, i = self._nearest.query(np.column_stack([x.ravel(), y.ravel()]))
-        dx, dy = x.ravel() - p["x_m"][i], y.ravel() - p["y_m"][i]
-        c, s = np.cos(p["psi_rad"][i]), np.sin(p["psi_rad"][i])
-        along = np.clip(p["s_m"][i] + c * dx + s * dy, 0.0, p["s_m"][-1])
-        return along.reshape(x.shape), (c * dy - s * dx).reshape(x.shape)
+        along, offset = feet_on(p, i, x.ravel(), y.ravel())
+        return np.clip(along, 0.0, p["s_m"][-1]).reshape(x.shape), offset.reshape(x.shape)
 
     def offset_lengths_m(self, d_m: float) -> np.ndarray:
         """Arc length along the line ``d_m`` to the left, at each of :attr:`samples` (shorter than

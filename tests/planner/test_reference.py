@@ -47,10 +47,26 @@ def test_to_frenet_inverts_to_cartesian_and_measures_the_offset_from_the_arc(rad
     d = np.linspace(-3.0, 3.0, 101)
     x, y = line.to_cartesian(s, d)
     s_back, d_back = line.to_frenet(x, y)
-    np.testing.assert_allclose(d_back, d, atol=1e-5)
-    np.testing.assert_allclose(s_back, s, atol=5e-3)  # the chords' normals jump by 1.7 mrad at each sample
+    # inverse to a micrometre, against the interpolated tangents' normals; the chords' normals
+    # (1.7 mrad apart at each sample) sent points back up to 5 mm along the line
+    np.testing.assert_allclose(d_back, d, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(s_back, s, rtol=0, atol=1e-6)
     on_arc = (s > 32.0) & (s < 28.0 + radius_m * math.pi / 2)
     np.testing.assert_allclose(np.hypot(x, y - radius_m)[on_arc], radius_m - d[on_arc], atol=0.03)
+
+
+@pytest.mark.parametrize("offset_m", [-3.5, 3.5, 10.0])
+def test_to_frenet_finds_the_foot_on_an_arc_to_its_chords_sag(offset_m):
+    """Points placed off a 30 m arc sampled every 0.1 m come back within its chords' sag (0.04 mm)
+    of their feet on the true arc; projected on the chords, up to 7 mm along it."""
+    radius_m = 30.0
+    arc = np.linspace(0.0, 60.0, 601)
+    line = ReferencePath(radius_m * np.sin(arc / radius_m), radius_m - radius_m * np.cos(arc / radius_m), arc / radius_m, np.full(arc.size, 1 / radius_m))
+    s = np.random.default_rng(0).uniform(1.0, 59.0, 2000)
+    x, y = (radius_m - offset_m) * np.sin(s / radius_m), radius_m - (radius_m - offset_m) * np.cos(s / radius_m)
+    s_back, d_back = line.to_frenet(x, y)
+    np.testing.assert_allclose(s_back, s, rtol=0, atol=5e-5)
+    np.testing.assert_allclose(d_back, offset_m, rtol=0, atol=5e-5)
 
 
 def test_frenet_gives_the_pose_relative_to_the_path():

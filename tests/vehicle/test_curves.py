@@ -119,6 +119,12 @@ def test_stations_give_back_the_arc_length_and_offset_points_were_placed_at():
     along, offset = curve.stations(*curve.offset_at(s, d))
     np.testing.assert_allclose(along, s, atol=1e-4)
     np.testing.assert_allclose(offset, d, atol=1e-4)
+    # between the samples too: along the nearest sample's tangent, 4 mm off at 5 m from the arc
+    rng = np.random.default_rng(0)
+    s, d = rng.uniform(0.0, 96.9, 2000), rng.uniform(-6.0, 6.0, 2000)
+    along, offset = curve.stations(*curve.offset_at(s, d))
+    np.testing.assert_allclose(along, s, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(offset, d, rtol=0, atol=1e-6)
 
 
 def test_an_offset_line_is_shorter_inside_a_bend_by_its_offset_times_the_angle():
