@@ -123,6 +123,8 @@ TTC_STOPPED_MPS = 5e-3
 TTC_LEAST_MIN_S = 0.95
 #: How many of the nearest obstacles the printed summary names (summary.json has them all).
 SUMMARY_OBSTACLES = 3
+#: The plan check's spacing of footprints along a plan (m): less than any obstacle's length that matters.
+PLAN_CHECK_STEP_M = 0.5
 
 
 @dataclass(frozen=True)
@@ -185,6 +187,21 @@ def plan_reference(states: np.ndarray, speed_mps: float) -> ReferencePath:
     reaches 0.2 rad, and a tracker told the yaw angle was the tangent steered the wrong way.
     """
     return _reference(states[:, 0], states[:, 1], np.unwrap(states[:, 2] + np.arctan2(states[:, 3], speed_mps)))
+
+
+def densified_plan(states: np.ndarray, t_s: np.ndarray, step_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(x, y, psi, t)`` along a plan's states (:data:`HORIZON_STATES`, at the times ``t_s``),
+    each step between its points cut into pieces of at most ``step_m`` of its chord: the
+    positions on cubic splines in time through the points (a chord of a 5 m step on a 30 m
+    radius cuts 0.1 m inside the arc), the yaw angle interpolated."""
+    from scipy.interpolate import CubicSpline
+
+    chords = np.hypot(np.diff(states[:, 0]), np.diff(states[:, 1]))
+    pieces = np.maximum(np.ceil(chords / step_m), 1).astype(int)
+    t = np.concatenate([*(np.linspace(a, b, n, endpoint=False) for a, b, n in zip(t_s[:-1], t_s[1:], pieces)), t_s[-1:]])
+    if len(t_s) < 3:
+        return np.interp(t, t_s, states[:, 0]), np.interp(t, t_s, states[:, 1]), np.interp(t, t_s, states[:, 2]), t
+    return CubicSpline(t_s, states[:, 0])(t), CubicSpline(t_s, states[:, 1])(t), np.interp(t, t_s, np.unwrap(states[:, 2])), t
 
 
 def stitched_state(states: np.ndarray, times_s: np.ndarray, elapsed_s: float, measured: np.ndarray, settings: LoopSettings) -> np.ndarray:
@@ -302,12 +319,16 @@ class _Safety:
 
     def unsafe(self, states: np.ndarray, t_s: np.ndarray) -> str:
         """Why a predicted path is unsafe, or ``""``; ``t_s`` are its points' times, at which the
-        moving obstacles are placed."""
-        shapes = self.shapes(states[:, 0], states[:, 1], states[:, 2])
-        for name, polygons in zip(self.names, self.obstacle_shapes(t_s)):
+        moving obstacles are placed. The footprints are checked every :data:`PLAN_CHECK_STEP_M`
+        at most along the path (:func:`densified_plan`), not only at the plan's points, which are
+        up to 5.5 m apart on the coarse steps at 80 km/h, more than a car's length: between two
+        footprints there a post or a cyclist had room."""
+        x, y, psi, t = densified_plan(states, t_s, PLAN_CHECK_STEP_M)
+        shapes = self.shapes(x, y, psi)
+        for name, polygons in zip(self.names, self.obstacle_shapes(t)):
             if shapely.intersects(shapes, polygons).any():
                 return f"the plan runs into {name}"
-        if not shapely.within(shapes[self.before_the_end(states[:, 0], states[:, 1])], self.road).all():
+        if not shapely.within(shapes[self.before_the_end(x, y)], self.road).all():
             return "the plan leaves the road"
         return ""
 

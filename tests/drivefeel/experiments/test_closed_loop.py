@@ -19,8 +19,11 @@ from hypothesis import strategies as st
 
 from drivefeel.cli import main
 from drivefeel.experiments.closedloop import (
+    HORIZON_STATES,
     LANE_KEEPING_BRAKE,
     STOPPED,
+    _Safety,
+    densified_plan,
     executed_peaks,
     format_summary,
     path_indices,
@@ -344,3 +347,31 @@ def test_planner_a_has_no_epigraph_and_a_model_aggregating_a_lateral_index_other
     rms = dataclasses.replace(fixture_champion, aggregates=Aggregates(ay_mps2="rms"))
     with pytest.raises(ValueError, match="ay_mps2 as rms"):
         PathPlanner(scenario, CAR, rms)
+
+
+def test_the_plan_check_sees_an_obstacle_between_two_of_the_plans_points():
+    """On the coarse steps at 80 km/h a plan's points are 5.5 m apart, more than the car's length:
+    a post between two of its footprints must still refuse the plan, and the same plan clear of
+    it pass."""
+    base = load_bundled("single_obstacle_80kmh")
+    t = np.arange(12) * 0.25
+    states = np.zeros((t.size, len(HORIZON_STATES)))
+    states[:, 0] = 22.0 * t
+    post = StaticObstacle(x_m=(states[0, 0] + states[1, 0]) / 2, y_m=0.0, length_m=0.3, width_m=0.3, name="post")
+    assert 22.0 * 0.25 - CAR.length_m > post.length_m  # the post fits between the points' footprints
+    assert _Safety(dataclasses.replace(base, obstacles=(post,)), CAR).unsafe(states, t) == "the plan runs into post"
+    aside = dataclasses.replace(post, y_m=CAR.width_m / 2 + 0.3)
+    assert _Safety(dataclasses.replace(base, obstacles=(aside,)), CAR).unsafe(states, t) == ""
+
+
+def test_a_densified_plan_stays_on_its_arc_between_the_points():
+    """Points 5 m apart on a 30 m radius: their chords cut 0.1 m inside the arc, the splines
+    through them stay within a few millimetres of it."""
+    radius_m, t = 30.0, np.arange(10) * 0.25
+    angle = 20.0 * t / radius_m
+    states = np.zeros((t.size, len(HORIZON_STATES)))
+    states[:, 0], states[:, 1], states[:, 2] = radius_m * np.sin(angle), radius_m * (1 - np.cos(angle)), angle
+    x, y, psi, times = densified_plan(states, t, 0.5)
+    assert np.hypot(np.diff(x), np.diff(y)).max() <= 0.5 * 1.001 and times[0] == t[0] and times[-1] == t[-1]
+    assert np.abs(np.hypot(x, y - radius_m) - radius_m).max() < 5e-3
+    np.testing.assert_allclose(psi, 20.0 * times / radius_m, atol=1e-12)
