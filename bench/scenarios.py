@@ -18,9 +18,10 @@ p95 <= 10 ms on every scenario, printed as pass/fail text; the exit code is 0 wh
 The verdict is on each plan's solve time taken the least of ``--repeats`` (3) runs of each of its
 solver calls, the same arguments each time (:class:`RepeatedSolves`): the solver is deterministic
 (the same iterations each time), and its least time is what the solve costs, without what the
-rest of the machine took meanwhile. On this 2-core virtual machine the loop's own wall times
-of the same solves (printed beside, as ``loop median``) varied by up to 70 % between back-to-back
-runs (ZAM_Tutorial-1_2_T-1, planner A, 364 iterations: a median of 5.3, 6.0 and 9.1 ms).
+rest of the machine took meanwhile, with the solver's memory warm in the cache from the run
+before. The median of the first runs, the times the loop itself saw, is printed beside as ``loop
+median``: on this 2-core virtual machine it varied by up to 70 % between back-to-back runs
+(ZAM_Tutorial-1_2_T-1, planner A, 364 iterations: 5.3, 6.0 and 9.1 ms).
 
 Planner A (no confidence model) by default; ``--planners A B`` adds B with the stand-in champion of
 ``bench/planner.py`` (each compile of B's problem takes some 30 s of gcc, 60-150 s before the planner supplied its own derivatives). The compiled libraries go
@@ -65,10 +66,13 @@ def scenarios() -> list[tuple[str, object]]:
 class RepeatedSolves:
     """Within the context, every solver call of every :class:`planner.mpc_planner.PathPlanner`
     (the first solve, the IPOPT rescue, the twin that insists on safety) runs ``repeats`` times on
-    the same arguments; :attr:`per_plan_s` gets, for each plan, the sum of its calls' least times."""
+    the same arguments; for each plan, :attr:`per_plan_s` gets the sum of its calls' least times
+    and :attr:`first_s` that of their first runs, the times the loop would have had (the later
+    runs find the solver's memory in the cache, which the first, after the tracker and the plant,
+    may not)."""
 
     def __init__(self, repeats: int):
-        self.repeats, self.per_plan_s, self._current = repeats, [], 0.0
+        self.repeats, self.per_plan_s, self.first_s, self._current = repeats, [], [], [0.0, 0.0]
 
     def __enter__(self):
         from planner.mpc_planner import PathPlanner
@@ -77,9 +81,10 @@ class RepeatedSolves:
         timer = self
 
         def plan(planner, *args, **kwargs):
-            timer._current = 0.0
+            timer._current = [0.0, 0.0]
             made = timer._plan(planner, *args, **kwargs)
-            timer.per_plan_s.append(timer._current)
+            timer.per_plan_s.append(timer._current[0])
+            timer.first_s.append(timer._current[1])
             return made
 
         def solve(solver, arguments):
@@ -88,7 +93,8 @@ class RepeatedSolves:
                 start = time.perf_counter()
                 outcome = timer._solve(solver, arguments)
                 times.append(time.perf_counter() - start)
-            timer._current += min(times)
+            timer._current[0] += min(times)
+            timer._current[1] += times[0]
             return outcome
 
         PathPlanner.plan, PathPlanner._solve = plan, staticmethod(solve)
@@ -102,7 +108,7 @@ class RepeatedSolves:
 
 def loop_figures(scenario, confidence, backend: str, repeats: int) -> dict:
     """Solve-time figures (ms) of one closed loop on ``backend``, with its outcome: of the least of
-    ``repeats`` runs of each solve, and of the loop's own wall times (``loop_median_ms``)."""
+    ``repeats`` runs of each solve, and the median of their first runs (``loop_median_ms``)."""
     from drivefeel.experiments.closedloop import run_closed_loop
     from drivefeel.experiments.settings import LoopSettings
     from vehicle.plant import PlantSettings
@@ -111,7 +117,7 @@ def loop_figures(scenario, confidence, backend: str, repeats: int) -> dict:
     with RepeatedSolves(repeats) as timer:
         result = run_closed_loop(scenario, CAR, confidence, settings)
     solves = np.array(timer.per_plan_s) * 1e3
-    walls = result.log["plan_solve_s"].dropna().to_numpy() * 1e3 / repeats  # each call ran `repeats` times
+    walls = np.array(timer.first_s) * 1e3
     iterations = result.log["plan_iterations"].dropna().to_numpy()
     warm, warm_walls = (solves[1:], walls[1:]) if len(solves) > 1 else (solves, walls)
     warm_iterations = iterations[1:] if len(iterations) > 1 else iterations
@@ -119,7 +125,7 @@ def loop_figures(scenario, confidence, backend: str, repeats: int) -> dict:
         "median_ms": float(np.median(warm)),
         "p95_ms": float(np.percentile(warm, 95)),
         "max_ms": float(warm.max()),
-        "loop_median_ms": float(np.median(warm_walls)),  # of the mean of the repeats
+        "loop_median_ms": float(np.median(warm_walls)),
         "solves": len(solves),
         "iterations": int(iterations.sum()),
         "median_iterations": float(np.median(warm_iterations)),
