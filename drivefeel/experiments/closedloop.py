@@ -201,7 +201,8 @@ def densified_plan(states: np.ndarray, t_s: np.ndarray, step_m: float) -> tuple[
     t = np.concatenate([*(np.linspace(a, b, n, endpoint=False) for a, b, n in zip(t_s[:-1], t_s[1:], pieces)), t_s[-1:]])
     if len(t_s) < 3:
         return np.interp(t, t_s, states[:, 0]), np.interp(t, t_s, states[:, 1]), np.interp(t, t_s, states[:, 2]), t
-    return CubicSpline(t_s, states[:, 0])(t), CubicSpline(t_s, states[:, 1])(t), np.interp(t, t_s, np.unwrap(states[:, 2])), t
+    xy = CubicSpline(t_s, states[:, :2])(t)
+    return xy[:, 0], xy[:, 1], np.interp(t, t_s, np.unwrap(states[:, 2])), t
 
 
 def stitched_state(states: np.ndarray, times_s: np.ndarray, elapsed_s: float, measured: np.ndarray, settings: LoopSettings) -> np.ndarray:
@@ -322,13 +323,29 @@ class _Safety:
         moving obstacles are placed. The footprints are checked every :data:`PLAN_CHECK_STEP_M`
         at most along the path (:func:`densified_plan`), not only at the plan's points, which are
         up to 5.5 m apart on the coarse steps at 80 km/h, more than a car's length: between two
-        footprints there a post or a cyclist had room."""
+        footprints there a post or a cyclist had room.
+
+        The road is checked step by step: the convex hull of a step's footprints inside the road
+        proves them all inside, and only the steps whose hull is not are checked footprint by
+        footprint (within the road, 191 footprints of a plan on the overtaking curve took 9 ms, and
+        where each lies along the lane 14 ms). Footprints between two plan points of which one
+        lies past the road's end (:meth:`before_the_end`) count as past it."""
         x, y, psi, t = densified_plan(states, t_s, PLAN_CHECK_STEP_M)
         shapes = self.shapes(x, y, psi)
         for name, polygons in zip(self.names, self.obstacle_shapes(t)):
             if shapely.intersects(shapes, polygons).any():
                 return f"the plan runs into {name}"
-        if not shapely.within(shapes[self.before_the_end(x, y)], self.road).all():
+        k = np.clip(np.searchsorted(t_s, t, side="right") - 1, 0, len(t_s) - 1)  # each footprint's step
+        on_road = self.before_the_end(states[:, 0], states[:, 1])
+        checked = on_road[k] & on_road[np.minimum(k + 1, len(t_s) - 1)]
+        if not checked.any():
+            return ""
+        corners = shapely.get_coordinates(shapes[checked]).reshape(-1, 5, 2)[:, :4].reshape(-1, 2)
+        steps, group = np.unique(np.repeat(k[checked], 4), return_inverse=True)
+        hulls = shapely.convex_hull(shapely.multipoints(corners, indices=group))
+        out = steps[~shapely.within(hulls, self.road)]
+        suspect = checked & np.isin(k, out)
+        if suspect.any() and not shapely.within(shapes[suspect], self.road).all():
             return "the plan leaves the road"
         return ""
 
