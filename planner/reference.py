@@ -6,7 +6,7 @@ line as a smoothing cubic spline, so its curvature is continuous). A point's Fre
 ``(s, d)``: the arc length of its foot on the path and its offset along the path's left normal
 there (ISO 8855: left positive); :meth:`ReferencePath.to_frenet` and
 :meth:`ReferencePath.to_cartesian` go both ways (:func:`vehicle.curves.feet_on` and
-:func:`vehicle.curves.pose_along`, the projection the road curves use too), inverse to each other
+:func:`vehicle.curves.offset_along`, the projection the road curves use too), inverse to each other
 to 1e-13 m where the foot is unique (closer to the path than its radius of curvature): 2000 points
 3.5 m and 10 m off a 30 m arc sampled every 0.1 m come back to where they were placed, and lie
 within 0.03 mm along and 0.04 mm across of their feet on the true arc (the chords' sag). Beyond
@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from vehicle.curves import feet_on, pose_along
+from vehicle.curves import feet_on, offset_along
 
 #: The road line's sample spacing: the chord of a 30 m radius arc strays 0.1^2 / (8 * 30) m from it,
 #: and its direction from the tangent's by at most 0.1 / (2 * 30) rad.
@@ -136,10 +136,9 @@ class ReferencePath:
 
     def to_cartesian(self, s_m, d_m) -> tuple[np.ndarray, np.ndarray]:
         """``(x, y)`` of Frenet coordinates (the inverse of :meth:`to_frenet`): ``d`` along the
-        left normal at ``s`` (:func:`vehicle.curves.pose_along`)."""
+        left normal at ``s`` (:func:`vehicle.curves.offset_along`)."""
         s, d = np.broadcast_arrays(np.asarray(s_m, float), np.asarray(d_m, float))
-        x, y, psi = pose_along(self._samples, s)
-        return x - d * np.sin(psi), y + d * np.cos(psi)
+        return offset_along(self._samples, s, d)
 
     @functools.cached_property
     def _samples(self) -> dict[str, np.ndarray]:

@@ -97,6 +97,14 @@ def pose_along(samples: dict[str, np.ndarray], s_m) -> tuple[np.ndarray, np.ndar
     return x, y, psi
 
 
+def offset_along(samples: dict[str, np.ndarray], s_m, d_m) -> tuple[np.ndarray, np.ndarray]:
+    """The points ``d_m`` to the left of a sampled line (ISO 8855: negative is right) at its arc
+    lengths ``s_m``: along the normal of :func:`pose_along`, the inverse of :func:`feet_on`."""
+    x, y, psi = pose_along(samples, s_m)
+    d = np.asarray(d_m, float)
+    return x - d * np.sin(psi), y + d * np.cos(psi)
+
+
 def feet_on(samples: dict[str, np.ndarray], nearest: np.ndarray, x_m: np.ndarray, y_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(s, d)`` of the points ``(x_m, y_m)`` (1-D) on a sampled line (as :func:`pose_along`'s,
     with ``curvature_1pm``): the arc length of each point's foot, where the line's normal
@@ -155,13 +163,11 @@ class Curve:
 
     def pose_at(self, s_m) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(x, y, psi)`` at arc lengths ``s_m`` (clamped to the curve), interpolated between samples."""
-        p = self.samples
-        return tuple(np.interp(s_m, p["s_m"], p[name]) for name in ("x_m", "y_m", "psi_rad"))
+        return pose_along(self.samples, np.clip(s_m, 0.0, self.samples["s_m"][-1]))
 
     def offset_at(self, s_m, d_m) -> tuple[np.ndarray, np.ndarray]:
-        """The points ``d_m`` to the left of the curve (ISO 8855: negative is right) at ``s_m``."""
-        x, y, psi = self.pose_at(s_m)
-        return x - np.asarray(d_m) * np.sin(psi), y + np.asarray(d_m) * np.cos(psi)
+        """The points ``d_m`` to the left of the curve (ISO 8855: negative is right) at ``s_m`` (clamped to the curve)."""
+        return offset_along(self.samples, np.clip(s_m, 0.0, self.samples["s_m"][-1]), d_m)
 
     @functools.cached_property
     def _nearest(self):
