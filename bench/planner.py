@@ -228,7 +228,7 @@ class OptiIpopt:
         n_x = planner._x_index.shape[0]
         n_peaks = n_x - 6
         opti = casadi.Opti()
-        z, p = opti.variable(planner._n_z), opti.parameter(6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles)
+        z, p = opti.variable(planner._n_z), opti.parameter(6 + n_peaks + 6 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles)
         X = [z[planner._x_index[:, k].tolist()] for k in range(n + 1)]
         U = [z[int(planner._u_index[0, k])] for k in range(n)]
         S = [z[planner._slack_index[:, k].tolist()] for k in range(n + 1)]
@@ -239,9 +239,9 @@ class OptiIpopt:
         rest = p[6 + n_peaks :]
         onset, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
         right, left, curvature = rest[2 * n + 2 : 3 * n + 3], rest[3 * n + 3 : 4 * n + 4], rest[4 * n + 4 : 5 * n + 5]
-        step_curvature = rest[5 * n + 5 : 6 * n + 5]
-        beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
-        visible = rest[6 * n + 5 + n_obstacles * (n + 1) :]
+        station, step_curvature = rest[5 * n + 5 : 6 * n + 6], rest[6 * n + 6 : 7 * n + 6]
+        beside = casadi.reshape(rest[7 * n + 6 : 7 * n + 6 + n_obstacles * (n + 1)], n_obstacles, n + 1)
+        visible = rest[7 * n + 6 + n_obstacles * (n + 1) :]
         opti.subject_to(X[0][:6] == p[:6])
         if n_peaks:
             opti.subject_to(X[0][6:] >= p[6 : 6 + n_peaks])
@@ -263,7 +263,8 @@ class OptiIpopt:
                 opti.subject_to(x[1] + v.width_m / 2 + corner - sl[1] <= left[k] - s.fields.edge_margin_m)
                 opti.subject_to(x[1] - v.width_m / 2 - corner + sl[1] >= right[k] + s.fields.edge_margin_m)
             for i, o in enumerate(planner.obstacles):
-                opti.subject_to(beside[i, k] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2] >= 0)
+                for clear in planner._side_clearances(o, planner.obstacle_sides[i], x[1], x[2], station[k]):
+                    opti.subject_to(beside[i, k] * clear + sl[2] >= 0)
             opti.subject_to(onset[k] * (planner.side * (x[5] - steer_steady) - s.onset_steer_rad) + sl[2] >= 0)
             opti.subject_to(approach[k] * (planner.side * (x[2] - psi_steady) + s.approach_heading_tolerance_rad) + sl[2] >= 0)
             if n_peaks:
@@ -323,9 +324,10 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
     x = model.set_variable("_x", "x", (6, 1))
     u = model.set_variable("_u", "rate")
     sl = model.set_variable("_u", "slack", (n_slack, 1))
-    # onset, approach, beside per obstacle, visible per obstacle, the stage's weight, 1 at the last stage
-    mask = model.set_variable("_tvp", "mask", (4 + 2 * n_obstacles, 1))
+    # onset, approach, beside per obstacle, visible per obstacle, the stage's weight, 1 at the last stage, the warm start's station
+    mask = model.set_variable("_tvp", "mask", (5 + 2 * n_obstacles, 1))
     beside, seen, weight, last = mask[2 : 2 + n_obstacles], mask[2 + n_obstacles : 2 + 2 * n_obstacles], mask[2 + 2 * n_obstacles], mask[3 + 2 * n_obstacles]
+    station = mask[4 + 2 * n_obstacles]
     step, out = prediction.discrete(v, float(dts[0]), planner.speed_mps, s.prediction), prediction.outputs(v)
     model.set_rhs("x", step(x, u))
     indices, sideslip = out(x, u, planner.speed_mps)
@@ -340,9 +342,10 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
     for corner in (v.length_m / 2 * x[2], -v.length_m / 2 * x[2]):
         rows += [x[1] + v.width_m / 2 + corner - sl[1], -(x[1] - v.width_m / 2 - corner + sl[1])]
         bounds += [left - s.fields.edge_margin_m, -(right + s.fields.edge_margin_m)]
-    rows += [-(beside[i] * (planner.obstacle_sides[i] * (x[1] - o.y_m) - planner._half_extents(o)[1]) + sl[2]) for i, o in enumerate(planner.obstacles)]
+    for i, o in enumerate(planner.obstacles):
+        rows += [-(beside[i] * clear + sl[2]) for clear in planner._side_clearances(o, planner.obstacle_sides[i], x[1], x[2], station)]
     rows += [-(mask[0] * (planner.side * x[5] - s.onset_steer_rad) + sl[2]), -(mask[1] * (planner.side * x[2] + s.approach_heading_tolerance_rad) + sl[2])]
-    bounds += [0.0] * (n_obstacles + 2)
+    bounds += [0.0] * (2 * n_obstacles + 2)
     if n_peaks:
         peaks = model.set_variable("_x", "peaks", (n_peaks, 1))
         rise = model.set_variable("_u", "rise", (n_peaks, 1))
@@ -369,7 +372,7 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
     mpc.bounds["lower", "_u", "slack"] = np.zeros(n_slack)
     if n_peaks:
         mpc.bounds["lower", "_u", "rise"] = np.zeros(n_peaks)
-    template, current = mpc.get_tvp_template(), {"mask": np.zeros((4 + 2 * n_obstacles, n + 1))}
+    template, current = mpc.get_tvp_template(), {"mask": np.zeros((5 + 2 * n_obstacles, n + 1))}
 
     def tvp(_t):
         for k in range(n + 1):
@@ -404,7 +407,7 @@ def do_mpc_run(planner: PathPlanner, scenario, confidence=None) -> tuple[np.ndar
         visible = planner._visible(x)
         current["mask"] = np.vstack([
             planner._onset_mask(x), planner._approach(predicted_x, visible), planner._beside(predicted_x) * visible[:, None],
-            np.repeat(visible[:, None], n + 1, axis=1), np.append(weights, weights[-1]), np.eye(1, n + 1, n - 1).ravel(),
+            np.repeat(visible[:, None], n + 1, axis=1), np.append(weights, weights[-1]), np.eye(1, n + 1, n - 1).ravel(), predicted_x,
         ])  # fmt: skip
         x0 = np.concatenate([x, past.value]) if planner.uses_confidence else x
         u, seconds, _ = timed(mpc.make_step, x0)

@@ -30,8 +30,9 @@ the lane's side. A centred obstacle makes the side a saddle point of the cost (a
 prototype flipped to "stay in lane" on a tiny change of the initial guess), so the keep-out is
 one-sided: at every predicted point whose position along the road lies beside the obstacle
 (combined half-length plus the longitudinal margin, judged on the warm start's positions), the
-ego's centre must be on the passing side by the combined half-width plus the lateral margin. That
-constraint is linear in y, so no solve can slip to the other side. The first initial guess is a
+ego's near side, its heading included, must clear the obstacle grown by the margins on the
+passing side, at both ends of the stretch of that side beside it (:meth:`PathPlanner._side_clearances`).
+Those constraints are linear in y and the heading, so no solve can slip to the other side. The first initial guess is a
 lane change to the first obstacle's side (on a bend, in steady cornering); later solves
 warm-start from the previous solution, its states, inputs and slacks, moved on by the time since
 it (:meth:`PathPlanner._warm_start`). fatrop takes only this primal start: CasADi's interface
@@ -171,7 +172,7 @@ class Plan:
     inputs: np.ndarray
     success: bool
     status: str
-    iterations: int
+    iterations: int  # of every solve the plan took: a failed one, the twin's, IPOPT's
     solve_time_s: float
     cost: float
     comfort_excess_mps2: float = 0.0
@@ -223,6 +224,7 @@ class PathPlanner:
         self._slack_scale = np.array([heavy, heavy, heavy, comfort])  # per SLACK_GROUPS (see _build)
         self._goal_band = self._goal_in_frame()
         self._confidence, self._twin, self._built_s = confidence, None, 0.0
+        self._insisting = False  # whether the next plan starts with the twin (_insisted)
         self._build(confidence)
         self._solution: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # the last success's states, inputs and slacks
         self._solved_at_s = 0.0  # and the scenario time it planned from
@@ -323,6 +325,28 @@ class PathPlanner:
         across = s * obstacle.length_m / 2 + c * obstacle.width_m / 2 + self.vehicle.width_m / 2 + f.lateral_margin_m
         return along, across
 
+    def _side_clearances(self, obstacle, side, d_m, heading_rad, station_m) -> list:
+        """How far the ego's near side clears ``obstacle``'s keep-out across the road (>= 0 is
+        clear), at the two ends of the stretch of that side which lies beside the obstacle.
+
+        The space kept out is the obstacle's rectangle (its extents along and across the road)
+        grown by the margins; the ego is a rectangle at offset ``d`` with heading error ``psi``. A
+        point of its near side ``l`` ahead of its centre lies ``l sin(psi)`` across from the centre
+        and its side ``w/2 cos(psi)``; taken as ``l psi`` and ``w/2``, conservative while
+        ``w/2 (1 - cos psi) >= l (psi - sin psi)`` (beyond 1 rad for this car). The clearance is
+        linear along the side, so its least is at an end of the stretch beside the obstacle, which is
+        read from the warm start (``station``, where ``s`` was, as the keep-out's mask is): both
+        ends of the car when it is wholly beside, its front and the obstacle's rear (grown) when
+        it is coming up to it. With the heading zero both rows are the centre's ``side (d - y) >=
+        across`` (the combined half-width and the margin), which asked a car 27 m ahead of
+        ZAM_Over-1_1's obstacle at 20 m/s for 2.86 m across by the keep-out's start, where its front
+        corner, heading out, needed less; and wholly beside, with the heading, more."""
+        along, across = self._half_extents(obstacle)
+        half_length = self.vehicle.length_m / 2
+        relative = obstacle.x_m - station_m
+        ends = (casadi.fmax(-half_length, relative - (along - half_length)), casadi.fmin(half_length, relative + (along - half_length)))
+        return [side * (d_m - obstacle.y_m + end * heading_rad) - across for end in ends]
+
     def _passing_side(self, obstacle) -> float:
         """+1 (left) or -1 (right): the ego lane's side of an obstacle beside it; of one in the
         way, the side with more room between the obstacle and the road edge (in the frame)."""
@@ -387,6 +411,7 @@ class PathPlanner:
         weight_k = casadi.SX.sym("weight")
         # the road where the stage is: its edges as offsets, and its curvature's steady heading and steering
         right_k, left_k, kappa_k = casadi.SX.sym("right_edge_d"), casadi.SX.sym("left_edge_d"), casadi.SX.sym("curvature")
+        station_k = casadi.SX.sym("station")  # the stage's position along the road on the warm start
         # each moving obstacle where it will be at the stage's time: s, d, its field's weight (there
         # and seen), its keep-out's mask and the side it is passed on there
         n_moving = len(self.moving)
@@ -430,22 +455,21 @@ class PathPlanner:
             g += [goal_k[0] * (py - goal_k[2]) - sk[1] - (1 - goal_k[0]), goal_k[0] * (goal_k[1] - py) - sk[1] - (1 - goal_k[0])]
             lbg += [-casadi.inf] * 2
             ubg += [0.0] * 2
-        for i, o in enumerate(self.obstacles):
-            g.append(beside_k[i] * (self.obstacle_sides[i] * (py - o.y_m) - self._half_extents(o)[1]) + sk[2] + (1 - beside_k[i]))
-        for i, box in enumerate(moving_boxes):
-            mask = moving_k[MOVING_ROWS * i + 3]
-            g.append(mask * (moving_k[MOVING_ROWS * i + 4] * (py - box.y_m) - self._half_extents(box)[1]) + sk[2] + (1 - mask))
+        keep_outs = [(beside_k[i], self.obstacle_sides[i], o) for i, o in enumerate(self.obstacles)]
+        keep_outs += [(moving_k[MOVING_ROWS * i + 3], moving_k[MOVING_ROWS * i + 4], box) for i, box in enumerate(moving_boxes)]
+        for mask, side, box in keep_outs:
+            g += [mask * clear + sk[2] + (1 - mask) for clear in self._side_clearances(box, side, py, psi, station_k)]
         g.append(onset_k * (self.side * (xk[5] - steer_steady) - s.onset_steer_rad) + sk[2] + (1 - onset_k))
         g.append(approach_k * (self.side * (psi - psi_steady) + s.approach_heading_tolerance_rad) + sk[2] + (1 - approach_k))
-        lbg += [0.0] * (n_obstacles + n_moving + 2)
-        ubg += [casadi.inf] * (n_obstacles + n_moving + 2)
+        lbg += [0.0] * (2 * len(keep_outs) + 2)
+        ubg += [casadi.inf] * (2 * len(keep_outs) + 2)
         if n_peaks:  # the epigraph of the manoeuvre's peaks
             lateral = casadi.vertcat(*[indices[INDEX_COLUMNS.index(name)] for name in PEAK_INDICES])
             g += [xk[6:] - lateral, xk[6:] + lateral]
             lbg += [0.0] * (2 * n_peaks)
             ubg += [casadi.inf] * (2 * n_peaks)
         cost = weight_k * (w.Q * j_track + j_scene) + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, moving_k, goal_k], [cost, casadi.vertcat(*g)])
+        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, station_k, moving_k, goal_k], [cost, casadi.vertcat(*g)])
         if n_peaks:
             # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
             # R weighs it on the scale of the other terms, which are sums over the points
@@ -461,15 +485,16 @@ class PathPlanner:
         width = n_x + 1 + n_slack
         n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + n_peaks + 5 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + (MOVING_ROWS * n_moving + n_goal) * (n + 1))
+        p = casadi.MX.sym("p", 6 + n_peaks + 6 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + (MOVING_ROWS * n_moving + n_goal) * (n + 1))
         x0, past = p[:6], p[6 : 6 + n_peaks]
         rest = p[6 + n_peaks :]
         onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
         right_edge, left_edge, curvature = rest[2 * n + 2 : 3 * n + 3], rest[3 * n + 3 : 4 * n + 4], rest[4 * n + 4 : 5 * n + 5]
-        step_curvature = rest[5 * n + 5 : 6 * n + 5]  # each step's mean curvature: the road's turn over it by its length
-        beside = casadi.reshape(rest[6 * n + 5 : 6 * n + 5 + n_obstacles * (n + 1)], n_obstacles, n + 1)
-        visible = rest[6 * n + 5 + n_obstacles * (n + 1) : 6 * n + 5 + n_obstacles * (n + 2)]
-        moving_start = 6 * n + 5 + n_obstacles * (n + 2)
+        station = rest[5 * n + 5 : 6 * n + 6]
+        step_curvature = rest[6 * n + 6 : 7 * n + 6]  # each step's mean curvature: the road's turn over it by its length
+        beside = casadi.reshape(rest[7 * n + 6 : 7 * n + 6 + n_obstacles * (n + 1)], n_obstacles, n + 1)
+        visible = rest[7 * n + 6 + n_obstacles * (n + 1) : 7 * n + 6 + n_obstacles * (n + 2)]
+        moving_start = 7 * n + 6 + n_obstacles * (n + 2)
         moving = casadi.reshape(rest[moving_start : moving_start + MOVING_ROWS * n_moving * (n + 1)], MOVING_ROWS * n_moving, n + 1)
         goal_start = moving_start + MOVING_ROWS * n_moving * (n + 1)
         goal = casadi.reshape(rest[goal_start : goal_start + n_goal * (n + 1)], n_goal, n + 1)
@@ -482,7 +507,7 @@ class PathPlanner:
         # of constraints: x_{k+1} - F(x_k, u_k) first (stage 0 then x_0 = state), then the path
         # constraints. The MX graph calls one per stage; the compiled solver also takes their
         # costs, Jacobians and Hessians from these functions (_stage_derivatives)
-        n_q = 2 + 2 * n_obstacles + 3 + MOVING_ROWS * n_moving + n_goal  # onset, approach, beside, seen, edges, curvature, moving, goal
+        n_q = 2 + 2 * n_obstacles + 4 + MOVING_ROWS * n_moving + n_goal  # onset, approach, beside, seen, edges, curvature, station, moving, goal
         blocks, lower, upper = {}, [], []
 
         def block(k: int) -> tuple[casadi.Function, casadi.Function, casadi.Function]:
@@ -501,13 +526,13 @@ class PathPlanner:
                 rows.append(x_next - (casadi.vertcat(following, xk[6:]) if n_peaks else following))
             if first:
                 rows.append(xk - q[n_q + 1 :])  # x_0 = state; with a model, peaks_0 - past >= 0
-            cuts = np.cumsum([1, 1, n_obstacles, n_obstacles, 1, 1, 1, MOVING_ROWS * n_moving])
-            onset_q, approach_q, beside_q, seen_q, right_q, left_q, kappa_q, moving_q, goal_q = casadi.vertsplit(q[:n_q], [0, *cuts.tolist(), n_q])
+            cuts = np.cumsum([1, 1, n_obstacles, n_obstacles, 1, 1, 1, 1, MOVING_ROWS * n_moving])
+            onset_q, approach_q, beside_q, seen_q, right_q, left_q, kappa_q, station_q, moving_q, goal_q = casadi.vertsplit(q[:n_q], [0, *cuts.tolist(), n_q])
             # the last point has no input of its own: its steering rate (in J_track and in the
             # lateral jerk) is taken as zero. Reusing u_{N-1} there tied two stages together,
             # which fatrop's stage structure cannot hold: with a confidence model it hit its
             # iteration limit on the first solve.
-            cost_k, g_k = stage(xk, uk, slack, onset_q, approach_q, beside_q, seen_q, float(stage_weights[min(k, n - 1)]), right_q, left_q, kappa_q, moving_q, goal_q)
+            cost_k, g_k = stage(xk, uk, slack, onset_q, approach_q, beside_q, seen_q, float(stage_weights[min(k, n - 1)]), right_q, left_q, kappa_q, station_q, moving_q, goal_q)
             if last and n_peaks:
                 cost_k += confidence_term(xk[6:])
             rows.append(g_k)
@@ -530,7 +555,7 @@ class PathPlanner:
         X_next = [z[(k + 1) * width : (k + 1) * width + n_x] for k in range(n)] + [casadi.MX(0, 1)]
         Q = []
         for k in range(n + 1):
-            q = [onset_mask[k], approach[k], beside[:, k], visible, right_edge[k], left_edge[k], curvature[k], moving[:, k], goal[:, k]]
+            q = [onset_mask[k], approach[k], beside[:, k], visible, right_edge[k], left_edge[k], curvature[k], station[k], moving[:, k], goal[:, k]]
             Q.append(casadi.vertcat(*q, *([] if k == n else [step_curvature[k]]), *([x0, past] if k == 0 else [])))
         objective, constraints = 0, []
         for k in range(n + 1):
@@ -755,31 +780,13 @@ class PathPlanner:
         right, left = self.edges_at(predicted_x)
         heading = self.frame.heading_at(predicted_x)
         step_curvature = np.diff(heading) / np.maximum(np.diff(predicted_x), 1e-9)
-        road = [right, left, self.frame.curvature_at(predicted_x), step_curvature]
+        road = [right, left, self.frame.curvature_at(predicted_x), predicted_x, step_curvature]
         p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F"), self._goal_rows(predicted_x, time_s).ravel(order="F")])
         arguments = {"x0": z0, "p": p, **self._bounds}
         if self._multipliers is not None and self.settings.solver == "ipopt":  # fatrop takes no dual start
             arguments["lam_g0"] = self._multipliers
         start, built_before = time.perf_counter(), self._construction_s()
-        result, stats, status = self._solve_rescued(arguments)
-        iterations = int(stats.get("iter_count", 0))
-        insisted = False
-        if result is not None and self._succeeded(result, stats) and self._gave_up_safety(np.array(result["x"]).ravel()):
-            insistent = self._insistent_twin()
-            z_first = z0.copy()
-            z_first[self._slack_index] *= (insistent._slack_scale / self._slack_scale)[:, None]
-            retry, retry_stats, retry_status = insistent._solve_rescued({k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
-            iterations += int(retry_stats.get("iter_count", 0))
-            z_retry = None if retry is None else np.array(retry["x"]).ravel()
-            if z_retry is not None:
-                z_retry[self._slack_index] *= (self._slack_scale / insistent._slack_scale)[:, None]
-            # taken only where it keeps every heavy constraint: one that still gives some up is no
-            # safer for it (18 m ahead of an obstacle at 20 m/s such plans kept clear of it on paper,
-            # so the loop, which checks the footprints, took them, and the car hit it at speed;
-            # the first plan, refused, had braked it to 13 m/s first)
-            if z_retry is not None and self._succeeded(retry, retry_stats) and not self._gave_up_safety(z_retry):
-                result = {"x": z_retry, "f": retry["f"], "lam_g": retry["lam_g"]}
-                stats, status, insisted = retry_stats, f"{retry_status} ({SAFETY_INSISTED})", True
+        result, stats, status, iterations, insisted = self._solve_safely(arguments, z0)
         elapsed = time.perf_counter() - start - (self._construction_s() - built_before)  # one-off constructions are not the solve
         if result is None:
             return Plan(self.from_frame(X[:6]), U.ravel(), False, status, 0, elapsed, float("nan"))
@@ -792,6 +799,64 @@ class PathPlanner:
         group = SLACK_GROUPS.index("comfort")
         comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
         return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), insisted)
+
+    def _solve_safely(self, arguments: dict, z0: np.ndarray):
+        """``(result, stats, status, iterations, insisted)``: the chosen solver's solve, solved
+        again by the insistent twin where it failed or gave up a heavy constraint, and by IPOPT
+        where it failed and the twin did not help; the twin first where the last plan showed that
+        the planner's own weight would not hold the heavy constraints (:meth:`_insisted`).
+
+        A failed solve goes to the twin before IPOPT: of ZAM_Over-1_1's plans, four whose first
+        solve fatrop failed (at its 200-iteration limit) were rescued by IPOPT in 195-421 ms, gave
+        up safety there, and were solved again by the twin in 10-15 ms each. Where the planner's
+        own optimum keeps every heavy constraint, the twin's (its penalty is exact, and heavier)
+        is the same plan."""
+        iterations, twin_first = 0, self._insisting
+        if twin_first:
+            taken, twin_iterations = self._insisted(arguments, z0)
+            iterations += twin_iterations
+            if taken is not None:
+                return (*taken, iterations, True)
+        result, stats, status = self._solve(self._solver, arguments)
+        iterations += int(stats.get("iter_count", 0))
+        failed = result is None or not self._succeeded(result, stats)
+        if not twin_first and (failed or self._gave_up_safety(np.array(result["x"]).ravel())):
+            taken, twin_iterations = self._insisted(arguments, z0, status if failed else None)
+            iterations += twin_iterations
+            if taken is not None:
+                return (*taken, iterations, True)
+        self._insisting = False
+        if failed:
+            result, stats, status, rescue_iterations = self._rescued(arguments, result, stats, status)
+            iterations += rescue_iterations
+        return result, stats, status, iterations, False
+
+    def _insisted(self, arguments: dict, z0: np.ndarray, first_status: str | None = None):
+        """The twin's ``(result, stats, status)`` in this planner's scaling where its plan keeps
+        every heavy constraint, else None; and its iterations. Sets whether the next plan starts
+        with the twin: where the heavy constraints pulled on their slacks with more than this
+        planner's weight, a share ``1 / HEAVY_INSISTS`` of the twin's (each slack's bound
+        multiplier, in units of its penalty's slope, is the share left unused), this planner's
+        solve would give them up again. On ZAM_Over-1_1 every plan that insisted pulled with
+        0.17-1.0 of the twin's weight; each first solve it spared cost 25-200 iterations."""
+        insistent = self._insistent_twin()
+        z_first = z0.copy()
+        z_first[self._slack_index] *= (insistent._slack_scale / self._slack_scale)[:, None]
+        retry, stats, status = insistent._solve_rescued({k: v for k, v in arguments.items() if k != "lam_g0"} | {"x0": z_first})
+        iterations = int(stats.get("iter_count", 0))
+        self._insisting = False
+        z = None if retry is None else np.array(retry["x"]).ravel()
+        # taken only where it keeps every heavy constraint: one that still gives some up is no
+        # safer for it (18 m ahead of an obstacle at 20 m/s such plans kept clear of it on paper,
+        # so the loop, which checks the footprints, took them, and the car hit it at speed;
+        # the first plan, refused, had braked it to 13 m/s first)
+        if z is None or not self._succeeded(retry, stats) or insistent._gave_up_safety(z):
+            return None, iterations
+        heavy = np.delete(self._slack_index, SLACK_GROUPS.index("comfort"), axis=0)
+        self._insisting = bool((1.0 + np.array(retry["lam_x"]).ravel()[heavy]).max() > 1.0 / HEAVY_INSISTS)
+        z[self._slack_index] *= (self._slack_scale / insistent._slack_scale)[:, None]
+        note = f"; first solve: {first_status}" if first_status is not None else ""
+        return ({"x": z, "f": retry["f"], "lam_g": retry["lam_g"]}, stats, f"{status} ({SAFETY_INSISTED}{note})"), iterations
 
     def _insistent_twin(self) -> PathPlanner:
         """This planner with the heavy slacks' weight times :data:`HEAVY_INSISTS`, built at the
@@ -829,15 +894,23 @@ class PathPlanner:
         factorisation converges (a 60 km/h slalom: fatrop hit its iteration limit, the loop braked
         into the second obstacle; IPOPT planned it, clearance 1.26 m)."""
         result, stats, status = self._solve(self._solver, arguments)
-        if self.settings.solver == "fatrop" and (result is None or not self._succeeded(result, stats)):
-            if self._rescue is None:
-                built = time.perf_counter()
-                self._rescue = casadi.nlpsol("planner_rescue", "ipopt", self._nlp, {**self._solver_options("ipopt"), "expand": True})
-                self._built_s += time.perf_counter() - built
-            rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
-            if rescued is not None and self._succeeded(rescued, rescue_stats):
-                result, stats, status = rescued, rescue_stats, f"{RESCUED} (fatrop: {status})"
+        if result is None or not self._succeeded(result, stats):
+            result, stats, status, _ = self._rescued(arguments, result, stats, status)
         return result, stats, status
+
+    def _rescued(self, arguments: dict, result, stats: dict, status: str):
+        """IPOPT's ``(result, stats, status, iterations)`` on the problem that fatrop failed,
+        where IPOPT succeeds; else the failed solve's, with no iterations added."""
+        if self.settings.solver != "fatrop":
+            return result, stats, status, 0
+        if self._rescue is None:
+            built = time.perf_counter()
+            self._rescue = casadi.nlpsol("planner_rescue", "ipopt", self._nlp, {**self._solver_options("ipopt"), "expand": True})
+            self._built_s += time.perf_counter() - built
+        rescued, rescue_stats, _ = self._solve(self._rescue, {k: v for k, v in arguments.items() if k != "lam_g0"})
+        if rescued is not None and self._succeeded(rescued, rescue_stats):
+            return rescued, rescue_stats, f"{RESCUED} (fatrop: {status})", int(rescue_stats.get("iter_count", 0))
+        return result, stats, status, int(rescue_stats.get("iter_count", 0))
 
     @staticmethod
     def _solve(solver, arguments: dict):

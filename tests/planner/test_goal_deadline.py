@@ -94,5 +94,25 @@ def test_zam_over_the_first_plan_keeps_the_keep_out_and_meets_the_goal_at_its_de
 
 def test_a_plan_that_needs_no_more_than_comfort_is_solved_once():
     scenario = load_bundled("single_obstacle_30kmh")
-    plan = PathPlanner(scenario, CAR).plan(start(scenario), time_s=0.0)
+    planner = PathPlanner(scenario, CAR)
+    plan = planner.plan(start(scenario), time_s=0.0)
     assert plan.success and not plan.safety_insisted and SAFETY_INSISTED not in plan.status
+    assert not planner._insisting and planner._twin is None  # the next plan starts with the planner's own solve
+
+
+@needs_over
+def test_zam_over_a_plan_after_one_whose_constraints_pulled_harder_than_the_weight_starts_with_the_twin():
+    """The first plan insisted, its heavy constraints pulling with more than the planner's own
+    weight, so the second starts with the twin: the same plan as solving first and then insisting
+    (the twin's solve is the same), for fewer iterations."""
+    scenario = read_commonroad(OVER)
+    plans = {}
+    for twin_first in (True, False):
+        planner = PathPlanner(scenario, CAR)
+        first = planner.plan(start(scenario), time_s=0.0)
+        assert first.safety_insisted and planner._insisting
+        planner._insisting = twin_first
+        plans[twin_first] = planner.plan(first.states[1], time_s=planner.times_s[1])
+    assert all(p.success and p.safety_insisted for p in plans.values())
+    assert np.abs(plans[True].states - plans[False].states).max() < 1e-9
+    assert plans[True].iterations < plans[False].iterations

@@ -5,10 +5,19 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import shapely
 
 from planner import prediction
 from planner.mpc_planner import PathPlanner
-from planner.scenario import bundled, load_scenario
+from planner.scenario import (
+    EgoStart,
+    Road,
+    Scenario,
+    StaticObstacle,
+    Weights,
+    bundled,
+    load_scenario,
+)
 from vehicle import footprint
 from vehicle.params import vehicle
 from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
@@ -75,3 +84,26 @@ def test_vehicle_limits_hold(run):
     out = prediction.outputs(CAR)
     ay = [float(out(x, 0.0, planner.speed_mps)[0][1]) for x in states]
     assert np.abs(ay).max() <= s.max_lateral_acceleration_mps2 + 0.05
+
+
+def test_the_keep_out_holds_for_the_footprint_with_its_heading():
+    """Without the obstacle's field (S = 0) the keep-out alone holds the plan off the obstacle, so
+    the plan runs along it. Every predicted footprint beside the obstacle keeps out of the
+    obstacle grown by the margins, its corners included: judged on the centre, the corners of a
+    car heading out or back at 0.1 rad reach 0.2 m further, into the margin."""
+    road = Road.straight(2, 3.5, 200.0, -20.0)
+    box = StaticObstacle(45.0, 0.0, 6.0, 2.0)
+    scenario = Scenario("keep-out", road, EgoStart(0, 0.0, 0.0, 20.0), 5.0, (box,), Weights(S=0.0))
+    planner = PathPlanner(scenario, CAR)
+    plan = planner.plan(np.zeros(6))
+    assert plan.success
+    margins = planner.settings.fields
+    grown = StaticObstacle(box.x_m, box.y_m, box.length_m + 2 * margins.longitudinal_margin_m, box.width_m + 2 * margins.lateral_margin_m).polygon
+    X = plan.states
+    shapes = footprint.footprints(X[:, 0], X[:, 1], X[:, 2], CAR.length_m, CAR.width_m)
+    beside = planner._beside(np.array([planner.to_frame(x)[0] for x in X]))[0] > 0
+    headings = np.abs(X[beside, 2])
+    assert beside.sum() >= 3 and headings.max() > 0.05  # beside the obstacle, heading out or back
+    overlap = shapely.area(shapely.intersection(shapes[beside], grown))
+    assert overlap.max() <= 1e-3, overlap.max()  # m^2: none but the solver's tolerance
+    assert footprint.clearance_m(shapes[beside], grown).min() < 0.05  # the keep-out binds
