@@ -40,9 +40,16 @@ def two_sessions(store, bad_second: bool = False):
     closedform.write_session(store.raw, closedform.session_document("s2"), answers)
 
 
-def assert_readable(out: Path) -> None:
-    """Every file of the store parses, no temporary file is left, and the tables agree with the manifest."""
-    assert not list(out.rglob("*.tmp"))
+def assert_readable(out: Path, killed: bool = False) -> None:
+    """Every file of the store parses, no temporary file is left, and the tables agree with the manifest.
+
+    ``killed``: a writer was killed, which may leave the one temporary file it was writing
+    (hidden, beside its target; the next ingest removes it under the lock) but no other."""
+    temporaries = list(out.rglob("*.tmp"))
+    if killed:
+        assert len(temporaries) <= 1 and all(t.name.startswith(".") for t in temporaries), temporaries
+    else:
+        assert not temporaries
     manifest = json.loads((out / "manifest.json").read_text())
     for path in out.rglob("*.parquet"):
         pd.read_parquet(path)
@@ -175,7 +182,7 @@ def test_killed_process_leaves_store_readable(store):
         time.sleep(0.005)
     process.send_signal(signal.SIGKILL)
     assert process.wait() == -signal.SIGKILL  # killed mid-ingest, not finished
-    assert_readable(store.out)
+    assert_readable(store.out, killed=True)
     result = store.ingest()
     assert result.clean and sum(o.runs_ingested for o in result.outcomes) == 48
     assert_readable(store.out)
