@@ -93,6 +93,8 @@ from vehicle.steering_point import lateral_offset_needed_m, required_onset_m
 #: number: with one slack per constraint (8 a stage with two obstacles) its compiled median solve
 #: was 3.0 ms at 30 and 60 km/h, with these three 2.4-2.5 ms, for the same paths to the millimetre.
 SLACK_GROUPS = ("vehicle_state", "road_edge", "avoidance", "comfort")
+#: The rows of :data:`SLACK_GROUPS` whose constraints are heavy (all but comfort).
+HEAVY_GROUPS = [i for i, group in enumerate(SLACK_GROUPS) if group != "comfort"]
 #: The status of a plan that IPOPT solved after fatrop failed (:meth:`PathPlanner.plan`).
 RESCUED = "rescued by ipopt"
 #: In the status of a plan solved a second time, insisting on the heavy constraints (:data:`HEAVY_INSISTS`).
@@ -338,9 +340,8 @@ class PathPlanner:
         read from the warm start (``station``, where ``s`` was, as the keep-out's mask is): both
         ends of the car when it is wholly beside, its front and the obstacle's rear (grown) when
         it is coming up to it. With the heading zero both rows are the centre's ``side (d - y) >=
-        across`` (the combined half-width and the margin), which asked a car 27 m ahead of
-        ZAM_Over-1_1's obstacle at 20 m/s for 2.86 m across by the keep-out's start, where its front
-        corner, heading out, needed less; and wholly beside, with the heading, more."""
+        across`` (the combined half-width and the margin), the keep-out before: it asked too much
+        of a car heading out at the obstacle's start and too little of one heading back beside it."""
         along, across = self._half_extents(obstacle)
         half_length = self.vehicle.length_m / 2
         relative = obstacle.x_m - station_m
@@ -852,8 +853,7 @@ class PathPlanner:
         # the first plan, refused, had braked it to 13 m/s first)
         if z is None or not self._succeeded(retry, stats) or insistent._gave_up_safety(z):
             return None, iterations
-        heavy = np.delete(self._slack_index, SLACK_GROUPS.index("comfort"), axis=0)
-        self._insisting = bool((1.0 + np.array(retry["lam_x"]).ravel()[heavy]).max() > 1.0 / HEAVY_INSISTS)
+        self._insisting = bool((1.0 + np.array(retry["lam_x"]).ravel()[self._slack_index[HEAVY_GROUPS]]).max() > 1.0 / HEAVY_INSISTS)
         z[self._slack_index] *= (self._slack_scale / insistent._slack_scale)[:, None]
         note = f"; first solve: {first_status}" if first_status is not None else ""
         return ({"x": z, "f": retry["f"], "lam_g": retry["lam_g"]}, stats, f"{status} ({SAFETY_INSISTED}{note})"), iterations
@@ -884,7 +884,7 @@ class PathPlanner:
 
     def _gave_up_safety(self, z: np.ndarray) -> bool:
         """Whether a solution gave up more than :data:`HEAVY_SLACK_TOLERANCE` of a heavy soft constraint."""
-        heavy = np.delete(z[self._slack_index] / self._slack_scale[:, None], SLACK_GROUPS.index("comfort"), axis=0)
+        heavy = z[self._slack_index[HEAVY_GROUPS]] / self._slack_scale[HEAVY_GROUPS, None]
         return bool(heavy.max() > HEAVY_SLACK_TOLERANCE)
 
     def _solve_rescued(self, arguments: dict):
@@ -899,8 +899,9 @@ class PathPlanner:
         return result, stats, status
 
     def _rescued(self, arguments: dict, result, stats: dict, status: str):
-        """IPOPT's ``(result, stats, status, iterations)`` on the problem that fatrop failed,
-        where IPOPT succeeds; else the failed solve's, with no iterations added."""
+        """IPOPT's ``(result, stats, status)`` on the problem that fatrop failed, where IPOPT
+        succeeds, else the failed solve's; and IPOPT's iterations (none where fatrop was not the
+        solver)."""
         if self.settings.solver != "fatrop":
             return result, stats, status, 0
         if self._rescue is None:
