@@ -16,9 +16,18 @@ $(STAMP): pyproject.toml $(CONSTRAINTS)
 	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team]'
 	touch $(STAMP)
 
-venv: $(STAMP)
+# fatrop's linear algebra, BLASFEO, built for this processor from third_party/blasfeo (planner/blasfeo.py);
+# the stamp is touched whatever the script found, which it prints (without AVX2 and FMA there is none).
+BLASFEO_STAMP := $(VENV)/.blasfeo
+$(BLASFEO_STAMP): scripts/build-blasfeo.sh third_party/README.md | $(STAMP)
+	scripts/build-blasfeo.sh $(VENV)
+	touch $(BLASFEO_STAMP)
 
-demo: $(STAMP)
+INSTALLED := $(STAMP) $(BLASFEO_STAMP)
+
+venv: $(INSTALLED)
+
+demo: $(INSTALLED)
 	$(VENV)/bin/drivefeel ingest data/raw --store data/processed
 	$(VENV)/bin/drivefeel train --store data/processed
 	$(VENV)/bin/drivefeel export --store data/processed
@@ -33,11 +42,11 @@ demo: $(STAMP)
 	@echo "  $(VENV)/bin/rerun data/processed/evaluations/paper/recording.rrd"
 
 # Regenerates the committed demo sessions in data/raw (identical files for the same seed).
-demo-data: $(STAMP)
+demo-data: $(INSTALLED)
 	$(VENV)/bin/drivefeel simulate-sessions --out data/raw --drivers 10 --seed 2026 --replace --workers 2
 
 # A throwaway MLflow tracking server on PostgreSQL, on 127.0.0.1, under .services/ (docs/scaling.md).
-services: $(STAMP)
+services: $(INSTALLED)
 	VENV=$(VENV) scripts/services.sh start
 
 services-stop:
@@ -53,19 +62,20 @@ services-stop:
 # fixtures of tests/conftest.py are built once per run whatever the number of workers.
 PYTEST_WORKERS ?= 2
 PYTEST_ARGS ?=
-test: $(STAMP)
+test: $(INSTALLED)
 	@owned=0; VENV=$(VENV) scripts/services.sh status >/dev/null 2>&1 || owned=1; \
 	trap 'if [ $$owned = 1 ]; then VENV=$(VENV) scripts/services.sh stop; fi' EXIT; trap 'exit 130' INT TERM HUP; \
 	if [ $$owned = 1 ]; then MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false VENV=$(VENV) scripts/services.sh start >/dev/null || exit 1; fi; \
 	$(PY) -m pytest -n $(PYTEST_WORKERS) --dist loadfile --no-loadscope-reorder $(PYTEST_ARGS)
 
-bench: $(STAMP)
+bench: $(INSTALLED)
 	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team,bench]'
 	$(PY) bench/ingest.py
 	$(PY) bench/plant.py
 	$(PY) bench/simulate.py
 	$(PY) bench/train.py
 	$(PY) bench/planner.py
+	$(PY) bench/blasfeo.py
 	$(PY) bench/scenarios.py
 	$(PY) bench/sweep.py
 	$(PY) bench/layouts.py
@@ -77,7 +87,7 @@ bench: $(STAMP)
 # .rrd files (default: the three `make demo` writes). Not part of `make test`: it needs the browser.
 RECORDINGS ?=
 REVIEW_OUT ?= docs/review
-review-check: $(STAMP)
+review-check: $(INSTALLED)
 	scripts/install-browser.sh
 	$(PY) -m pip install --quiet $(PIP_CONSTRAINTS) -e '.[dev,team,review]'
 	$(PY) scripts/review_check.py --out $(REVIEW_OUT) $(RECORDINGS)

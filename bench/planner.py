@@ -475,7 +475,7 @@ def bench_planner(name: str, scenario, confidence, labels, skip_closed_loop: boo
         f"\n {name} {'(with the fixture confidence model, R = ' + format(scenario.weights.R, 'g') + ')' if chosen_planner.uses_confidence else '(no confidence model)'}: "
         f"horizon {chosen_planner.times_s[-1]:g} s / {chosen_planner.horizon_m:.0f} m (perception range {chosen_planner.settings.perception_range_m:g} m), "
         f"N = {chosen_planner.settings.horizon_steps}, steps {chosen_planner.step_times_s[0]:g} s x {chosen_planner.settings.fine_steps} then "
-        f"{chosen_planner.step_times_s[-1]:.3g} s; {len(chosen_plans)} solves"
+        f"{chosen_planner.step_times_s[-1]:.3g} s; {len(chosen_plans)} solves; fatrop's BLASFEO {chosen_planner.linear_algebra}"
     )
     print(f"  {'backend':<30} {'build':>7} {'compile':>8} {'cold':>9} {'median':>9} {'p95':>9} {'max':>9} {'iter':>7} {'fail':>3}  {'x median':>8}")
     chosen_cost = np.median([p.cost for p in chosen_plans])

@@ -44,7 +44,7 @@ sys.path.insert(0, str(ROOT))
 import numpy as np  # noqa: E402
 
 from bench.planner import BACKENDS, CAR, CHOSEN, TARGETS, fixture_model, verdict  # noqa: E402
-from planner import codegen  # noqa: E402
+from planner import blasfeo, codegen  # noqa: E402
 
 SHARED_COMMONROAD = ROOT.parent / "shared" / "data" / "commonroad"
 INTERPRETED = "fatrop interpreted"
@@ -143,7 +143,7 @@ def main(argv: list[str] | None = None) -> None:
     models = {"A": None, "B": fixture_model() if "B" in args.planners else None}
     with tempfile.TemporaryDirectory(prefix="drivefeel_bench_cache_") as cache:
         os.environ[codegen.CACHE_DIR_ENV] = cache
-        print(f"planner solves in the closed loop (st plant), {CAR.name}; {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; each solve the least of {args.repeats} runs")
+        print(f"planner solves in the closed loop (st plant), {CAR.name}; {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; each solve the least of {args.repeats} runs; fatrop's BLASFEO {blasfeo.load()}")
         print(f"  {'scenario':<30} {'planner':<7} {'backend':<19} {'solves':>6} {'median':>9} {'p95':>9} {'max':>9} {'loop median':>11} {'interp./comp.':>13} {'iterations (all, median, p95)':>30}  outcome; targets median <= {TARGETS['median_ms']:g} ms, p95 <= {TARGETS['p95_ms']:g} ms")
         failing = []
         for name, scenario in scenarios():

@@ -80,7 +80,7 @@ import casadi
 import numpy as np
 import shapely
 
-from planner import codegen, fields, prediction
+from planner import blasfeo, codegen, fields, prediction
 from planner.mpc_tracker import steady_state_per_curvature
 from planner.scenario import Scenario, StaticObstacle
 from planner.settings import PlannerSettings
@@ -186,8 +186,9 @@ class PathPlanner:
     """The MPC planner of one scenario (its road, obstacles, speed and weights).
 
     After construction, ``backend`` is "compiled" or "interpreted", ``backend_reason`` says why
-    (the library's path, or why compiling was off or failed) and ``compile_time_s`` is the
-    compiler's wall time (0 when it did not run).
+    (the library's path, or why compiling was off or failed), ``compile_time_s`` is the
+    compiler's wall time (0 when it did not run) and ``linear_algebra`` says which BLASFEO fatrop
+    runs on (:func:`planner.blasfeo.load`; "" for IPOPT).
 
     Parameters
     ----------
@@ -605,6 +606,7 @@ class PathPlanner:
         back to the interpreted solver and says why, so compiling never breaks a run.
         """
         s, options = self.settings, self._solver_options()
+        self.linear_algebra = blasfeo.load() if s.solver == "fatrop" else ""
         reason = "compile is off"
         if s.compile:
             compiler = codegen.find_compiler(s.compiler)
