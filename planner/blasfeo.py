@@ -7,9 +7,9 @@ soname fatrop asks for. :func:`load` loads it into the process before CasADi loa
 plugin, so the dynamic linker hands fatrop this library in place of the bundled one: the same
 functions, the same data layout, faster kernels.
 
-Measured on this machine (receding-horizon runs of ``bench/planner.py``'s planners on their
-prediction model, compiled, the least of three runs): a fatrop iteration 16-17 % cheaper for
-planner A and 20-28 % for B, the same iterations, the paths within 1e-13 m (A) and 2e-5 m (B).
+Measured on this machine by ``bench/blasfeo.py`` (planners A and B on four scenarios, against the
+bundled library in the same run): a fatrop iteration in 0.65-0.93 of the time, the same
+iterations, the paths within 1e-12 m (1e-5 and 8e-4 m on two of B's, `docs/planner.md`).
 
 An optimisation, never a requirement: where the library is missing, the processor lacks AVX2 or
 FMA, CasADi bundles another BLASFEO version, or fatrop was loaded first, fatrop keeps the bundled
