@@ -586,6 +586,7 @@ class PathPlanner:
         nlp = {"x": z, "p": p, "f": objective, "g": casadi.vertcat(*constraints)}
         self._nlp = nlp
         self._rescue = None  # IPOPT on the same NLP, built at fatrop's first failure
+        self.linear_algebra = blasfeo.load() if s.solver == "fatrop" else ""  # before fatrop is loaded
         self._solver, self.backend, self.backend_reason, self.compile_time_s = self._create_solver(nlp)
 
     def _solver_options(self, solver: str | None = None) -> dict:
@@ -606,7 +607,6 @@ class PathPlanner:
         back to the interpreted solver and says why, so compiling never breaks a run.
         """
         s, options = self.settings, self._solver_options()
-        self.linear_algebra = blasfeo.load() if s.solver == "fatrop" else ""
         reason = "compile is off"
         if s.compile:
             compiler = codegen.find_compiler(s.compiler)

@@ -22,38 +22,22 @@ ROOT = Path(__file__).resolve().parents[2]
 CAN_RUN_NATIVE = set(blasfeo.CPU_FLAGS) <= blasfeo._cpu_flags()
 
 #: Builds planners A and B (the fixture champion) on the 30 km/h obstacle, replans each 40 times
-#: from its own predicted state, and prints which BLASFEO fatrop ran on, the libraries the process
-#: mapped and both runs' states.
+#: from its own predicted state (test_planner_solver's receding horizon), and prints which BLASFEO
+#: fatrop ran on, the libraries the process mapped and both runs' states.
 RUN = """
 import json, sys
-import numpy as np
+from pathlib import Path
 sys.path.insert(0, {root!r})
 from models import export
-from planner import prediction
-from planner.mpc_planner import PEAK_INDICES, PathPlanner
-from planner.scenario import load_bundled
+from planner.mpc_planner import PathPlanner
 from planner.settings import PlannerSettings
-from schemas.signals import INDEX_COLUMNS
+from tests.planner.test_planner_solver import CAR, SCENARIO, receding_horizon
 from tests.support import fixture_champion_document
-from vehicle.params import vehicle
 
-car, scenario = vehicle(), load_bundled("single_obstacle_30kmh")
-rows = [INDEX_COLUMNS.index(name) for name in PEAK_INDICES]
 runs = {{}}
 for name, model in (("A", None), ("B", export.load(fixture_champion_document()))):
-    planner = PathPlanner(scenario, car, model, PlannerSettings())
-    step = prediction.discrete(car, planner.step_times_s[0], planner.speed_mps)
-    out = prediction.outputs(car)
-    x, peaks, states = np.array([scenario.ego.x_m, scenario.ego.y_m, scenario.ego.psi_rad, 0, 0, 0.0]), np.zeros(len(rows)), []
-    for k in range(40):
-        plan = planner.plan(x, peaks if planner.uses_confidence else None, k * planner.step_times_s[0])
-        u = float(plan.inputs[0])
-        indices = np.abs(np.array(out(x, u, planner.speed_mps)[0]).ravel())
-        peaks = np.maximum(peaks, indices[rows])
-        x = np.array(step(x, u)).ravel()
-        states.append(x.tolist())
-    runs[name] = states
-from pathlib import Path
+    planner = PathPlanner(SCENARIO, CAR, model, PlannerSettings())
+    runs[name] = receding_horizon(planner, 40)[0][1:].tolist()
 maps = sorted({{str(Path(line.split()[-1]).resolve()) for line in open("/proc/self/maps") if "libblasfeo" in line}})
 print(json.dumps({{"linear_algebra": planner.linear_algebra, "mapped": maps, "runs": runs}}))
 """
