@@ -76,6 +76,7 @@ bench: $(INSTALLED)
 	$(PY) bench/train.py
 	$(PY) bench/planner.py
 	$(PY) bench/blasfeo.py
+	$(PY) bench/closedloop.py
 	$(PY) bench/scenarios.py
 	$(PY) bench/sweep.py
 	$(PY) bench/layouts.py

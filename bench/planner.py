@@ -80,6 +80,7 @@ cores, most of it gcc on B's problem).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import os
 import sys
@@ -131,6 +132,20 @@ def fixture_model():
     y = np.array(["good", "normal", "poor"])[level]
     X = np.column_stack([10 + 5 * rng.random(n), 2 + 2 * level + rng.normal(0, 0.7, n), 0.2 + 0.1 * level + rng.normal(0, 0.05, n), 5 + 5 * level + rng.normal(0, 2, n), 0.5 + 0.5 * level + rng.normal(0, 0.2, n)])
     return export.load(export.document(CLASSIFIERS["minimum_risk_bayes"]().fit(X, y), "minimum_risk_bayes", {"data_sha256": "bench fixture"}))
+
+
+def add_scenario_options(parser: argparse.ArgumentParser) -> None:
+    """``--scenarios`` and ``--planners``, as the planner's benchmarks take them."""
+    parser.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), help=f"bundled scenarios (default: {' '.join(SCENARIOS)})")
+    parser.add_argument("--planners", nargs="+", default=["A", "B"], choices=["A", "B"], help="A (no model), B (the fixture model); default both")
+
+
+@contextlib.contextmanager
+def fresh_compile_cache():
+    """A temporary cache of compiled planners for the duration, so that a run measures its compiles."""
+    with tempfile.TemporaryDirectory(prefix="drivefeel_bench_cache_") as cache:
+        os.environ[codegen.CACHE_DIR_ENV] = cache
+        yield
 
 
 def uniform_variant(settings: PlannerSettings, speed_mps: float) -> PlannerSettings:
@@ -551,12 +566,10 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skip-closed-loop", action="store_true", help="leave out the closed loop (it needs drivefeel.experiments.closedloop)")
     parser.add_argument("--all-backends", action="store_true", help="time B on IPOPT too (two more compiles of some 100 s each per scenario)")
-    parser.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), help=f"bundled scenarios (default: {' '.join(SCENARIOS)})")
-    parser.add_argument("--planners", nargs="+", default=["A", "B"], choices=["A", "B"], help="A (no model), B (the fixture model); default both")
+    add_scenario_options(parser)
     args = parser.parse_args(argv)
     model = fixture_model()
-    with tempfile.TemporaryDirectory(prefix="drivefeel_bench_cache_") as cache:
-        os.environ[codegen.CACHE_DIR_ENV] = cache
+    with fresh_compile_cache():
         print(f"planner benchmark: {CAR.name}; compiled with {codegen.find_compiler() or 'no compiler'} into a fresh cache; chosen backend: {CHOSEN}; {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}")
         print(f"B's model: minimum_risk_bayes fitted on 90 synthetic runs (the tests' stand-in champion), planner cost {model.planner_spec['method']}")
         for name in args.scenarios:

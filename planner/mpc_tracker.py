@@ -43,9 +43,15 @@ QP. The QP is condensed: the N steering increments are the only unknowns. The in
 are simple bounds. The angle bounds act on the increments' cumulative sums, through a constant
 lower-triangular constraint matrix. The solver and its sparsity are built once; each step changes
 only the numbers. The condensed prediction matrices and the Hessian depend on the speed alone,
-so they are built once per speed (to the mm/s) and kept: a step then costs the projection, two
-matrix-vector products and the solve, 0.23 ms in all with DAQP at N = 50 (1.8 ms when each step
-rebuilt them), of which DAQP itself takes 0.06 ms and CasADi's call the rest.
+so they are built once per speed (to the mm/s) and kept, with the Hessian's inverse.
+
+Most steps need no active-set iteration. A strictly convex QP whose unconstrained minimiser
+``-H^-1 g`` keeps every bound has that point as its solution, and it is where a dual active-set
+method such as DAQP starts (an empty working set). So each step multiplies ``-g`` by the inverse
+and calls the active-set solver only where that point breaks a bound. In the bundled
+closed loops the bounds did not bind at any of 3244 steps (30, 80 and 10 km/h, the 30 m curve
+with an obstacle), where the minimiser and DAQP's solution agreed to 7e-17 rad; the call into
+the solver from Python took 0.11-0.15 ms a step, of which DAQP itself takes some 0.01 ms.
 """
 
 from __future__ import annotations
@@ -93,6 +99,7 @@ class _Horizon:
     forced: np.ndarray
     weighted_forced: np.ndarray
     hessian: casadi.DM
+    hessian_inverse: np.ndarray
     per_curvature: np.ndarray
 
 
@@ -245,30 +252,33 @@ class PathTracker:
         free = horizon.from_state @ x0 + horizon.from_curvature @ kappa  # x_1..x_N (flat) without increments
         # cost sum_k |x_k - target_k|^2_Q + r du_k^2, where x = free + forced du
         gradient = 2 * horizon.weighted_forced.T @ (free - x_target.ravel())
-        hessian = horizon.hessian
         start = time.perf_counter()
-        try:
-            solution = self._solver(
-                h=hessian,
-                g=gradient,
-                a=self._a,
-                lbx=-self._increment_max,
-                ubx=self._increment_max,
-                lba=-self._steer_max - self.steer_cmd_rad,
-                uba=self._steer_max - self.steer_cmd_rad,
-            )
-        except RuntimeError:
-            return self._failure(SOLVER_FAILED, 0, time.perf_counter() - start)
+        lower, upper = -self._steer_max - self.steer_cmd_rad, self._steer_max - self.steer_cmd_rad
+        increments, iterations = self._unconstrained(horizon, gradient, lower, upper), 0
+        if increments is None:
+            try:
+                solution = self._solver(h=horizon.hessian, g=gradient, a=self._a, lbx=-self._increment_max, ubx=self._increment_max, lba=lower, uba=upper)
+            except RuntimeError:
+                return self._failure(SOLVER_FAILED, 0, time.perf_counter() - start)
+            stats = self._solver.stats()
+            iterations = stats["iter_count"] if stats["iter_count"] >= 0 else None
+            increments = np.array(solution["x"]).ravel()
+            # DAQP reports success on NaN data, so the solution's finiteness is checked as well
+            if not stats["success"] or not np.isfinite(increments).all():
+                return self._failure(SOLVER_FAILED, iterations, time.perf_counter() - start)
         solve_time = time.perf_counter() - start
-        stats = self._solver.stats()
-        iterations = stats["iter_count"] if stats["iter_count"] >= 0 else None
-        increments = np.array(solution["x"]).ravel()
-        # DAQP reports success on NaN data, so the solution's finiteness is checked as well
-        if not stats["success"] or not np.isfinite(increments).all():
-            return self._failure(SOLVER_FAILED, iterations, solve_time)
         self.steer_cmd_rad = float(self.steer_cmd_rad + increments[0])
         errors = np.vstack([[e_y, e_psi], (free + horizon.forced @ increments).reshape(n, -1)[:, :2]])
         return TrackerOutput(self.steer_cmd_rad, OPTIMAL, iterations, solve_time, errors)
+
+    def _unconstrained(self, horizon: _Horizon, gradient: np.ndarray, lower: float, upper: float) -> np.ndarray | None:
+        """The QP's solution where its unconstrained minimiser keeps every bound (the increments',
+        and the angles' through their cumulative sums within ``[lower, upper]``), else None."""
+        increments = horizon.hessian_inverse @ -gradient
+        angles = np.cumsum(increments)
+        if np.isfinite(increments).all() and np.abs(increments).max() <= self._increment_max and lower <= angles.min() and angles.max() <= upper:
+            return increments
+        return None
 
     def _horizon(self, speed_mps: float) -> _Horizon:
         """The condensed prediction at ``speed_mps``, built once per millimetre per second of speed
@@ -303,12 +313,14 @@ class PathTracker:
         forced = toeplitz(model.b)
         weighted = np.tile(self._q, n)[:, None] * forced
         r = self.settings.steer_rate_weight_s2prad2 / dt**2
+        hessian = 2 * (forced.T @ weighted + r * np.eye(n))
         return _Horizon(
             from_state=powers[1:].reshape(n * len(ERROR_STATES), -1),
             from_curvature=toeplitz(model.e),
             forced=forced,
             weighted_forced=weighted,
-            hessian=casadi.DM(2 * (forced.T @ weighted + r * np.eye(n))),  # converted once
+            hessian=casadi.DM(hessian),  # converted once
+            hessian_inverse=scipy.linalg.cho_solve(scipy.linalg.cho_factor(hessian), np.eye(n)),
             per_curvature=_steady_state(a_c, e_c),
         )
 

@@ -217,10 +217,8 @@ def gravity_removed(samples: pd.DataFrame) -> pd.DataFrame:
 
 
 def low_passed(samples: pd.DataFrame, settings: Conditioning) -> pd.DataFrame:
-    """``samples`` (runs as contiguous blocks) with :data:`LOW_PASSED` low-passed run by run.
-
-    A signal a run lacks (missing throughout: an optional channel its file does not have) stays missing.
-    """
+    """``samples`` (runs as contiguous blocks) with :data:`LOW_PASSED` low-passed run by run
+    (:func:`low_passed_run`)."""
     names = [n for n in LOW_PASSED if n in samples]
     if not settings.low_pass or not len(samples) or not names:
         return samples
@@ -228,17 +226,27 @@ def low_passed(samples: pd.DataFrame, settings: Conditioning) -> pd.DataFrame:
     t = samples["t_s"].to_numpy(float)
     values = samples[names].to_numpy(float)
     bounds = np.append(run_blocks(samples), len(samples))
-
-    def low_pass(block: np.ndarray, dt: float) -> np.ndarray:
-        return zero_phase_low_pass(block, dt, settings.cutoff_hz, settings.order)
-
     filtered = values.copy()
     for a, b in zip(bounds[:-1], bounds[1:]):
-        present = np.isfinite(values[a:b]).all(axis=0)
-        if b - a > 1 and present.any():
-            filtered[a:b, present] = on_uniform_grid(t[a:b], values[a:b, present], low_pass)
+        filtered[a:b] = low_passed_run(t[a:b], values[a:b], settings)
     out[names] = filtered
     return out
+
+
+def low_passed_run(t_s: np.ndarray, values: np.ndarray, settings: Conditioning) -> np.ndarray:
+    """One run's signals (a column each, logged at ``t_s``) low-passed, as :func:`low_passed`
+    does run by run. A signal the run lacks (missing throughout: an optional channel its file
+    does not have) stays missing."""
+    values = np.asarray(values, float)
+    filtered = values.copy()
+    present = np.isfinite(values).all(axis=0)
+    if settings.low_pass and len(values) > 1 and present.any():
+
+        def low_pass(block: np.ndarray, dt: float) -> np.ndarray:
+            return zero_phase_low_pass(block, dt, settings.cutoff_hz, settings.order)
+
+        filtered[:, present] = on_uniform_grid(t_s, values[:, present], low_pass)
+    return filtered
 
 
 def conditioned(samples: pd.DataFrame, settings: Conditioning, mounting_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> pd.DataFrame:

@@ -58,6 +58,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import shapely
+from threadpoolctl import threadpool_limits
 
 from drivefeel.experiments import judges
 from drivefeel.experiments.settings import LoopSettings
@@ -81,7 +82,12 @@ from planner.scenario import (
 )
 from schemas.signals import INDEX_COLUMNS
 from vehicle import footprint
-from vehicle.conditioning import Conditioning, conditioned, settled_low_pass_samples
+from vehicle.conditioning import (
+    LOW_PASSED,
+    Conditioning,
+    low_passed_run,
+    settled_low_pass_samples,
+)
 from vehicle.indices import (
     DERIVED,
     DerivativeFilter,
@@ -99,6 +105,8 @@ from vehicle.steering_point import (
 
 #: The states of a plan's horizon, in the planner's order (see :mod:`planner.prediction`).
 HORIZON_STATES = ("x_m", "y_m", "psi_rad", "vy_mps", "yaw_rate_radps", "steer_rad")
+#: The measured signals an executed path's indices are made of (:func:`executed_peaks`' columns).
+PAST_SIGNALS = ("t_s", "vx_mps", "ay_mps2", "yaw_rate_radps")
 #: Loop modes, in the log's ``mode`` column.
 PLAN, SHIFTED_PLAN, LANE_KEEPING_BRAKE = "plan", "shifted_plan", "lane_keeping_brake"
 #: The loop's modes besides those: following the lane without a plan below the planning speed
@@ -198,7 +206,8 @@ def densified_plan(states: np.ndarray, t_s: np.ndarray, step_m: float) -> tuple[
 
     chords = np.hypot(np.diff(states[:, 0]), np.diff(states[:, 1]))
     pieces = np.maximum(np.ceil(chords / step_m), 1).astype(int)
-    t = np.concatenate([*(np.linspace(a, b, n, endpoint=False) for a, b, n in zip(t_s[:-1], t_s[1:], pieces)), t_s[-1:]])
+    within = np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)  # each piece's index in its step
+    t = np.concatenate([within * np.repeat(np.diff(t_s) / pieces, pieces) + np.repeat(t_s[:-1], pieces), t_s[-1:]])  # np.linspace's, step by step
     if len(t_s) < 3:
         return np.interp(t, t_s, states[:, 0]), np.interp(t, t_s, states[:, 1]), np.interp(t, t_s, states[:, 2]), t
     xy = CubicSpline(t_s, states[:, :2])(t)
@@ -219,41 +228,53 @@ def stitched_state(states: np.ndarray, times_s: np.ndarray, elapsed_s: float, me
 
 
 def path_indices(log: pd.DataFrame, conditioning: Conditioning = Conditioning(), derivatives: DerivativeFilter = DerivativeFilter()) -> pd.DataFrame:
-    """The five indices at every point of an executed path, per sample as at ingestion: the
-    signals conditioned as the run logs were, then the two derivatives from the ingestion's
+    """The five indices at every point of an executed path (the log's :data:`PAST_SIGNALS`),
+    per sample as at ingestion (:func:`_indices`). The log's own ``lateral_jerk_mps3`` (of the
+    unfiltered a_y, for the summary) is not this index."""
+    return pd.DataFrame(_indices(log[list(PAST_SIGNALS)].to_numpy(float), conditioning, derivatives), index=log.index)[list(INDEX_COLUMNS)]
+
+
+def _indices(signals: np.ndarray, conditioning: Conditioning, derivatives: DerivativeFilter) -> dict[str, np.ndarray]:
+    """The five indices of signals (one column per :data:`PAST_SIGNALS`), per sample as at
+    ingestion: conditioned as the run logs were, then the two derivatives from the ingestion's
     differentiator (a confidence model's export says which: :attr:`models.export.ConfidenceModel.conditioning`
-    and ``derivatives``; the defaults are ``[ingest]``'s). The log's own ``lateral_jerk_mps3``
-    (of the unfiltered a_y, for the summary) is not this index."""
-    t = log["t_s"].to_numpy()
-    frame = conditioned(log[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].reset_index(drop=True), conditioning)
-    frame["lateral_jerk_mps3"] = _derivative(t, frame["ay_mps2"].to_numpy(), derivatives)
-    frame["yaw_acc_radps2"] = _derivative(t, frame["yaw_rate_radps"].to_numpy(), derivatives)
-    return frame[list(INDEX_COLUMNS)].set_axis(log.index)
+    and ``derivatives``; the defaults are ``[ingest]``'s). The plant's signals are in vehicle axes
+    and hold no gravity, so of the conditioning (:func:`vehicle.conditioning.conditioned`) its
+    low-pass is what applies (:func:`vehicle.conditioning.low_passed_run`, ingestion's run by run);
+    arrays, not frames, since the closed loop reads its executed past at every plan."""
+    t = signals[:, 0]
+    filtered = [k for k, name in enumerate(PAST_SIGNALS) if name in LOW_PASSED]
+    signals = signals.copy()
+    signals[:, filtered] = low_passed_run(t, signals[:, filtered], conditioning)
+    columns = dict(zip(PAST_SIGNALS[1:], signals[:, 1:].T))
+    columns["lateral_jerk_mps3"] = _derivative(t, columns["ay_mps2"], derivatives)
+    columns["yaw_acc_radps2"] = _derivative(t, columns["yaw_rate_radps"], derivatives)
+    return columns
 
 
 def _derivative(t_s: np.ndarray, values: np.ndarray, derivatives: DerivativeFilter = DerivativeFilter()) -> np.ndarray:
     return derivative(t_s, values, derivatives) if len(values) > 3 else np.zeros(len(values))
 
 
-def executed_peaks(rows: list[dict], names, aggregates, finished: bool = False, conditioning: Conditioning = Conditioning(), derivatives: DerivativeFilter = DerivativeFilter()) -> np.ndarray:
+def executed_peaks(signals: np.ndarray, names, aggregates, finished: bool = False, conditioning: Conditioning = Conditioning(), derivatives: DerivativeFilter = DerivativeFilter()) -> np.ndarray:
     """The executed manoeuvre's aggregates (peaks) of ``names`` so far, as the training rows define
-    them. While the run goes on (``finished=False``), a derived index counts only its settled
-    samples (:func:`vehicle.indices.settled_samples`): the differentiator's edge at the newest
-    sample is not yet what the finished run's derivative will be there (at 10 km/h it put
-    spurious peaks of lateral jerk into the planner's past, which then spent them), nor, for
-    every index, the low-pass's (:func:`vehicle.conditioning.settled_low_pass_samples`).
-    ``conditioning`` is how the rows are conditioned first (the training rows', as the plant's
-    signals are raw; off for samples that were conditioned already), ``derivatives`` the
-    differentiator."""
-    frame = pd.DataFrame(rows, columns=["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"])
-    indices = path_indices(frame, conditioning, derivatives)
-    n = len(frame)
-    dt = float(np.median(np.diff(frame["t_s"]))) if n > 1 else 0.0
+    them, from its signals (one row per sample, one column per :data:`PAST_SIGNALS`). While the
+    run goes on (``finished=False``), a derived index counts only its settled samples
+    (:func:`vehicle.indices.settled_samples`): the differentiator's edge at the newest sample is
+    not yet what the finished run's derivative will be there (at 10 km/h it put spurious peaks of
+    lateral jerk into the planner's past, which then spent them), nor, for every index, the
+    low-pass's (:func:`vehicle.conditioning.settled_low_pass_samples`). ``conditioning`` is how the
+    rows are conditioned first (the training rows', as the plant's signals are raw; off for
+    samples that were conditioned already), ``derivatives`` the differentiator."""
+    signals = np.asarray(signals, float).reshape(-1, len(PAST_SIGNALS))
+    indices = _indices(signals, conditioning, derivatives)
+    n = len(signals)
+    dt = float(np.median(np.diff(signals[:, 0]))) if n > 1 else 0.0
     low_passed = n if finished or n < 2 else settled_low_pass_samples(n, dt, conditioning)
     derived = n if finished or n < 2 else min(low_passed, settled_samples(n, dt, derivatives))
     peaks = []
     for name in names:
-        values = indices[name].to_numpy()
+        values = indices[name]
         if not finished:
             values = values[: derived if name in DERIVED else low_passed]
         peaks.append(aggregate(values, getattr(aggregates, name)) if len(values) else 0.0)
@@ -495,7 +516,17 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     confidence : models.export.ConfidenceModel or None
         The champion's export for the planner's ``J_confidence``; ``None`` leaves it out.
     settings : LoopSettings
+
+    The loop runs with one BLAS thread. Its linear algebra is small (the tracker's condensed
+    prediction is 250 x 50), where OpenBLAS's threads cost more than they give: building it took
+    12-14 ms with the two threads of this machine's two cores and 3.4 ms with one.
     """
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _drive(scenario, vehicle, confidence, settings)
+
+
+def _drive(scenario: Scenario, vehicle: VehicleParams, confidence, settings: LoopSettings) -> LoopResult:
+    """:func:`run_closed_loop`'s loop."""
     target = target_speed_mps(scenario, settings)
     start_speed = max(scenario.ego.speed_mps, settings.stop_speed_mps)
     planners = _Planners(scenario, vehicle, confidence, settings)
@@ -509,12 +540,14 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
     steps = int(round(scenario.duration_s / dt))
     deceleration, speed_reference = 0.0, start_speed
     rows, horizons, fallbacks = [], [], []
+    executed = np.empty((steps + 1, len(PAST_SIGNALS)))  # the executed past's signals, row k at step k
     reference: ReferencePath | None = None
     accepted: np.ndarray | None = None  # the states of the plan in force, made at accepted_at by accepted_by
     accepted_at, accepted_by = 0.0, planner
     mode, outcome, brake_lane, n_plans = PLAN, None, None, 0
     for k in range(steps + 1):
         m = plant.measure() | {"t_s": k * dt}  # the step's time without the plant's summed rounding
+        executed[k] = [m[name] for name in PAST_SIGNALS]
         planned: Plan | None = None
         if k % per_plan == 0 and mode != LANE_KEEPING_BRAKE and not n_plans and m["vx_mps"] < settings.min_planning_speed_mps:
             mode, reference, accepted = LANE_FOLLOWING, _lane_ahead(scenario.ego_lane, m["x_m"], m["y_m"], max(10.0, 2 * m["vx_mps"])), None
@@ -524,7 +557,7 @@ def run_closed_loop(scenario: Scenario, vehicle: VehicleParams, confidence=None,
             measured = state
             if mode == PLAN and accepted is not None:
                 state = stitched_state(accepted, accepted_by.times_s, m["t_s"] - accepted_at, state, settings)
-            past = executed_peaks([*rows, m], PEAK_INDICES, confidence.aggregates, conditioning=confidence.conditioning, derivatives=confidence.derivatives) if planner.uses_confidence else None
+            past = executed_peaks(executed[: k + 1], PEAK_INDICES, confidence.aggregates, conditioning=confidence.conditioning, derivatives=confidence.derivatives) if planner.uses_confidence else None
             planned = planner.plan(state, past, m["t_s"])
             reason = "" if planned.success else f"solver: {planned.status}"
             reason = reason or safety.unsafe(planned.states, m["t_s"] + planner.times_s)

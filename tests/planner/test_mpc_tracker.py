@@ -265,15 +265,39 @@ def test_steering_limits_hold_when_they_bind(solver, left):
     assert loop.frame["e_y_m"].iloc[-1] * (1 if left else -1) < -0.5
 
 
-def test_qpoases_and_daqp_give_the_same_commands():
-    loop = scenario("lane_change", "st", 60)
-    path = lane_change()
-    tracker = PathTracker(vehicle(), TrackerSettings(solver="qpoases"))
-    outputs = [tracker.step(row, path) for row in loop.frame.iloc[:-1].to_dict("records")]
+def test_qpoases_and_daqp_give_the_same_commands_where_the_bounds_bind():
+    car = dataclasses.replace(vehicle(), max_steer_rad=0.04, max_steer_rate_radps=0.1)
+    loop = closed_loop("st", 30, circle_with_lead_in(left=True), 6.0, x_m=CIRCLE_START_X_M, car=car, settings=TrackerSettings(solver="daqp"))
+    tracker = PathTracker(car, TrackerSettings(solver="qpoases"))
+    outputs = [tracker.step(row, circle_with_lead_in(left=True)) for row in loop.frame.iloc[:-1].to_dict("records")]
     assert [o.status for o in outputs] == [OPTIMAL] * len(outputs)
     assert all(isinstance(o.iterations, int) for o in outputs)
+    # the active-set solvers ran where a bound bound (DAQP reports no iterations, None)
+    assert sum(o.iterations is None for o in loop.outputs) > 50
     # measured 2e-16: both solve the same strictly convex QP to its unique solution
     np.testing.assert_allclose([o.steer_cmd_rad for o in outputs], [o.steer_cmd_rad for o in loop.outputs], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+def test_the_unconstrained_minimiser_is_the_active_set_solution_where_it_keeps_the_bounds(solver):
+    """The shortcut of most steps: a QP whose unconstrained minimiser keeps every bound has it as
+    its solution; one that breaks a bound goes to the active-set solver."""
+    tracker = PathTracker(vehicle(), TrackerSettings(solver=solver))
+    horizon = tracker._horizon(60 * KMH)
+    lower, upper = -tracker._steer_max, tracker._steer_max
+    rng = np.random.default_rng(0)
+    kept = 0
+    for scale in np.geomspace(1.0, 1e4, 40):
+        gradient = scale * rng.normal(size=DEFAULTS.horizon_steps)
+        shortcut = tracker._unconstrained(horizon, gradient, lower, upper)
+        solved = np.array(tracker._solver(h=horizon.hessian, g=gradient, a=tracker._a, lbx=-tracker._increment_max, ubx=tracker._increment_max, lba=lower, uba=upper)["x"]).ravel()
+        free = -np.linalg.solve(np.array(horizon.hessian), gradient)
+        keeps = np.abs(free).max() <= tracker._increment_max and np.abs(np.cumsum(free)).max() <= tracker._steer_max
+        assert (shortcut is not None) == keeps
+        if keeps:
+            kept += 1
+            np.testing.assert_allclose(shortcut, solved, rtol=0, atol=1e-12)
+    assert 5 < kept < 35  # both kinds were met
 
 
 # --------------------------------------------------------------------------- failures

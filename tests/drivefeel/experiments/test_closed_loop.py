@@ -21,6 +21,7 @@ from drivefeel.cli import main
 from drivefeel.experiments.closedloop import (
     HORIZON_STATES,
     LANE_KEEPING_BRAKE,
+    PAST_SIGNALS,
     STOPPED,
     _Safety,
     densified_plan,
@@ -298,7 +299,7 @@ def test_the_planner_side_aggregate_of_a_recorded_run_at_its_end_is_the_run_s_tr
     samples = pd.read_parquet(Store(demo_store.path).samples_dir)
     for (session, run_id), run in list(samples.groupby(["session_id", "run_id"], sort=False))[::7]:
         row = runs[(runs["session_id"] == session) & (runs["run_id"] == run_id)].iloc[0]
-        rows = run[["t_s", "vx_mps", "ay_mps2", "yaw_rate_radps"]].to_dict("records")
+        rows = run[list(PAST_SIGNALS)].to_numpy()
         peaks = executed_peaks(rows, PEAK_INDICES, Aggregates(), finished=True, conditioning=as_stored)
         assert peaks == pytest.approx(row[list(PEAK_INDICES)].to_numpy(dtype=float), rel=1e-9, abs=1e-12), (session, run_id)
         # while the run goes on, the past read at each sample is the finished run's running peak
