@@ -32,6 +32,9 @@ def road_margin_m(shapes: np.ndarray, road) -> np.ndarray:
     """How far each footprint stays inside ``road``: its distance to the road's edge, or, where it
     leaves the road, minus how far its worst corner is outside."""
     inside = shapely.within(shapes, road)
-    corners = shapely.points(shapely.get_coordinates(shapes)).reshape(len(shapes), -1)
-    outside_by = shapely.distance(corners, road).max(axis=1)
-    return np.where(inside, shapely.distance(shapes, road.boundary), -outside_by)
+    margin = np.empty(len(shapes))
+    margin[inside] = shapely.distance(shapes[inside], road.boundary)
+    if not inside.all():
+        corners = shapely.points(shapely.get_coordinates(shapes[~inside])).reshape(int((~inside).sum()), -1)
+        margin[~inside] = -shapely.distance(corners, road).max(axis=1)
+    return margin
