@@ -41,6 +41,9 @@ WARNINGS_FILE = "warnings.txt"
 #: Characters of the runs table's SHA-256 in its MLflow dataset digest: MLflow stores at most 36
 #: (its ``datasets`` table); the whole hash is the dataset input's ``sha256`` tag.
 DATASET_DIGEST_CHARS = 32
+#: How often a training logs its rows as a run's dataset input where a concurrent training of
+#: the same rows registered the dataset at the same moment (:func:`_log_training_input`).
+INPUT_ATTEMPTS = 3
 
 
 class TrainingError(ValueError):
@@ -289,6 +292,25 @@ def train(
         return _train(data_path, settings, tracking_uri, candidates, truth, caught)
 
 
+def _log_training_input(mlflow, dataset, tags: dict) -> None:
+    """``mlflow.log_input`` of the training rows, once more where a concurrent training of the
+    same rows registered the dataset first. MLflow's tracking store looks the dataset up, then
+    inserts it, so two trainings that log one dataset at the same moment can both insert it, and
+    one fails on the datasets table's unique key (PostgreSQL's ``dataset_pk``; seen in
+    ``tests/drivefeel/test_team_server.py``'s two trainings at once). The store rolled that
+    attempt back, and the next one finds the dataset and only links it to the run."""
+    from mlflow.exceptions import MlflowException
+
+    for attempt in range(1, INPUT_ATTEMPTS + 1):
+        try:
+            mlflow.log_input(dataset, context="training", tags=tags)
+            return
+        except MlflowException as error:
+            lost_the_race = "dataset_pk" in str(error) or "UNIQUE constraint failed: datasets" in str(error)
+            if attempt == INPUT_ATTEMPTS or not lost_the_race:
+                raise
+
+
 def _train(data_path: Path, settings: ModelSettings, tracking_uri: str | None, candidates: pd.DataFrame | None, truth: ceiling.Truth | None, caught: list) -> TrainResult:
     mlflow = quiet_mlflow()
     from mlflow.models import infer_signature
@@ -312,7 +334,7 @@ def _train(data_path: Path, settings: ModelSettings, tracking_uri: str | None, c
     config = json.loads(json.dumps(dataclasses.asdict(settings)))
     dataset, input_tags = training_input(table, data_path, data_hash)
     with mlflow.start_run(run_name="train", experiment_id=experiment_id) as parent, tempfile.TemporaryDirectory() as scratch:
-        mlflow.log_input(dataset, context="training", tags=input_tags)
+        _log_training_input(mlflow, dataset, input_tags)
         mlflow.log_dict({"source": dataset.source.to_dict(), "sha256": data_hash, "sessions": table["session_id"].astype(str).value_counts().sort_index().to_dict() if "session_id" in table else {}}, "dataset.json")
         mlflow.log_params({"data_path": str(data_path), "data_sha256": data_hash, "runs": len(table), "drivers": table["driver_id"].nunique(), "cv_scheme": settings.cv.scheme, "cv_folds": fold_sets.n_splits, "cv_repeats": len(fold_sets), "extra_features": ",".join(settings.extra_features) or "none"})
         mlflow.log_metrics({f"{prefix}_{metric}": value for prefix, row_scores in other_scores.items() for metric, value in _metrics(row_scores).items()})
@@ -325,7 +347,7 @@ def _train(data_path: Path, settings: ModelSettings, tracking_uri: str | None, c
         model_uris = {}
         for classifier, factory in settings.factories().items():
             with mlflow.start_run(run_name=classifier, nested=True):
-                mlflow.log_input(dataset, context="training", tags=input_tags)
+                _log_training_input(mlflow, dataset, input_tags)
                 fitted = factory().fit(X.to_numpy(dtype=float), y)
                 mlflow.log_params({"classifier": classifier, "data_sha256": data_hash, **{k: str(v) for k, v in fitted.get_params().items()}})
                 mlflow.log_metrics(_metrics(scores[classifier]))
