@@ -306,8 +306,7 @@ def _log_training_input(mlflow, dataset, tags: dict) -> None:
             mlflow.log_input(dataset, context="training", tags=tags)
             return
         except MlflowException as error:
-            lost_the_race = "dataset_pk" in str(error) or "UNIQUE constraint failed: datasets" in str(error)
-            if attempt == INPUT_ATTEMPTS or not lost_the_race:
+            if attempt == INPUT_ATTEMPTS or "dataset_pk" not in str(error):
                 raise
 
 

@@ -32,9 +32,10 @@ def road_margin_m(shapes: np.ndarray, road) -> np.ndarray:
     """How far each footprint stays inside ``road``: its distance to the road's edge, or, where it
     leaves the road, minus how far its worst corner is outside."""
     inside = shapely.within(shapes, road)
+    outside = ~inside
     margin = np.empty(len(shapes))
     margin[inside] = shapely.distance(shapes[inside], road.boundary)
-    if not inside.all():
-        corners = shapely.points(shapely.get_coordinates(shapes[~inside])).reshape(int((~inside).sum()), -1)
-        margin[~inside] = -shapely.distance(corners, road).max(axis=1)
+    if outside.any():
+        corners = shapely.points(shapely.get_coordinates(shapes[outside])).reshape(int(outside.sum()), -1)
+        margin[outside] = -shapely.distance(corners, road).max(axis=1)
     return margin
