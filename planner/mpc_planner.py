@@ -132,6 +132,17 @@ def _resampled(rows: np.ndarray, times_s: np.ndarray, at_s: np.ndarray) -> np.nd
     return np.array([np.interp(at_s, times_s, row) for row in rows])
 
 
+def library_key(nlp: dict, own: dict[str, casadi.Function], solver: str, options: dict) -> str:
+    """What determines the C source of the compiled solver (:meth:`PathPlanner._create_solver`),
+    to name its library by: the NLP and the planner's own derivative functions as CasADi
+    serializes them (the whole expression graphs with their constants, the same from one process
+    to the next), the solver and its options, and CasADi's version, whose code generator and
+    solver plugin derive the rest. Cheaper than the source, which a cached library then does not
+    need: for planner B 0.23 s against 0.9 s of the symbolic solver and the code generator."""
+    functions = [casadi.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]]), *(own[name] for name in sorted(own))]
+    return "\0".join([casadi.__version__, solver, repr(sorted(options.items())), *(f.serialize() for f in functions)])
+
+
 def _stage_derivatives(z, p, W, X_next, Q, stages, n_x: int) -> dict[str, casadi.Function]:
     """The NLP's objective and its gradient, the constraint Jacobian and the Lagrangian's Hessian
     (CasADi's ``nlp_f``, ``nlp_grad_f``, ``nlp_jac_g`` and ``nlp_hess_l``, same inputs and outputs)
@@ -613,14 +624,18 @@ class PathPlanner:
             if compiler is None:
                 reason = f"no C compiler found ({s.compiler or os.environ.get(codegen.COMPILER_ENV) or ' / '.join(codegen.DEFAULT_COMPILERS)})"
             else:
-                try:
+                own = self._derivatives if s.solver == "fatrop" else {}  # IPOPT's Hessian is another function (its upper triangle)
+
+                def source() -> str:
                     symbolic = casadi.nlpsol("planner", s.solver, nlp, options)
                     generator = casadi.CodeGenerator("planner_nlp")
                     generator.add(symbolic.oracle())
-                    own = self._derivatives if s.solver == "fatrop" else {}  # IPOPT's Hessian is another function (its upper triangle)
                     for name in symbolic.get_function():
                         generator.add(own.get(name, symbolic.get_function(name)))
-                    library = codegen.shared_library(generator.dump(), f"planner_{s.solver}", compiler, tuple(s.compile_flags))
+                    return generator.dump()
+
+                try:
+                    library = codegen.shared_library(source, f"planner_{s.solver}", compiler, tuple(s.compile_flags), key=library_key(nlp, own, s.solver, options))
                     solver = casadi.nlpsol("planner", s.solver, str(library.path), options)
                     how = f"compiled with {compiler} {' '.join(s.compile_flags)} in {library.compile_time_s:.1f} s" if library.compiled else "loaded from the cache"
                     return solver, "compiled", f"{how}: {library.path}", library.compile_time_s

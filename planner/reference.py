@@ -39,6 +39,11 @@ ROAD_LINE_TOLERANCE_M = 0.001
 #: Chords longer than this get points inserted before the fit (a straight given by its two ends);
 #: shorter ones are left alone: points inserted on a curve's chords put corners into it.
 ROAD_LINE_LONGEST_CHORD_M = 10.0
+#: Up to this many points, :meth:`ReferencePath.to_frenet` finds each one's nearest sample by a
+#: scan of all samples (one point on the 50 m curve's 3465 samples in 20 us, where a k-d tree query
+#: took 62 us, as a tracker's step asks); more go through a k-d tree (2 points 65 us against the
+#: scan's 116, a plan's 31 points 0.19 ms against 1.2 ms, a run's 811 points 3.1 ms against 51 ms).
+NEAREST_BY_SCAN = 1
 
 
 @dataclass(frozen=True, eq=False)
@@ -124,7 +129,10 @@ class ReferencePath:
         beyond the first and last samples the path runs on along its end tangents."""
         x, y = np.broadcast_arrays(np.asarray(x_m, float), np.asarray(y_m, float))
         px, py = x.ravel(), y.ravel()
-        nearest = np.argmin((self.x_m[:, None] - px) ** 2 + (self.y_m[:, None] - py) ** 2, axis=0)
+        if px.size <= NEAREST_BY_SCAN:
+            nearest = np.argmin((self.x_m[:, None] - px) ** 2 + (self.y_m[:, None] - py) ** 2, axis=0)
+        else:
+            nearest = self._sample_tree.query(np.column_stack([px, py]))[1]
         s, d = feet_on(self._samples, nearest, px, py)
         return s.reshape(x.shape), d.reshape(x.shape)
 
@@ -139,6 +147,13 @@ class ReferencePath:
         left normal at ``s`` (:func:`vehicle.curves.offset_along`)."""
         s, d = np.broadcast_arrays(np.asarray(s_m, float), np.asarray(d_m, float))
         return offset_along(self._samples, s, d)
+
+    @functools.cached_property
+    def _sample_tree(self):
+        """A k-d tree of the samples, for the nearest sample of many points at once."""
+        from scipy.spatial import cKDTree
+
+        return cKDTree(np.column_stack([self.x_m, self.y_m]))
 
     @functools.cached_property
     def _samples(self) -> dict[str, np.ndarray]:

@@ -325,10 +325,14 @@ class _Safety:
         """Where the whole footprint is short of the road's end: past it is not off the road (a
         run's last plans and a CommonRoad run's last metres reach beyond it). The margin is the
         footprint's half-diagonal, its farthest corner: with half a length only, a turned car's
-        corner poked past the end and a 100 m plan on a 150 m road was refused as leaving it."""
-        line = self.scenario.ego_lane.centre_line
-        along = shapely.line_locate_point(line, shapely.points(np.asarray(x_m, float), np.asarray(y_m, float)))
-        return along < line.length - math.hypot(self.vehicle.length_m, self.vehicle.width_m) / 2
+        corner poked past the end and a 100 m plan on a 150 m road was refused as leaving it.
+        Along the ego lane's centre line as the planner's frame projects onto it (its arc length,
+        run on along the end tangent beyond the end): shapely's ``line_locate_point`` on the
+        lane's polyline took 3 ms for a plan's 31 points on the 50 m curve (1156 vertices), half
+        of the plan check's time."""
+        frame = self.scenario.frame
+        along, _ = frame.to_frenet(x_m, y_m)
+        return along < frame.length_m - math.hypot(self.vehicle.length_m, self.vehicle.width_m) / 2
 
     def road_margin_m(self, shapes: np.ndarray, x_m, y_m) -> np.ndarray:
         """How far each footprint stays inside the road (:func:`vehicle.footprint.road_margin_m`,

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from planner import codegen, prediction
-from planner.mpc_planner import PathPlanner
+from planner.mpc_planner import PathPlanner, library_key
 from planner.scenario import Goal, load_bundled
 from planner.settings import PlannerSettings
 from vehicle.params import vehicle
@@ -105,6 +105,42 @@ def test_the_cache_key_follows_the_source_and_the_flags(tmp_path):
     assert first.compiled and not again.compiled and again.path == first.path
     assert changed.compiled and flags.compiled and len({first.path, changed.path, flags.path}) == 3
     assert sorted(tmp_path.iterdir()) == sorted([first.path, changed.path, flags.path])  # no temporary files left
+
+
+@pytest.mark.skipif(codegen.find_compiler() is None, reason="no C compiler")
+def test_a_keyed_library_generates_its_source_only_where_the_cache_has_none(tmp_path):
+    compiler, generated = codegen.find_compiler(), []
+
+    def source(value: int):
+        def generate() -> str:
+            generated.append(value)
+            return f"int one(void) {{ return {value}; }}\n"
+
+        return generate
+
+    first = codegen.shared_library(source(1), "probe", compiler, ("-O1",), tmp_path, key="one")
+    again = codegen.shared_library(source(2), "probe", compiler, ("-O1",), tmp_path, key="one")
+    other = codegen.shared_library(source(3), "probe", compiler, ("-O1",), tmp_path, key="three")
+    assert first.compiled and not again.compiled and again.path == first.path
+    assert other.compiled and other.path != first.path
+    assert generated == [1, 3]  # the hit generated nothing
+    with pytest.raises(ValueError, match="key"):
+        codegen.shared_library(source(4), "probe", compiler, ("-O1",), tmp_path)
+
+
+def test_the_library_key_names_the_problem_and_its_solver():
+    """The compiled planner's library is named by its functions (:func:`planner.mpc_planner.library_key`):
+    the same problem built twice has one key, another problem or another solver's options another."""
+    settings = PlannerSettings(solver="fatrop")
+
+    def key(planner: PathPlanner, solver: str = "fatrop") -> str:
+        return library_key(planner._nlp, planner._derivatives, solver, planner._solver_options(solver))
+
+    first, again = PathPlanner(SCENARIO, CAR, settings=settings), PathPlanner(SCENARIO, CAR, settings=settings)
+    heavier = PathPlanner(dataclasses.replace(SCENARIO, weights=dataclasses.replace(SCENARIO.weights, S=SCENARIO.weights.S * 2)), CAR, settings=settings)
+    tighter = PathPlanner(SCENARIO, CAR, settings=dataclasses.replace(settings, tolerance=TIGHT))
+    assert key(first) == key(again)
+    assert len({key(first), key(heavier), key(tighter), key(first, "ipopt")}) == 4
 
 
 def test_missing_compiler_falls_back_and_still_plans(cache):

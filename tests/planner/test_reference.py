@@ -111,3 +111,16 @@ def test_a_road_without_a_reference_curve_gets_the_fitted_frame():
     assert scenario.road.reference is None
     fitted = ReferencePath.road_line(scenario.ego_lane.centre_xy_m)
     assert np.array_equal(scenario.frame.x_m, fitted.x_m) and np.array_equal(scenario.frame.curvature_1pm, fitted.curvature_1pm)
+
+
+def test_many_points_find_the_feet_one_point_finds():
+    """Two or more points find their nearest samples through a k-d tree, one by a scan
+    (:data:`planner.reference.NEAREST_BY_SCAN`): the same feet, around a bend and beyond its ends."""
+    line = ReferencePath.road_line(bend(30.0))
+    rng = np.random.default_rng(3)
+    s = rng.uniform(-5.0, line.length_m + 5.0, 400)
+    x, y = line.to_cartesian(s, rng.uniform(-6.0, 6.0, s.size))
+    together = np.array(line.to_frenet(x, y))
+    alone = np.array([line.to_frenet(xi, yi) for xi, yi in zip(x, y)]).T
+    np.testing.assert_allclose(together, alone, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(together[0], s, rtol=0, atol=1e-6)

@@ -13,6 +13,7 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
+import shapely
 from click.testing import CliRunner
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
@@ -130,6 +131,27 @@ def test_the_multi_body_plant_the_default_avoids_too():
     assert s["settings"]["plant"]["model"] == "mb"
     assert not s["collision"] and not s["left_road"] and s["back_in_lane_s"] is not None
     assert s["steering_onset_m"] >= max(s["psychological_last_point_m"], s["physical_last_point_m"])
+
+
+@pytest.mark.parametrize("source", [*(path.stem for path in bundled()), "ZAM_Over-1_1.xml", "ZAM_Tutorial-1_2_T-1.xml"])
+def test_the_road_end_is_where_the_lane_polyline_ends(source):
+    """``_Safety.before_the_end`` projects with the planner's frame, not onto the lane's polyline:
+    on every bundled and shared road the two agree on points around the road's end and across
+    it, but within 1 cm of the threshold."""
+    if source.endswith(".xml"):
+        if not COMMONROAD.is_dir():
+            pytest.skip(f"the shared CommonRoad scenarios are not at {COMMONROAD}")
+        scenario = resolve_scenario(str(COMMONROAD / source))
+    else:
+        scenario = load_bundled(source)
+    frame, line, safety = scenario.frame, scenario.ego_lane.centre_line, _Safety(scenario, CAR)
+    s, d = np.meshgrid(np.linspace(frame.length_m - 8.0, frame.length_m + 3.0, 111), np.linspace(-4.0, 4.0, 9))
+    x, y = frame.to_cartesian(s.ravel(), d.ravel())
+    threshold = line.length - np.hypot(CAR.length_m, CAR.width_m) / 2
+    along = shapely.line_locate_point(line, shapely.points(x, y))
+    clear = np.abs(along - threshold) > 0.01
+    assert clear.sum() > 0.9 * clear.size
+    np.testing.assert_array_equal(safety.before_the_end(x, y)[clear], (along < threshold)[clear])
 
 
 def test_a_wall_across_the_road_ends_in_the_braking_fallback_not_an_exception():
