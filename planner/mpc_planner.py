@@ -481,8 +481,18 @@ class PathPlanner:
             g += [xk[6:] - lateral, xk[6:] + lateral]
             lbg += [0.0] * (2 * n_peaks)
             ubg += [casadi.inf] * (2 * n_peaks)
+        # each row one-sided (its bound moved into it: row <= 0 or row >= 0) and times its dual
+        # start (a parameter): fatrop starts every inequality's multiplier at one, which in these
+        # units is the row's multiplier in the last solve (:meth:`_dual_start`)
+        g = casadi.vertsplit(casadi.vertcat(*g))
+        upper_row = np.isfinite(np.array(ubg, float))
+        dual_k = casadi.SX.sym("dual_start", len(g))
+        g = [dual_k[i] * (row - (ubg[i] if upper_row[i] else lbg[i])) for i, row in enumerate(g)]
+        lbg = [-casadi.inf if upper else 0.0 for upper in upper_row]
+        ubg = [0.0 if upper else casadi.inf for upper in upper_row]
+        n_rows = len(g)
         cost = weight_k * (w.Q * j_track + j_scene) + penalty
-        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, station_k, moving_k, goal_k], [cost, casadi.vertcat(*g)])
+        stage = casadi.Function("planner_stage", [xk, uk, scaled_sk, onset_k, approach_k, beside_k, seen, weight_k, right_k, left_k, kappa_k, station_k, moving_k, goal_k, dual_k], [cost, casadi.vertcat(*g)])
         if n_peaks:
             # J_confidence: the manoeuvre's cost, borne at every predicted point (N + 1 of them), so
             # R weighs it on the scale of the other terms, which are sums over the points
@@ -498,7 +508,7 @@ class PathPlanner:
         width = n_x + 1 + n_slack
         n_z = n * width + n_x + n_slack
         z = casadi.MX.sym("z", n_z)
-        p = casadi.MX.sym("p", 6 + n_peaks + 6 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + (MOVING_ROWS * n_moving + n_goal) * (n + 1))
+        p = casadi.MX.sym("p", 6 + n_peaks + 6 * (n + 1) + n + n_obstacles * (n + 1) + n_obstacles + (MOVING_ROWS * n_moving + n_goal + n_rows) * (n + 1))
         x0, past = p[:6], p[6 : 6 + n_peaks]
         rest = p[6 + n_peaks :]
         onset_mask, approach = rest[: n + 1], rest[n + 1 : 2 * n + 2]
@@ -511,6 +521,7 @@ class PathPlanner:
         moving = casadi.reshape(rest[moving_start : moving_start + MOVING_ROWS * n_moving * (n + 1)], MOVING_ROWS * n_moving, n + 1)
         goal_start = moving_start + MOVING_ROWS * n_moving * (n + 1)
         goal = casadi.reshape(rest[goal_start : goal_start + n_goal * (n + 1)], n_goal, n + 1)
+        dual_start = casadi.reshape(rest[goal_start + n_goal * (n + 1) :], n_rows, n + 1)
         self._x_index = np.array([k * width + np.arange(n_x) for k in range(n + 1)]).T  # (n_x, N+1) rows of z
         self._u_index = (np.arange(n) * width + n_x)[None, :]  # (1, N)
         self._slack_index = np.array([k * width + n_x + 1 + np.arange(n_slack) for k in range(n)] + [n * width + n_x + np.arange(n_slack)]).T
@@ -520,7 +531,7 @@ class PathPlanner:
         # of constraints: x_{k+1} - F(x_k, u_k) first (stage 0 then x_0 = state), then the path
         # constraints. The MX graph calls one per stage; the compiled solver also takes their
         # costs, Jacobians and Hessians from these functions (_stage_derivatives)
-        n_q = 2 + 2 * n_obstacles + 4 + MOVING_ROWS * n_moving + n_goal  # onset, approach, beside, seen, edges, curvature, station, moving, goal
+        n_q = 2 + 2 * n_obstacles + 4 + MOVING_ROWS * n_moving + n_goal + n_rows  # onset, approach, beside, seen, edges, curvature, station, moving, goal, dual start
         blocks, lower, upper = {}, [], []
 
         def block(k: int) -> tuple[casadi.Function, casadi.Function, casadi.Function]:
@@ -539,13 +550,13 @@ class PathPlanner:
                 rows.append(x_next - (casadi.vertcat(following, xk[6:]) if n_peaks else following))
             if first:
                 rows.append(xk - q[n_q + 1 :])  # x_0 = state; with a model, peaks_0 - past >= 0
-            cuts = np.cumsum([1, 1, n_obstacles, n_obstacles, 1, 1, 1, 1, MOVING_ROWS * n_moving])
-            onset_q, approach_q, beside_q, seen_q, right_q, left_q, kappa_q, station_q, moving_q, goal_q = casadi.vertsplit(q[:n_q], [0, *cuts.tolist(), n_q])
+            cuts = np.cumsum([1, 1, n_obstacles, n_obstacles, 1, 1, 1, 1, MOVING_ROWS * n_moving, n_goal])
+            onset_q, approach_q, beside_q, seen_q, right_q, left_q, kappa_q, station_q, moving_q, goal_q, dual_q = casadi.vertsplit(q[:n_q], [0, *cuts.tolist(), n_q])
             # the last point has no input of its own: its steering rate (in J_track and in the
             # lateral jerk) is taken as zero. Reusing u_{N-1} there tied two stages together,
             # which fatrop's stage structure cannot hold: with a confidence model it hit its
             # iteration limit on the first solve.
-            cost_k, g_k = stage(xk, uk, slack, onset_q, approach_q, beside_q, seen_q, float(stage_weights[min(k, n - 1)]), right_q, left_q, kappa_q, station_q, moving_q, goal_q)
+            cost_k, g_k = stage(xk, uk, slack, onset_q, approach_q, beside_q, seen_q, float(stage_weights[min(k, n - 1)]), right_q, left_q, kappa_q, station_q, moving_q, goal_q, dual_q)
             if last and n_peaks:
                 cost_k += confidence_term(xk[6:])
             rows.append(g_k)
@@ -568,9 +579,9 @@ class PathPlanner:
         X_next = [z[(k + 1) * width : (k + 1) * width + n_x] for k in range(n)] + [casadi.MX(0, 1)]
         Q = []
         for k in range(n + 1):
-            q = [onset_mask[k], approach[k], beside[:, k], visible, right_edge[k], left_edge[k], curvature[k], station[k], moving[:, k], goal[:, k]]
+            q = [onset_mask[k], approach[k], beside[:, k], visible, right_edge[k], left_edge[k], curvature[k], station[k], moving[:, k], goal[:, k], dual_start[:, k]]
             Q.append(casadi.vertcat(*q, *([] if k == n else [step_curvature[k]]), *([x0, past] if k == 0 else [])))
-        objective, constraints = 0, []
+        objective, constraints, inequality_rows = 0, [], []
         for k in range(n + 1):
             cost_k, c_k = block(k)[0](W[k], X_next[k], Q[k])
             objective += cost_k
@@ -581,8 +592,11 @@ class PathPlanner:
             if k == 0:
                 lower += [0.0] * (6 + n_peaks)
                 upper += [0.0] * 6 + [casadi.inf] * n_peaks
+            inequality_rows.append(len(lower) + np.arange(n_rows))
             lower += lbg
             upper += ubg
+        self._row_index = np.array(inequality_rows).T  # (rows, N+1): each stage's inequality rows in g
+        self._dual_scale = np.ones(self._row_index.shape)  # each row's dual start, at the last success's times
         self._derivatives = _stage_derivatives(z, p, W, X_next, Q, [block(k)[1:] for k in range(n + 1)], n_x)
         self._n_z = n_z
         self._lbg, self._ubg = np.array(lower, float), np.array(upper, float)
@@ -725,6 +739,22 @@ class PathPlanner:
         U_next = _resampled(U, t_inputs, t_inputs + shift)
         return X_next, U_next
 
+    def _dual_start(self, time_s: float) -> np.ndarray:
+        """Each inequality row's scale for a solve at ``time_s``: the last success's multiplier of
+        the row, moved on as :meth:`_warm_start` moves its plan, at least ``dual_start_floor``; ones
+        before the first success. fatrop takes no dual start and starts every inequality's
+        multiplier at one; a row times its scale starts it at the last solve's multiplier instead.
+        The barrier (a logarithm of each row) and so the central path and the optimum do not
+        depend on a row's scale: only where fatrop starts and how it measures a row's residual."""
+        if self._solution is None:
+            return self._dual_scale
+        return _resampled(self._dual_scale, self.times_s, self.times_s + self._shift_s(time_s))
+
+    def _shift_s(self, time_s: float) -> float:
+        """How far the last success's plan moves on for a solve at ``time_s`` (:meth:`_warm_start`)."""
+        elapsed = time_s - self._solved_at_s
+        return elapsed if elapsed > 0 else self.settings.replan_period_s
+
     def _warm_start(self, time_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """States, inputs and slacks of the last successful solve moved on to ``time_s``: by the
         time since it, where the caller gives times and some has passed (a planner left for
@@ -735,8 +765,7 @@ class PathPlanner:
         if self._solution is None:
             return None
         X, U, S = self._solution
-        elapsed = time_s - self._solved_at_s
-        shift = elapsed if elapsed > 0 else self.settings.replan_period_s
+        shift = self._shift_s(time_s)
         X_next, U_next = self._shifted(X, U, shift)
         S_next = _resampled(S, self.times_s, self.times_s + shift)
         return X_next, U_next, S_next
@@ -758,6 +787,8 @@ class PathPlanner:
         U_here = _resampled(U, t[:-1], self.times_s[:-1])
         self._solution = (X_here, U_here, _resampled(S, t, self.times_s))
         self._solved_at_s = other._solved_at_s
+        if other._dual_scale.shape == self._dual_scale.shape:
+            self._dual_scale = _resampled(other._dual_scale, t, self.times_s)
 
     def plan(self, state: np.ndarray, past_peaks: np.ndarray | None = None, time_s: float = 0.0) -> Plan:
         """Solve from ``state`` (the prediction model's six states, :data:`planner.prediction.STATES`);
@@ -792,6 +823,7 @@ class PathPlanner:
         z0[self._x_index], z0[self._u_index] = X, U
         if S is not None:
             z0[self._slack_index] = S
+        dual_start = self._dual_start(time_s)
         predicted_x = X[0] - X[0, 0] + state[0]  # the warm start's progress along the road, from where the car is now
         visible = self._visible(state)
         beside = self._beside(predicted_x) * visible[:, None]
@@ -799,10 +831,12 @@ class PathPlanner:
         heading = self.frame.heading_at(predicted_x)
         step_curvature = np.diff(heading) / np.maximum(np.diff(predicted_x), 1e-9)
         road = [right, left, self.frame.curvature_at(predicted_x), predicted_x, step_curvature]
-        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F"), self._goal_rows(predicted_x, time_s).ravel(order="F")])
+        p = np.concatenate([state, past, self._onset_mask(state), self._approach(predicted_x, visible), *road, beside.ravel(order="F"), visible, self._moving_rows(state, predicted_x, time_s).ravel(order="F"), self._goal_rows(predicted_x, time_s).ravel(order="F"), dual_start.ravel(order="F")])
         arguments = {"x0": z0, "p": p, **self._bounds}
         if self._multipliers is not None and self.settings.solver == "ipopt":  # fatrop takes no dual start
-            arguments["lam_g0"] = self._multipliers
+            lam = self._multipliers.copy()
+            lam[self._row_index] *= self._solved_scale / dual_start  # the rows' multipliers in this solve's scales
+            arguments["lam_g0"] = lam
         start, built_before = time.perf_counter(), self._construction_s()
         result, stats, status, iterations, insisted = self._solve_safely(arguments, z0)
         elapsed = time.perf_counter() - start - (self._construction_s() - built_before)  # one-off constructions are not the solve
@@ -813,7 +847,9 @@ class PathPlanner:
         success = self._succeeded(result, stats)
         if success:
             self._solution, self._solved_at_s = (X, U, z[self._slack_index]), time_s
-            self._multipliers = np.array(result["lam_g"]).ravel()
+            self._multipliers, self._solved_scale = np.array(result["lam_g"]).ravel(), dual_start
+            # each row's multiplier in its own units (the solve's, times the scale it was solved in)
+            self._dual_scale = np.maximum(np.abs(self._multipliers[self._row_index]) * dual_start, self.settings.dual_start_floor)
         group = SLACK_GROUPS.index("comfort")
         comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
         return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), insisted)

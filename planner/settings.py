@@ -184,7 +184,19 @@ class PlannerSettings:
         fatrop's initial barrier parameter: 1e-3 instead of its 1e-1, since every solve but the
         first starts from the shifted previous solution, close to the new one. With the
         tolerance above it took fatrop from 8-9 to 6-7 iterations and its median solve down by
-        a quarter (6.1 to 4.9 ms at 30 km/h, 4.7 to 3.7 ms at 60 km/h, interpreted).
+        a quarter (6.1 to 4.9 ms at 30 km/h, 4.7 to 3.7 ms at 60 km/h, interpreted). With the
+        dual start (``dual_start_floor``), 1e-5 cuts planner B's iterations further (docs/planner.md:
+        five bundled closed loops 8448 against 6428, 10 km/h 3624 against 1539) but not A's
+        (3730 against 3872), and its cold first solve on ZAM_Over-1_1 failed in fatrop and its
+        twin (IPOPT took over); 1e-4 gave 4196 and 7161.
+    dual_start_floor : float
+        The least scale of an inequality row in the dual start (:meth:`PathPlanner._dual_start`):
+        each row is multiplied by its multiplier in the last solve, at least this. fatrop ends a
+        solve when each row's residual is below ``tolerance`` in the row's scaled units, so a row
+        at the floor may end up to ``tolerance / dual_start_floor`` (here 1e-2 m, m/s^2 or rad)
+        beyond its bound in its own units; measured on the five closed loops, at most 1e-5.
+        Their iterations (planner A, B; 4561 and 9045 without the dual start): floor 1e-1 4076
+        and 8399, 1e-2 3730 and 8448, 1e-3 3552 and 8226; 1e-3 would allow 0.1 m.
     solver : str
         "fatrop" or "ipopt". Measured on this 2-core machine (``bench/planner.py``, a
         receding-horizon run of 130 solves at 30 km/h and 110 at 60 km/h), median / p95 per
@@ -238,6 +250,7 @@ class PlannerSettings:
     max_iterations: int = 200
     tolerance: float = 1e-4
     barrier_init: float = 1e-3
+    dual_start_floor: float = 1e-2
     solver: str = "fatrop"
     compile: bool = False
     compiler: str = ""
@@ -246,8 +259,8 @@ class PlannerSettings:
     def __post_init__(self):
         if self.solver not in PLANNER_SOLVERS:
             raise ValueError(f"solver must be one of {PLANNER_SOLVERS}, got {self.solver!r}")
-        if not (1 <= self.fine_steps <= self.horizon_steps) or not (self.dt_s > 0 and self.perception_range_m > 0 and self.max_horizon_s > 0):
-            raise ValueError("fine_steps must be in [1, horizon_steps]; dt_s, perception_range_m and max_horizon_s must be > 0")
+        if not (1 <= self.fine_steps <= self.horizon_steps) or not (self.dt_s > 0 and self.perception_range_m > 0 and self.max_horizon_s > 0 and self.dual_start_floor > 0):
+            raise ValueError("fine_steps must be in [1, horizon_steps]; dt_s, perception_range_m, max_horizon_s and dual_start_floor must be > 0")
 
     def step_times_s(self, speed_mps: float):
         """The horizon's step lengths at ``speed_mps`` (``horizon_steps`` of them; see above)."""

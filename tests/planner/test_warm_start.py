@@ -13,13 +13,14 @@ CAR = vehicle()
 
 
 class Recording:
-    """The planner's real solver, keeping the start point of each call."""
+    """The planner's real solver, keeping the arguments and the start point of each call."""
 
     def __init__(self, solver):
-        self.solver, self.starts = solver, []
+        self.solver, self.starts, self.arguments = solver, [], []
 
     def __call__(self, **arguments):
         self.starts.append(np.array(arguments["x0"], float))
+        self.arguments.append(arguments)
         return self.solver(**arguments)
 
     def stats(self):
