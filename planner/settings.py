@@ -191,7 +191,8 @@ class PlannerSettings:
         twin (IPOPT took over); 1e-4 gave 4196 and 7161.
     dual_start_floor : float
         The least scale of an inequality row in the dual start (:meth:`PathPlanner._dual_start`):
-        each row is multiplied by its multiplier in the last solve, at least this. fatrop ends a
+        each row is multiplied by its multiplier in the last solve, at least this and at most one
+        (a row is never scaled up: uncapped, a wall across the road hung fatrop). fatrop ends a
         solve when each row's residual is below ``tolerance`` in the row's scaled units, so a row
         at the floor may end up to ``tolerance / dual_start_floor`` (here 1e-2 m, m/s^2 or rad)
         beyond its bound in its own units; measured on the five closed loops, at most 1e-5.
