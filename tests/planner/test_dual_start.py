@@ -9,7 +9,7 @@ import pytest
 from planner.mpc_planner import PathPlanner
 from planner.scenario import load_bundled
 from planner.settings import PlannerSettings
-from tests.planner.test_warm_start import Recording, moved_on, start_state
+from tests.planner.receding import Recording, moved_on, start_state
 from vehicle.params import vehicle
 
 CAR = vehicle()

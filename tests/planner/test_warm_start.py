@@ -7,24 +7,10 @@ import numpy as np
 
 from planner.mpc_planner import PathPlanner
 from planner.scenario import load_bundled
+from tests.planner.receding import Recording, moved_on, start_state
 from vehicle.params import vehicle
 
 CAR = vehicle()
-
-
-class Recording:
-    """The planner's real solver, keeping the arguments and the start point of each call."""
-
-    def __init__(self, solver):
-        self.solver, self.starts, self.arguments = solver, [], []
-
-    def __call__(self, **arguments):
-        self.starts.append(np.array(arguments["x0"], float))
-        self.arguments.append(arguments)
-        return self.solver(**arguments)
-
-    def stats(self):
-        return self.solver.stats()
 
 
 def recorded(scenario_name: str) -> tuple[PathPlanner, Recording]:
@@ -32,16 +18,6 @@ def recorded(scenario_name: str) -> tuple[PathPlanner, Recording]:
     recording = Recording(planner._solver)
     planner._solver = recording
     return planner, recording
-
-
-def start_state(planner: PathPlanner) -> np.ndarray:
-    ego = planner.scenario.ego
-    return np.array([ego.x_m, ego.y_m, ego.psi_rad, 0.0, 0.0, 0.0])
-
-
-def moved_on(planner: PathPlanner, rows: np.ndarray, shift_s: float) -> np.ndarray:
-    """``rows`` (one per quantity, one column per predicted point) read ``shift_s`` later, the end held."""
-    return np.array([np.interp(planner.times_s + shift_s, planner.times_s, row) for row in rows])
 
 
 def test_the_warm_start_moves_on_by_the_time_since_the_last_solve():
