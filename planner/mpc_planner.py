@@ -742,12 +742,13 @@ class PathPlanner:
     def _dual_start(self, time_s: float) -> np.ndarray:
         """Each inequality row's scale for a solve at ``time_s``: the last success's multiplier of
         the row, moved on as :meth:`_warm_start` moves its plan, at least ``dual_start_floor`` and
-        at most one (fatrop's own start); ones before the first success. Uncapped, the rows of a
-        wall across the road took multipliers far above one, and a solve of the braking
-        fallback's closed loop ran in fatrop's restoration phase for over 20 minutes. fatrop takes no dual start and starts every inequality's
-        multiplier at one; a row times its scale starts it at the last solve's multiplier instead.
-        The barrier (a logarithm of each row) and so the central path and the optimum do not
-        depend on a row's scale: only where fatrop starts and how it measures a row's residual."""
+        at most one (fatrop's own start); ones before the first success. fatrop takes no dual
+        start and starts every inequality's multiplier at one; a row times its scale starts it at
+        the last solve's multiplier instead. The barrier (a logarithm of each row) and so the
+        central path and the optimum do not depend on a row's scale: only where fatrop starts and
+        how it measures a row's residual. Uncapped, the rows of a wall across the road took
+        multipliers far above one, and a solve of the braking fallback's closed loop ran in
+        fatrop's restoration phase for over 20 minutes."""
         if self._solution is None:
             return self._dual_scale
         return _resampled(self._dual_scale, self.times_s, self.times_s + self._shift_s(time_s))
