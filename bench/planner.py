@@ -35,7 +35,7 @@ For each it times
   same problem). Both state what the planner poses: the vehicle and comfort tiers of soft limits,
   the road edges, keep-outs, last point to steer and approach masks, the obstacles' visibility
   (perception range), the stage weights dt_k / mean(dt), and for B the peaks' epigraph and the
-  planner cost ``R (N + 1) planner_cost(features)`` of the last stage's peaks. Opti restates the
+  planner's own confidence term of the last stage's peaks (``PathPlanner.confidence_term``). Opti restates the
   road's per-stage edges and curvature too, so it runs on the curve; neither is posed with moving
   obstacles, and do-mpc (whose restatement has constant edges) only on the straight roads.
 
@@ -98,7 +98,7 @@ from bench.timing import timed  # noqa: E402
 from models import export  # noqa: E402
 from models.classifiers import CLASSIFIERS  # noqa: E402
 from planner import codegen, fields, prediction  # noqa: E402
-from planner.mpc_planner import PEAK_INDICES, SLACK_GROUPS, PathPlanner  # noqa: E402
+from planner.mpc_planner import PEAK_INDICES, RESCUED, SLACK_GROUPS, PathPlanner  # noqa: E402
 from planner.mpc_tracker import PathTracker, ReferencePath  # noqa: E402
 from planner.scenario import load_bundled  # noqa: E402
 from planner.settings import PlannerSettings  # noqa: E402
@@ -199,11 +199,6 @@ def solve_figures(plans: list) -> dict:
     }
 
 
-def features(speed_mps: float, peaks):
-    """The confidence model's features of a manoeuvre: its speed and the lateral peaks."""
-    return casadi.vertcat(*[speed_mps if name == "vx_mps" else peaks[PEAK_INDICES.index(name)] for name in INDEX_COLUMNS])
-
-
 def scene_cost(planner: PathPlanner, px, py, seen, right, left):
     """S J_obstacle (each obstacle's field times its visibility) + L J_road at one point, in the
     planner's frame (``px, py`` as ``s, d``; the road's edges there ``right, left``)."""
@@ -236,9 +231,17 @@ class OptiIpopt:
     the planner's stage-wise SX assembly replaces. It takes the planner's decision layout, bounds,
     parameters and warm start through the same call as the planner's own solver, so that only the
     formulation differs. Its multipliers are warm-started from its own previous solve.
+
+    It poses the leading blocks of the planner's parameter vector (the state and past peaks, the
+    masks, the road, the obstacles' sides and visibility) and reads no further: the planner's
+    rows' dual start, which follows them, scales rows without changing the optimum, and IPOPT
+    takes multipliers instead. Moving obstacles and a goal region, whose rows come between, are
+    refused (ValueError).
     """
 
-    def __init__(self, planner: PathPlanner, confidence=None):
+    def __init__(self, planner: PathPlanner):
+        if planner.moving or planner._goal_band is not None:
+            raise ValueError("the Opti restatement poses neither moving obstacles nor a goal region")
         s, v, w = planner.settings, CAR, planner.scenario.weights
         n, n_obstacles = s.horizon_steps, len(planner.obstacles)
         n_x = planner._x_index.shape[0]
@@ -288,15 +291,15 @@ class OptiIpopt:
                 opti.subject_to(x[6:] - lateral >= 0)
                 opti.subject_to(x[6:] + lateral >= 0)
         if n_peaks:
-            cost += w.R * (n + 1) * confidence.planner_cost(features(planner.speed_mps, X[n][6:]))
+            cost += planner.confidence_term(X[n][6:])
         finite = np.flatnonzero(np.isfinite(planner._lbx) | np.isfinite(planner._ubx)).tolist()
         opti.subject_to(opti.bounded(planner._lbx[finite], z[finite], planner._ubx[finite]))
         opti.minimize(cost)
         opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes", "max_iter": s.max_iterations, "tol": s.tolerance, "warm_start_init_point": "yes"})
-        self.opti, self.z, self.p, self._lam = opti, z, p, None
+        self.opti, self.z, self.p, self._lam, self._n_g = opti, z, p, None, len(planner._lbg)
 
     def __call__(self, x0, p, **_):
-        self.opti.set_value(self.p, p)
+        self.opti.set_value(self.p, np.asarray(p, float).ravel()[: self.p.shape[0]])
         self.opti.set_initial(self.z, x0)
         if self._lam is not None:
             self.opti.set_initial(self.opti.lam_g, self._lam)
@@ -305,13 +308,13 @@ class OptiIpopt:
         except RuntimeError:
             solution = self.opti.debug
         self._lam = solution.value(self.opti.lam_g)
-        return {"x": solution.value(self.z), "f": solution.value(self.opti.f), "lam_g": np.zeros(0)}
+        return {"x": solution.value(self.z), "f": solution.value(self.opti.f), "lam_g": np.zeros(self._n_g)}  # not the planner's rows: its dual start, which Opti does not read, stays at the floor
 
     def stats(self) -> dict:
         return self.opti.stats()
 
 
-def do_mpc_planner(planner: PathPlanner, confidence=None):
+def do_mpc_planner(planner: PathPlanner):
     """The planner's OCP (its uniform-step variant) restated with do-mpc (discrete model, IPOPT), for comparison only.
 
     do-mpc poses a stage cost of (x_k, u_k, tvp_k) for k < N and a terminal cost of (x_N, tvp_N),
@@ -371,7 +374,7 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
         for row in (lateral - peaks - rise, -lateral - peaks - rise, last * (following - peaks - rise), last * (-following - peaks - rise)):
             rows += [row[i] for i in range(n_peaks)]
             bounds += [0.0] * n_peaks
-        terminal += w.R * (n + 1) * confidence.planner_cost(features(planner.speed_mps, peaks))
+        terminal += planner.confidence_term(peaks)
     model.set_expression("mterm", terminal)
     for i, row in enumerate(rows):  # as the model's expressions: setup() replaces the symbols
         model.set_expression(f"c{i}", row)
@@ -400,10 +403,10 @@ def do_mpc_planner(planner: PathPlanner, confidence=None):
     return mpc, current
 
 
-def do_mpc_run(planner: PathPlanner, scenario, confidence=None) -> tuple[np.ndarray, list[float]] | None:
+def do_mpc_run(planner: PathPlanner, scenario) -> tuple[np.ndarray, list[float]] | None:
     """A receding-horizon run of the do-mpc restatement of ``planner`` (uniform steps) with the
     planner's masks, made by the planner's rules from do-mpc's own previous solution; (states, solve seconds)."""
-    built = do_mpc_planner(planner, confidence)
+    built = do_mpc_planner(planner)
     if built is None:
         return None
     mpc, current = built
@@ -536,14 +539,25 @@ def bench_planner(name: str, scenario, confidence, labels, skip_closed_loop: boo
         )
 
 
+def restated(plan) -> bool:
+    """Whether a plan is its solver's own: not solved again by the planner's insistent twin or by IPOPT's rescue."""
+    return not plan.safety_insisted and RESCUED not in plan.status
+
+
 def restatements(scenario, confidence, chosen: dict, chosen_states: np.ndarray, chosen_cost: float) -> float | None:
     """Opti's and do-mpc's rows (do-mpc on straight roads only); do-mpc's median over the uniform planner's, if measured."""
     # Opti: the default (non-uniform) horizon, through the planner's own plan()
     planner = PathPlanner(scenario, CAR, confidence, BACKENDS[CHOSEN])
-    planner._solver = OptiIpopt(planner, confidence)  # same masks and warm start, the plain formulation
+    planner._solver = OptiIpopt(planner)  # same masks and warm start, the plain formulation
     states, plans = receding_horizon(planner, scenario)
-    text, _ = restated_row("Opti + IPOPT (MX)", np.array([p.solve_time_s for p in plans]), chosen, np.abs(states[:, 1] - chosen_states[:, 1]).max())
-    print(text + f"; median cost {np.median([p.cost for p in plans]) / chosen_cost:.3f}x; failures {sum(not p.success for p in plans)}")
+    fell_back = [p for p in plans if not restated(p)]
+    if fell_back:
+        # the planner's fallbacks (its insistent twin, IPOPT's rescue) solve what the restatement
+        # did not: their times are not the restatement's
+        print(f"  {'Opti + IPOPT (MX)':<30} not measured: {len(fell_back)} of {len(plans)} solves fell back to the planner's own solvers (first: {fell_back[0].status[:160]})")
+    else:
+        text, _ = restated_row("Opti + IPOPT (MX)", np.array([p.solve_time_s for p in plans]), chosen, np.abs(states[:, 1] - chosen_states[:, 1]).max())
+        print(text + f"; median {np.median([p.iterations for p in plans[1:]]):g} iterations; median cost {np.median([p.cost for p in plans]) / chosen_cost:.3f}x; failures {sum(not p.success for p in plans)}")
     # do-mpc: the uniform-step variant, against the planner on the same variant
     uniform_settings = uniform_variant(BACKENDS[CHOSEN], scenario.ego.speed_mps)
     uniform_planner, build_s, _ = timed(PathPlanner, scenario, CAR, confidence, uniform_settings)
@@ -553,7 +567,7 @@ def restatements(scenario, confidence, chosen: dict, chosen_states: np.ndarray, 
     if np.abs(uniform_planner.frame.curvature_1pm).max() > 1e-9:
         print(f"  {'uniform: do-mpc + IPOPT':<30} not posed on a curved road (its restatement's edges are constants)")
         return None
-    result = do_mpc_run(uniform_planner, scenario, confidence)
+    result = do_mpc_run(uniform_planner, scenario)
     ratio = None
     if result is None:
         print(f"  {'uniform: do-mpc + IPOPT':<30} not installed (pip install -e '.[bench]')")

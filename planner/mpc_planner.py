@@ -199,7 +199,9 @@ class PathPlanner:
     After construction, ``backend`` is "compiled" or "interpreted", ``backend_reason`` says why
     (the library's path, or why compiling was off or failed), ``compile_time_s`` is the
     compiler's wall time (0 when it did not run) and ``linear_algebra`` says which BLASFEO fatrop
-    runs on (:func:`planner.blasfeo.load`; "" for IPOPT).
+    runs on (:func:`planner.blasfeo.load`; "" for IPOPT). ``confidence_term`` is R J_confidence
+    as the NLP poses it, a CasADi function of the last stage's peaks (None without a model), for
+    restatements of the problem to pose the same term.
 
     Parameters
     ----------
@@ -503,6 +505,7 @@ class PathPlanner:
             # floats free there and left fatrop without curvature (status 1, then plans off the road)
             tight = TIGHTENING * casadi.sum1(peaks_N / casadi.DM(confidence.peak_scale))
             confidence_term = casadi.Function("planner_confidence", [peaks_N], [w.R * (n + 1) * (confidence.planner_cost(features) + tight)])
+        self.confidence_term = confidence_term if n_peaks else None
 
         # the horizon: stage k < N holds (x_k, u_k, slack_k), stage N holds (x_N, slack_N)
         width = n_x + 1 + n_slack
