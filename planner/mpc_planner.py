@@ -745,13 +745,16 @@ class PathPlanner:
     def _dual_start(self, time_s: float) -> np.ndarray:
         """Each inequality row's scale for a solve at ``time_s``: the last success's multiplier of
         the row, moved on as :meth:`_warm_start` moves its plan, at least ``dual_start_floor`` and
-        at most one (fatrop's own start); ones before the first success. fatrop takes no dual
-        start and starts every inequality's multiplier at one; a row times its scale starts it at
-        the last solve's multiplier instead. The barrier (a logarithm of each row) and so the
-        central path and the optimum do not depend on a row's scale: only where fatrop starts and
-        how it measures a row's residual. Uncapped, the rows of a wall across the road took
-        multipliers far above one, and a solve of the braking fallback's closed loop ran in
-        fatrop's restoration phase for over 20 minutes."""
+        at most its reciprocal (as far above fatrop's own start of one as the floor is below
+        it); ones before the first success. fatrop takes no dual start and starts every
+        inequality's multiplier at one; a row times its scale starts it at the last solve's
+        multiplier instead. The barrier (a logarithm of each row) and so the central path and the
+        optimum do not depend on a row's scale: only where fatrop starts and how it measures a
+        row's residual. Uncapped, the rows of a wall across the road took multipliers far above
+        one, and a solve of the braking fallback's closed loop ran in fatrop's restoration phase
+        for over 20 minutes; capped at one, planner B took 29 % more iterations at 60 km/h (1347
+        against 1042) and 9.8 % more over the twelve bundled and shared closed loops, where rows
+        reach the cap of 100 (docs/planner.md)."""
         if self._solution is None:
             return self._dual_scale
         return _resampled(self._dual_scale, self.times_s, self.times_s + self._shift_s(time_s))
@@ -855,7 +858,8 @@ class PathPlanner:
             self._solution, self._solved_at_s = (X, U, z[self._slack_index]), time_s
             self._multipliers, self._solved_scale = np.array(result["lam_g"]).ravel(), dual_start
             # each row's multiplier in its own units (the solve's, times the scale it was solved in)
-            self._dual_scale = np.clip(np.abs(self._multipliers[self._row_index]) * dual_start, self.settings.dual_start_floor, 1.0)
+            floor = self.settings.dual_start_floor
+            self._dual_scale = np.clip(np.abs(self._multipliers[self._row_index]) * dual_start, floor, 1.0 / floor)
         group = SLACK_GROUPS.index("comfort")
         comfort = float(z[self._slack_index[group]].max()) / self._slack_scale[group]
         return Plan(self.from_frame(X[:6]), U.ravel(), success, status, iterations, elapsed, float(result["f"]), comfort, X[6:, -1].copy(), insisted)

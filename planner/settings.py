@@ -190,9 +190,9 @@ class PlannerSettings:
         (3730 against 3872), and its cold first solve on ZAM_Over-1_1 failed in fatrop and its
         twin (IPOPT took over); 1e-4 gave 4196 and 7161.
     dual_start_floor : float
-        The least scale of an inequality row in the dual start (:meth:`PathPlanner._dual_start`):
-        each row is multiplied by its multiplier in the last solve, at least this and at most one
-        (a row is never scaled up: uncapped, a wall across the road hung fatrop). fatrop ends a
+        The least scale of an inequality row in the dual start (:meth:`PathPlanner._dual_start`),
+        in (0, 1]: each row is multiplied by its multiplier in the last solve, at least this and
+        at most its reciprocal (uncapped, a wall across the road hung fatrop). fatrop ends a
         solve when each row's residual is below ``tolerance`` in the row's scaled units, so a row
         at the floor may end up to ``tolerance / dual_start_floor`` (here 1e-2 m, m/s^2 or rad)
         beyond its bound in its own units; measured on the five closed loops, at most 1e-5.
@@ -260,8 +260,8 @@ class PlannerSettings:
     def __post_init__(self):
         if self.solver not in PLANNER_SOLVERS:
             raise ValueError(f"solver must be one of {PLANNER_SOLVERS}, got {self.solver!r}")
-        if not (1 <= self.fine_steps <= self.horizon_steps) or not (self.dt_s > 0 and self.perception_range_m > 0 and self.max_horizon_s > 0 and self.dual_start_floor > 0):
-            raise ValueError("fine_steps must be in [1, horizon_steps]; dt_s, perception_range_m, max_horizon_s and dual_start_floor must be > 0")
+        if not (1 <= self.fine_steps <= self.horizon_steps) or not (self.dt_s > 0 and self.perception_range_m > 0 and self.max_horizon_s > 0 and 0 < self.dual_start_floor <= 1):
+            raise ValueError("fine_steps must be in [1, horizon_steps]; dt_s, perception_range_m and max_horizon_s must be > 0, dual_start_floor in (0, 1]")
 
     def step_times_s(self, speed_mps: float):
         """The horizon's step lengths at ``speed_mps`` (``horizon_steps`` of them; see above)."""

@@ -47,7 +47,8 @@ def test_the_dual_start_is_the_last_solves_multipliers_moved_on_with_its_plan_at
     state = np.array([np.interp(later - 2.0, planner.times_s, column) for column in first.states.T])
     assert planner.plan(state, time_s=later).success
     started = dual_section(planner, np.array(recording.arguments[-1]["p"]).ravel())
-    np.testing.assert_allclose(started, moved_on(planner, np.maximum(own_units, planner.settings.dual_start_floor), later - 2.0), rtol=1e-12)
+    floor = planner.settings.dual_start_floor
+    np.testing.assert_allclose(started, moved_on(planner, np.clip(own_units, floor, 1.0 / floor), later - 2.0), rtol=1e-12)
     assert started.min() == planner.settings.dual_start_floor and started.max() > 10 * planner.settings.dual_start_floor
 
 
@@ -86,6 +87,8 @@ def test_the_dual_start_cuts_a_receding_horizon_runs_iterations():
     assert sum(with_start) < sum(without)
 
 
-def test_a_floor_of_zero_is_refused():
+@pytest.mark.parametrize("floor", [0.0, 2.0])
+def test_a_floor_outside_zero_to_one_is_refused(floor):
+    """Above one the floor would exceed its own reciprocal, the cap."""
     with pytest.raises(ValueError, match="dual_start_floor"):
-        PlannerSettings(dual_start_floor=0.0)
+        PlannerSettings(dual_start_floor=floor)
